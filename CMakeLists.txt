@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.25)
+project(explora VERSION 0.1.0 LANGUAGES C CXX)
+
+# options that matter only when explora is the top-level project
+option(EXPLORA_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
+option(EXPLORA_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(EXPLORA_WARNINGS_AS_ERRORS "Treat compiler warnings in our code as errors" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+# assertions stay on in RelWithDebInfo (CMake adds -DNDEBUG there by default)
+string(REPLACE "-DNDEBUG" "" CMAKE_CXX_FLAGS_RELWITHDEBINFO "${CMAKE_CXX_FLAGS_RELWITHDEBINFO}")
+string(REPLACE "-O2" "-O3" CMAKE_CXX_FLAGS_RELWITHDEBINFO "${CMAKE_CXX_FLAGS_RELWITHDEBINFO}")
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+
+# the warning and floating-point policy of our own targets
+add_library(explora_options INTERFACE)
+target_compile_options(explora_options INTERFACE
+  -Wall -Wextra -Wpedantic -ffp-contract=off -fno-fast-math
+  $<$<BOOL:${EXPLORA_WARNINGS_AS_ERRORS}>:-Werror>)
+
+add_subdirectory(engine)
+add_subdirectory(render)
+add_subdirectory(report)
+add_subdirectory(cli)
+
+if(EXPLORA_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(EXPLORA_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,3 @@
+file(GLOB EXPLORA_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(explora ${EXPLORA_CLI_SOURCES})
+target_link_libraries(explora PRIVATE explora::engine explora::render explora::report explora_options CLI11::CLI11 fmt::fmt)

@@ -1,0 +1,136 @@
+// explora run SCENARIO [--planner NAME] [--robots N] [--slam NAME] [--seed S] [--config FILE]
+//             [--set key=value]... [--db FILE] [--json]
+#include <fmt/format.h>
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "commands.h"
+#include "explora/config.h"
+#include "explora/error.h"
+#include "explora/scenario.h"
+#include "explora/store.h"
+#include "explora/trial.h"
+
+namespace explora::cli {
+namespace {
+
+struct RunOptions {
+  std::string scenario;
+  std::string planner;
+  int robots = 0;
+  std::string slam;
+  std::uint64_t seed = 0;
+  bool seed_given = false;
+  std::string config_file;
+  std::vector<std::string> sets;
+  std::string db = "explora.db";
+  bool json = false;
+};
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError({path, 0, 0}, "cannot read file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string number(double v, const char* format = "{:.3f}") { return std::isfinite(v) ? fmt::format(fmt::runtime(format), v) : "-"; }
+
+void print_summary(const TrialInfo& info, const TrialResult& result, const std::string& db, bool from_store) {
+  const TrialMetrics& m = result.metrics;
+  std::cout << fmt::format("trial {}  ({}{})\n", info.trial_id, db, from_store ? ", already recorded" : "");
+  std::cout << fmt::format("  scenario        {}\n", info.scenario_name);
+  std::cout << fmt::format("  planner         {}   slam {}   robots {}   seed {}\n", info.planner, info.slam, info.robots, info.seed);
+  std::cout << fmt::format("  status          {} ({}: {})\n", result.status, result.termination, result.reason);
+  std::cout << fmt::format("  exploration     {:.1f} s simulated, {} steps\n", m.exploration_time_s, m.steps);
+  std::cout << fmt::format("  explored        {:.1f} % of the reachable free space\n", 100.0 * m.explored_fraction);
+  std::cout << fmt::format("  grid accuracy   {:.1f} % of known cells\n", 100.0 * m.occupancy_accuracy);
+  std::cout << fmt::format("  path length     {:.1f} m in all, collisions {}\n", m.path_length_total_m, m.collisions);
+  if (info.slam != "none")
+    std::cout << fmt::format("  map error       rms {} m, mean {} m, mrxt {}; ATE rms {} m; landmarks {}\n",
+                             number(m.map_error_rms_m), number(m.map_error_mean_m), number(m.map_error_mrxt),
+                             number(m.ate_rms_m), m.landmarks_mapped);
+}
+
+int run(const RunOptions& o) {
+  const Scenario scenario = load_scenario(o.scenario);
+  TrialConfig config;
+  ConfigProvenance provenance;
+  apply_scenario_defaults(config, scenario);
+  if (!o.config_file.empty()) apply_config_yaml(config, read_file(o.config_file), o.config_file, &provenance);
+  if (!o.planner.empty()) config.planner.name = o.planner;
+  if (o.robots > 0) config.robots = o.robots;
+  if (!o.slam.empty()) config.slam.backend = o.slam;
+  if (o.seed_given) config.seed = o.seed;
+  for (const auto& s : o.sets) apply_config_override(config, s, &provenance);
+  validate_config(config, provenance);
+
+  auto store = Store::open(o.db, OpenMode::kReadWrite);
+  Trial trial(scenario, config);
+  const TrialInfo& info = trial.info();
+  TrialResult result;
+  bool from_store = false;
+  if (store->has_completed_trial(info.trial_id)) {
+    // a trial is a pure function of its inputs: the stored one is this one
+    const StoredTrial stored = *store->trial(info.trial_id);
+    const auto j = nlohmann::json::parse(stored.metrics_json);
+    result.status = stored.status;
+    result.termination = stored.termination;
+    result.reason = stored.reason;
+    auto num = [&](const char* k) { return j.contains(k) && j[k].is_number() ? j[k].get<double>() : kNoValue; };
+    result.metrics.exploration_time_s = num("exploration_time_s");
+    result.metrics.steps = stored.steps;
+    result.metrics.explored_fraction = num("explored_fraction");
+    result.metrics.occupancy_accuracy = num("occupancy_accuracy");
+    result.metrics.path_length_total_m = num("path_length_m");
+    result.metrics.collisions = static_cast<int>(num("collisions"));
+    result.metrics.map_error_rms_m = num("map_error_rms_m");
+    result.metrics.map_error_mean_m = num("map_error_mean_m");
+    result.metrics.map_error_mrxt = num("map_error_mrxt");
+    result.metrics.ate_rms_m = num("ate_rms_m");
+    result.metrics.landmarks_mapped = static_cast<int>(num("landmarks_mapped"));
+    from_store = true;
+  } else {
+    auto recorder = store->make_recorder();
+    result = trial.run(recorder.get());
+  }
+  if (o.json) {
+    nlohmann::ordered_json j;
+    j["trial_id"] = info.trial_id;
+    j["scenario"] = info.scenario_name;
+    j["planner"] = info.planner;
+    j["slam"] = info.slam;
+    j["robots"] = info.robots;
+    j["seed"] = info.seed;
+    j["db"] = o.db;
+    j["already_recorded"] = from_store;
+    for (auto& [k, v] : result.to_json().items()) j[k] = v;
+    std::cout << j.dump() << "\n";
+  } else {
+    print_summary(info, result, o.db, from_store);
+  }
+  return result.status == "finished" ? 0 : 1;
+}
+
+}  // namespace
+
+Action add_run_command(CLI::App& app) {
+  auto o = std::make_shared<RunOptions>();
+  CLI::App* cmd = app.add_subcommand("run", "run one trial and record every step in the database");
+  cmd->add_option("scenario", o->scenario, "scenario file, or the name of a bundled scenario")->required();
+  cmd->add_option("--planner", o->planner, "exploration strategy (explora list)");
+  cmd->add_option("--robots", o->robots, "team size")->check(CLI::Range(1, 64));
+  cmd->add_option("--slam", o->slam, "SLAM back end (explora list)");
+  cmd->add_option("--seed", o->seed, "root seed of the trial")->each([o](const std::string&) { o->seed_given = true; });
+  cmd->add_option("--config", o->config_file, "trial configuration YAML");
+  cmd->add_option("--set", o->sets, "override one field: key.path=value (repeatable)");
+  cmd->add_option("--db", o->db, "SQLite database to record into")->capture_default_str();
+  cmd->add_flag("--json", o->json, "print one JSON object instead of the summary");
+  return [o] { return run(*o); };
+}
+
+}  // namespace explora::cli

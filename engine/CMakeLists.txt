@@ -1,0 +1,14 @@
+# one .cpp per concept; the glob keeps the list in one place (re-checked at build time)
+file(GLOB_RECURSE EXPLORA_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(explora_engine ${EXPLORA_ENGINE_SOURCES})
+add_library(explora::engine ALIAS explora_engine)
+target_include_directories(explora_engine PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(explora_engine
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE explora_options yaml-cpp SQLite::SQLite3 fmt::fmt ZLIB::ZLIB)
+target_compile_definitions(explora_engine PRIVATE
+  EXPLORA_VERSION="${PROJECT_VERSION}"
+  EXPLORA_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+set_target_properties(explora_engine PROPERTIES OUTPUT_NAME explora_engine POSITION_INDEPENDENT_CODE ON)

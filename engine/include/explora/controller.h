@@ -1,0 +1,72 @@
+// Path following (reference 2.0): a carrot on the path, then a reactive layer of Gaussian
+// potentials (avoid obstacles + go to goal) on a small window around the robot, then a
+// unicycle controller.
+#pragma once
+
+#include <vector>
+
+#include "explora/geometry.h"
+#include "explora/occupancy_grid.h"
+#include "explora/validator.h"
+
+namespace explora {
+
+struct ControllerConfig {
+  double carrot_distance = 1.5;   // m, farthest path point in sight chosen as carrot; typically 1.5
+  int window_cells = 9;           // cells, side of the local potential window (odd); typically 9
+  double avoid_weight = 35;       // weight of avoid-obstacles; typically 35
+  double avoid_sigma = 0.3;       // m, its Gaussian width; typically 0.3
+  double goal_weight = 35;        // weight of go-to-goal; typically 35
+  double goal_sigma = 15;         // m, its Gaussian width; typically 15
+  double k_turn = 0.9;            // K1: w = clamp(K1 * alpha); typically 0.9
+  double k_slow = 6.0;            // K2: v = v_max / (K2 |alpha| + 1); typically 6
+  double local_minimum_cells2 = 1.5;  // cells^2, |direction|^2 below: local minimum; typically 1.5
+  double goal_tolerance_cells = 3;    // cells, a path is complete within this of its goal; typically 3
+
+  template <class V> void visit(V& v) {
+    v.field("carrot_distance", carrot_distance, "m", "farthest path point in sight used as carrot");
+    v.field("window_cells", window_cells, "cells", "side of the local potential window (odd)");
+    v.field("avoid_weight", avoid_weight, "1", "weight of avoid-obstacles");
+    v.field("avoid_sigma", avoid_sigma, "m", "Gaussian width of avoid-obstacles");
+    v.field("goal_weight", goal_weight, "1", "weight of go-to-goal");
+    v.field("goal_sigma", goal_sigma, "m", "Gaussian width of go-to-goal");
+    v.field("k_turn", k_turn, "1/s", "turn gain K1");
+    v.field("k_slow", k_slow, "1/rad", "slow-down gain K2");
+    v.field("local_minimum_cells2", local_minimum_cells2, "cells^2", "local-minimum threshold");
+    v.field("goal_tolerance_cells", goal_tolerance_cells, "cells", "path complete within this of the goal");
+  }
+  void validate(Validator& check) const;
+};
+
+struct VelocityCommand {
+  double v = 0.0;  // m/s
+  double w = 0.0;  // rad/s
+};
+
+/// The outcome of one control step.
+struct ControlOutput {
+  VelocityCommand command;
+  Eigen::Vector2d carrot = Eigen::Vector2d::Zero();  // world point steered at
+  bool local_minimum = false;
+  bool goal_reached = false;
+};
+
+/// Chooses the carrot: the farthest cell of `path` (cell indices, start to goal) that is in line
+/// of sight of the robot over non-occupied cells, no more than carrot_distance ahead along the path.
+Eigen::Vector2d choose_carrot(const OccupancyGrid& grid, const Pose2& pose, const std::vector<int>& path,
+                              const ControllerConfig& config);
+
+/// Steers toward `goal` (world point) with avoid-obstacles + go-to-goal potentials on the window.
+ControlOutput steer_to(const OccupancyGrid& grid, const Pose2& pose, const Eigen::Vector2d& goal,
+                       const ControllerConfig& config, double v_max, double w_max);
+
+/// Unicycle law: alpha = angle(direction) - theta; w = clamp(K1 alpha); v = v_max / (K2 |alpha| + 1).
+VelocityCommand unicycle_law(const Pose2& pose, const Eigen::Vector2d& direction, const ControllerConfig& config,
+                             double v_max, double w_max);
+
+/// Follows a path: carrot, then steer_to the carrot. goal_reached when within goal_tolerance_cells
+/// of the path's last cell.
+ControlOutput follow_path(const OccupancyGrid& grid, const Pose2& pose, const std::vector<int>& path,
+                          const ControllerConfig& config, double v_max, double w_max);
+
+}  // namespace explora

@@ -1,0 +1,69 @@
+// Path costs on the estimated grid (reference 2.0): Dijkstra over 8-connected free cells, step
+// cost 100 (straight) or 142 (diagonal) plus a proximity penalty of 100 x the mean occupancy
+// percent in a (2r+1)^2 window, plus an extra cost for cells within r of an occupied cell.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <utility>
+#include <vector>
+
+#include "explora/occupancy_grid.h"
+#include "explora/validator.h"
+
+namespace explora {
+
+struct PathCostConfig {
+  int inflate_cells = 3;            // cells, obstacle inflation radius r; typically 3
+  double straight_cost = 100;       // per orthogonal step; typically 100
+  double diagonal_cost = 142;       // per diagonal step; typically 142
+  double proximity_weight = 100;    // x mean occupancy fraction (0..1) x 100 in the window; typically 100
+  double inflated_cost = 2000;      // extra per cell within r of an occupied cell; typically 2000
+
+  template <class V> void visit(V& v) {
+    v.field("inflate_cells", inflate_cells, "cells", "obstacle inflation radius");
+    v.field("straight_cost", straight_cost, "1", "cost of an orthogonal step");
+    v.field("diagonal_cost", diagonal_cost, "1", "cost of a diagonal step");
+    v.field("proximity_weight", proximity_weight, "1", "weight of the window's mean occupancy");
+    v.field("inflated_cost", inflated_cost, "1", "extra cost of a cell near an obstacle");
+  }
+  void validate(Validator& check) const;
+};
+
+/// Costs from one start cell to every reachable free cell.
+class CostMap {
+ public:
+  static constexpr double kUnreachable = std::numeric_limits<double>::infinity();
+
+  /// Runs Dijkstra from `start` (a cell index; its own state is not checked). When `targets` is
+  /// non-empty the search stops once `stop_after` of the marked cells (targets[i] != 0) are
+  /// settled (0 = all of them); `settled_targets()` lists them in settling order.
+  void compute(const OccupancyGrid& grid, int start, const PathCostConfig& config,
+               const std::vector<std::uint8_t>& targets = {}, int stop_after = 0);
+
+  double cost(int index) const { return cost_[index]; }
+  bool reachable(int index) const { return cost_[index] != kUnreachable; }
+  int start() const { return start_; }
+  const std::vector<int>& settled_targets() const { return settled_targets_; }
+  /// Cells from start to goal inclusive (empty when unreachable).
+  std::vector<int> path_to(int goal) const;
+  /// Largest finite cost among settled targets (seed eq. 4's max L), 0 when none.
+  double max_target_cost() const;
+
+ private:
+  void compute_penalties(const OccupancyGrid& grid, const PathCostConfig& config);
+
+  int start_ = -1;
+  std::vector<double> cost_;
+  std::vector<int> parent_;
+  std::vector<float> penalty_;  // per-cell extra step cost
+  std::vector<int> settled_targets_;
+  // scratch reused between calls: summed-area tables ((W+1) x (H+1)) and the Dijkstra queue, a
+  // ring of cost buckets as wide as the cheapest step (each bucket is sorted when reached, so
+  // cells settle in exact (cost, index) order)
+  std::vector<std::int32_t> percent_sum_;
+  std::vector<std::int32_t> occupied_sum_;
+  std::vector<std::vector<std::pair<double, int>>> buckets_;
+};
+
+}  // namespace explora

@@ -1,0 +1,71 @@
+// The shared machinery of the deliberative strategies (reference 2.0): frontier clusters on the
+// team's grid, a Dijkstra cost map per robot, replanning every period / when the path is complete
+// / when it is obstructed, and END when a robot finds no reachable target. A strategy only says
+// which goal a robot takes; strategies written outside the library can derive from this too.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "explora/config.h"
+#include "explora/cost_map.h"
+#include "explora/frontier.h"
+#include "explora/planner.h"
+
+namespace explora {
+
+class DeliberativePlanner : public Planner {
+ public:
+  explicit DeliberativePlanner(const TrialConfig& config);
+
+  void plan(const TeamView& view, Comms& comms, std::vector<RobotDirective>& directives,
+            std::vector<Event>& events) final;
+  bool finished() const final { return finished_; }
+
+ protected:
+  /// A goal chosen for one robot, with the terms of its score (recorded with the plan event).
+  struct Choice {
+    int goal_cell = -1;
+    double score = 0.0;
+    nlohmann::json terms = nlohmann::json::object();
+  };
+
+  /// What a strategy sees when one robot replans.
+  struct PlanContext {
+    const TeamView& view;
+    int robot;
+    int robot_cell;
+    const std::vector<FrontierCluster>& clusters;  // reachable or not, blacklisted ones removed
+    CostMap& cost_map;                             // scratch: compute() it from robot_cell
+    Comms& comms;
+    std::vector<Event>& events;
+  };
+
+  /// The goal for ctx.robot, or nothing when no target is reachable (the robot then ends the
+  /// team's exploration). The returned goal must be reachable in ctx.cost_map.
+  virtual std::optional<Choice> choose_goal(PlanContext& ctx) = 0;
+  /// Called with every delivered message other than END, before any robot plans this step.
+  virtual void receive(int /*robot*/, const Message& /*message*/, const TeamView& /*view*/) {}
+
+  const TrialConfig& config() const { return config_; }
+  /// A mask (one byte per cell) with the representatives of `clusters` set; reused scratch.
+  const std::vector<std::uint8_t>& representative_mask(const std::vector<FrontierCluster>& clusters, int cells);
+
+ private:
+  struct RobotPlan {
+    bool has_plan = false;
+    double planned_at = -1e18;
+    int goal_cell = -1;
+    std::vector<int> path;
+  };
+  bool needs_replan(int robot, const TeamView& view) const;
+
+  TrialConfig config_;
+  bool finished_ = false;
+  std::vector<RobotPlan> robots_;
+  std::vector<int> blacklist_;  // goal cells already reached
+  std::vector<std::uint8_t> mask_;
+  CostMap cost_map_;
+};
+
+}  // namespace explora

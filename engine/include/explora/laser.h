@@ -1,0 +1,50 @@
+// The laser range finder that feeds the occupancy grid.
+#pragma once
+
+#include <vector>
+
+#include "explora/geometry.h"
+#include "explora/rng.h"
+#include "explora/validator.h"
+
+namespace explora {
+
+class World;
+
+struct LaserConfig {
+  int beams = 300;              // count; typically 300
+  double angle_min_deg = -120;  // deg, first beam relative to the heading; typically -120
+  double angle_max_deg = 120;   // deg, last beam; typically 120
+  double range_min = 0.0;       // m, readings below are dropped; typically 0
+  double range_max = 6.0;       // m, no echo beyond; typically 6
+  double sigma = 0.1;           // relative noise; the beam's std-dev is sigma*range/3; typically 0.1
+  double offset_x = 0.0;        // m, sensor position in the robot frame; typically 0
+  double offset_y = 0.0;        // m; typically 0
+
+  template <class V> void visit(V& v) {
+    v.field("beams", beams, "count", "beams per scan");
+    v.field("angle_min_deg", angle_min_deg, "deg", "first beam angle relative to the heading");
+    v.field("angle_max_deg", angle_max_deg, "deg", "last beam angle relative to the heading");
+    v.field("range_min", range_min, "m", "shortest valid reading");
+    v.field("range_max", range_max, "m", "longest reading (no echo beyond)");
+    v.field("sigma", sigma, "1", "relative range noise: std-dev = sigma * range / 3");
+    v.field("offset_x", offset_x, "m", "sensor x in the robot frame");
+    v.field("offset_y", offset_y, "m", "sensor y in the robot frame");
+  }
+  void validate(Validator& check) const;
+  double angle(int beam) const;  ///< rad, beam angle relative to the robot heading
+};
+
+/// One scan. ranges[i] is the measured range of beam i; a beam without echo holds range_max and
+/// hit[i] == false (it clears space but marks no obstacle).
+struct LaserScan {
+  Pose2 sensor_pose;  // where the scan was taken (world frame, true or estimated)
+  std::vector<float> ranges;
+  std::vector<bool> hit;
+};
+
+/// Simulates one scan from the robot's true pose: ray casting plus Gaussian range noise.
+void simulate_laser(const World& world, const Pose2& robot_pose, const LaserConfig& config, Rng& rng,
+                    LaserScan& scan);
+
+}  // namespace explora

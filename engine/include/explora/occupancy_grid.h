@@ -1,0 +1,85 @@
+// The team's occupancy grid, built from laser scans at the ESTIMATED poses and shared by the team.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "explora/grid_geometry.h"
+#include "explora/laser.h"
+#include "explora/validator.h"
+
+namespace explora {
+
+struct GridConfig {
+  double resolution = 0.1;  // m per cell; typically 0.1
+  double margin = 1.0;      // m of grid beyond the scenario bounds; typically 1
+  // "log-odds" (default) or "counting" (the original tool's reflection-probability model)
+  std::string model = "log-odds";
+  double log_odds_hit = 0.85;    // added to a cell at a beam end; typically 0.85
+  double log_odds_miss = -0.4;   // added to a cell a beam crossed; typically -0.4
+  double log_odds_min = -4.0;    // clamp; typically -4
+  double log_odds_max = 4.0;     // clamp; typically 4
+  double occupied_threshold = 0.0;  // log-odds above: occupied (below: free; exactly 0: unknown)
+  int counting_horizon = 33;     // counting model: cap on a cell's count; typically 33
+
+  template <class V> void visit(V& v) {
+    v.field("resolution", resolution, "m", "cell size");
+    v.field("margin", margin, "m", "grid beyond the scenario bounds");
+    v.field("model", model, "", "log-odds or counting (original tool)");
+    v.field("log_odds_hit", log_odds_hit, "1", "log-odds added at a beam end");
+    v.field("log_odds_miss", log_odds_miss, "1", "log-odds added along a beam");
+    v.field("log_odds_min", log_odds_min, "1", "lower clamp");
+    v.field("log_odds_max", log_odds_max, "1", "upper clamp");
+    v.field("occupied_threshold", occupied_threshold, "1", "log-odds above which a cell is occupied");
+    v.field("counting_horizon", counting_horizon, "count", "counting model: cap on a cell's count");
+  }
+  void validate(Validator& check) const;
+};
+
+enum class CellState : std::uint8_t { kUnknown = 0, kFree = 1, kOccupied = 2 };
+
+class OccupancyGrid {
+ public:
+  OccupancyGrid(const GridGeometry& geometry, const GridConfig& config);
+
+  const GridGeometry& geometry() const { return geometry_; }
+  /// Integrates one scan taken at scan.sensor_pose: cells along each beam become freer, the end
+  /// cell of a beam that hit becomes more occupied.
+  void integrate(const LaserScan& scan, const LaserConfig& laser);
+
+  CellState state(int index) const { return static_cast<CellState>(state_[index]); }
+  const std::vector<std::uint8_t>& states() const { return state_; }  ///< CellState per cell
+  /// Occupancy in percent: 0 free .. 100 occupied, exactly 50 unknown (the original tool's value).
+  std::uint8_t percent(int index) const { return percent_[index]; }
+  const std::vector<std::uint8_t>& percents() const { return percent_; }
+  /// Cells whose state changed since the last call (for incremental consumers); clears the list.
+  std::vector<int> take_changed();
+  int known_cells() const { return known_cells_; }
+  /// Forces one cell to a state, as if fully observed (free: log-odds min / no hits; occupied:
+  /// log-odds max / all hits; unknown: never observed). For hand-made maps in tests and tools.
+  void set_state(int index, CellState state);
+
+ private:
+  void update_cell(int index, bool hit);
+  std::uint8_t log_odds_percent(float l) const;  // round(100 p), exact, via percent_lut_
+
+  GridGeometry geometry_;
+  GridConfig config_;
+  std::vector<float> log_odds_;          // log-odds model
+  std::vector<std::uint8_t> occ_count_;  // counting model
+  std::vector<std::uint8_t> total_count_;
+  std::vector<std::uint8_t> state_;
+  std::vector<std::uint8_t> percent_;
+  std::vector<std::uint8_t> touched_;    // per scan: cell already updated by this scan
+  std::vector<int> touched_list_;
+  std::vector<int> changed_;
+  std::vector<std::uint8_t> changed_mark_;  // cell already listed in changed_
+  // log-odds model: percent at both edges of each bin of width 1/kLutScale over [min, max]; a
+  // bin whose edges agree needs no exp()
+  std::vector<std::uint8_t> percent_lut_lo_;
+  std::vector<std::uint8_t> percent_lut_hi_;
+  int known_cells_ = 0;
+};
+
+}  // namespace explora

@@ -1,0 +1,93 @@
+// The exploration-strategy seam. One Planner object drives the whole team; it sees the team's
+// estimate and map (never the truth), talks through Comms and tells each robot what to do.
+// Strategies register by name, so one written outside the library works like a built-in one.
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "explora/comms.h"
+#include "explora/controller.h"
+#include "explora/cost_map.h"
+#include "explora/occupancy_grid.h"
+#include "explora/slam.h"
+#include "explora/validator.h"
+
+namespace explora {
+
+struct TrialConfig;
+
+struct PlannerConfig {
+  std::string name = "nearest-frontier";  // strategy (explora list)
+  double replanning_period = 15.0;  // s, a robot replans at least this often; typically 15
+  int cluster_min_size = 6;         // cells, smallest frontier cluster that is a target; typically 6
+  PathCostConfig path_cost;
+
+  template <class V> void visit(V& v) {
+    v.field("name", name, "", "exploration strategy");
+    v.field("replanning_period", replanning_period, "s", "longest time between two plans of a robot");
+    v.field("cluster_min_size", cluster_min_size, "cells", "smallest frontier cluster that is a target");
+    v.section("path_cost", path_cost);
+  }
+  void validate(Validator& check) const;
+};
+
+/// One decision worth recording (plans with their scores, mode changes, messages, END).
+struct Event {
+  int step = 0;
+  int robot = -1;  // -1 = the team
+  std::string type;
+  nlohmann::json data;
+};
+
+/// What a planner tells one robot for this step.
+struct RobotDirective {
+  enum class Mode { kIdle, kFollowPath, kVelocity };
+  Mode mode = Mode::kIdle;
+  std::vector<int> path;                            // kFollowPath: cells from the robot to the goal
+  Eigen::Vector2d goal = Eigen::Vector2d::Zero();   // world point of the current target
+  bool has_goal = false;
+  VelocityCommand velocity;                         // kVelocity: direct command (reactive strategies)
+  std::string behaviour;                            // short label recorded per step ("explore", ...)
+};
+
+/// What a planner sees each step.
+struct TeamView {
+  int step = 0;
+  double time = 0.0;  // s of simulated time
+  const TrialConfig* config = nullptr;
+  const OccupancyGrid* grid = nullptr;
+  const TeamEstimate* estimate = nullptr;
+  const std::vector<ControlOutput>* last_control = nullptr;  // per robot, from the previous step
+};
+
+class Planner {
+ public:
+  virtual ~Planner() = default;
+  /// Updates `directives` (one per robot, kept between steps) and appends decisions to `events`.
+  virtual void plan(const TeamView& view, Comms& comms, std::vector<RobotDirective>& directives,
+                    std::vector<Event>& events) = 0;
+  /// True once the team's exploration has ended (an END was issued).
+  virtual bool finished() const = 0;
+};
+
+using PlannerFactory = std::function<std::unique_ptr<Planner>(const TrialConfig& config)>;
+
+struct PlannerRegistration {
+  std::string name;
+  std::string description;
+  PlannerFactory factory;
+};
+
+/// Registers a strategy by name; a later registration under the same name replaces it.
+void register_planner(PlannerRegistration registration);
+/// Registered strategies, sorted by name.
+std::vector<PlannerRegistration> planners();
+/// Builds the strategy named by config.planner.name; throws InputError for an unknown name.
+std::unique_ptr<Planner> make_planner(const TrialConfig& config);
+
+}  // namespace explora

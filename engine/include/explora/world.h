@@ -1,0 +1,61 @@
+// The simulator's truth: exact wall segments with a bucket index for fast ray casting, a truth
+// raster for metrics, and footprint collision checks. Only the simulator and the metrics see it;
+// estimators and planners never do.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "explora/geometry.h"
+#include "explora/grid_geometry.h"
+#include "explora/scenario.h"
+
+namespace explora {
+
+class World {
+ public:
+  /// Compiles the scenario at the given raster resolution (m/cell), with `margin` metres of
+  /// raster beyond the scenario bounds.
+  World(const Scenario& scenario, double resolution, double margin);
+
+  const Scenario& scenario() const { return *scenario_; }
+  const GridGeometry& geometry() const { return geometry_; }
+  const std::vector<Segment>& segments() const { return segments_; }
+  const std::vector<Landmark>& landmarks() const { return scenario_->landmarks; }
+
+  /// Distance from origin along heading `angle` (rad, world frame) to the first wall, or
+  /// max_range when nothing is hit within it.
+  double cast_ray(const Eigen::Vector2d& origin, double angle, double max_range) const;
+  /// True when the straight line a->b crosses no wall, ignoring hits within `end_margin` of b.
+  bool line_of_sight(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double end_margin) const;
+  /// True when the footprint (robot-frame polygon) at pose touches a wall or leaves the bounds.
+  bool footprint_collides(const Pose2& pose, const std::vector<Eigen::Vector2d>& footprint) const;
+  /// Distance from p to the nearest wall.
+  double clearance(const Eigen::Vector2d& p) const;
+
+  /// Truth raster: 1 where a wall or a solid polygon covers the cell, 0 elsewhere.
+  const std::vector<std::uint8_t>& occupied() const { return occupied_; }
+  /// Free cells 8-connected (through free cells) to any of the given poses: the reachable free
+  /// space the explored-fraction metric is measured against. 1 = reachable.
+  std::vector<std::uint8_t> reachable_free(const std::vector<Pose2>& from) const;
+  /// Landmark indices (into landmarks()) within `radius` of p, by a spatial hash.
+  void landmarks_near(const Eigen::Vector2d& p, double radius, std::vector<int>& out) const;
+
+ private:
+  template <class F> void walk_buckets(const Eigen::Vector2d& a, const Eigen::Vector2d& b, F&& visit) const;
+
+  const Scenario* scenario_;
+  GridGeometry geometry_;
+  std::vector<Segment> segments_;
+  std::vector<std::uint8_t> occupied_;
+  // uniform bucket grid over the bounds, each bucket listing the segments that cross it
+  double bucket_size_ = 1.0;
+  double bucket_x0_ = 0.0, bucket_y0_ = 0.0;
+  int buckets_x_ = 0, buckets_y_ = 0;
+  std::vector<int> bucket_start_;   // CSR offsets, size buckets_x_*buckets_y_+1
+  std::vector<int> bucket_items_;   // segment indices
+  std::vector<int> landmark_bucket_start_;
+  std::vector<int> landmark_bucket_items_;
+};
+
+}  // namespace explora

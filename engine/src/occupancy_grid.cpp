@@ -1,0 +1,226 @@
+// Occupancy grid integration: integer Bresenham per beam, one update per cell per scan (a hit
+// wins over a miss), log-odds or the original tool's counting model (reference 1.6).
+#include "explora/occupancy_grid.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <cstdlib>
+
+namespace explora {
+
+namespace {
+
+constexpr double kLutScale = 64.0;  // log-odds bins per unit
+
+// this scan's pending update of a cell (touched_ values); a hit outranks a miss
+constexpr std::uint8_t kNone = 0;
+constexpr std::uint8_t kMiss = 1;
+constexpr std::uint8_t kHit = 2;
+
+std::uint8_t exact_log_odds_percent(double l) {
+  const double p = 1.0 - 1.0 / (1.0 + std::exp(l));
+  return static_cast<std::uint8_t>(std::lround(100.0 * p));
+}
+
+}  // namespace
+
+void GridConfig::validate(Validator& check) const {
+  check.gt("resolution", resolution, 0.0);
+  check.ge("margin", margin, 0.0);
+  check.one_of("model", model, {"log-odds", "counting"});
+  check.gt("log_odds_hit", log_odds_hit, 0.0);
+  check.require(log_odds_miss < 0.0, "log_odds_miss", Validator::str(log_odds_miss), "must be < 0");
+  check.require(log_odds_min < 0.0, "log_odds_min", Validator::str(log_odds_min), "must be < 0");
+  check.gt("log_odds_max", log_odds_max, 0.0);
+  check.in_range("counting_horizon", counting_horizon, 1, 255);
+}
+
+OccupancyGrid::OccupancyGrid(const GridGeometry& geometry, const GridConfig& config)
+    : geometry_(geometry), config_(config) {
+  const auto n = static_cast<std::size_t>(geometry_.size());
+  if (config_.model == "counting") {
+    occ_count_.assign(n, 0);
+    total_count_.assign(n, 0);
+  } else {
+    log_odds_.assign(n, 0.0f);
+    const int bins = std::max(1, static_cast<int>(std::ceil((config_.log_odds_max - config_.log_odds_min) * kLutScale)));
+    percent_lut_lo_.resize(static_cast<std::size_t>(bins));
+    percent_lut_hi_.resize(static_cast<std::size_t>(bins));
+    for (int b = 0; b < bins; ++b) {
+      percent_lut_lo_[static_cast<std::size_t>(b)] = exact_log_odds_percent(config_.log_odds_min + b / kLutScale);
+      percent_lut_hi_[static_cast<std::size_t>(b)] = exact_log_odds_percent(config_.log_odds_min + (b + 1) / kLutScale);
+    }
+  }
+  state_.assign(n, static_cast<std::uint8_t>(CellState::kUnknown));
+  percent_.assign(n, 50);
+  touched_.assign(n, kNone);
+  changed_mark_.assign(n, 0);
+  touched_list_.reserve(1 << 14);
+  changed_.reserve(1 << 14);
+}
+
+inline std::uint8_t OccupancyGrid::log_odds_percent(float l) const {
+  // percent is monotone in l, so a bin whose two edges round alike holds one value
+  const double x = (static_cast<double>(l) - config_.log_odds_min) * kLutScale;
+  const int bins = static_cast<int>(percent_lut_lo_.size());
+  const int b = std::clamp(static_cast<int>(std::floor(x)), 0, bins - 1);
+  const std::uint8_t lo = percent_lut_lo_[static_cast<std::size_t>(b)];
+  if (lo == percent_lut_hi_[static_cast<std::size_t>(b)]) return lo;
+  return exact_log_odds_percent(l);
+}
+
+inline void OccupancyGrid::update_cell(int index, bool hit) {
+  const auto c = static_cast<std::size_t>(index);
+  CellState next;
+  std::uint8_t pct;
+  if (!occ_count_.empty()) {
+    const int horizon = config_.counting_horizon;
+    int occ = occ_count_[c], total = total_count_[c];
+    if (hit) {
+      occ = std::min(occ + 1, horizon);
+      total = std::min(total + 1, horizon);
+    } else if (total < horizon) {
+      ++total;
+    } else if (occ > 0) {
+      --occ;  // a saturated cell forgets old hits instead of counting more misses
+    }
+    occ_count_[c] = static_cast<std::uint8_t>(occ);
+    total_count_[c] = static_cast<std::uint8_t>(total);
+    // value = 100 occ / total; exactly 50 counts as occupied (the original's value == 50 is unknown)
+    next = 2 * occ < total ? CellState::kFree : CellState::kOccupied;
+    pct = static_cast<std::uint8_t>((200 * occ + total) / (2 * total));
+  } else {
+    const double l = std::clamp(static_cast<double>(log_odds_[c]) + (hit ? config_.log_odds_hit : config_.log_odds_miss),
+                                config_.log_odds_min, config_.log_odds_max);
+    log_odds_[c] = static_cast<float>(l);
+    next = log_odds_[c] > config_.occupied_threshold ? CellState::kOccupied : CellState::kFree;
+    pct = log_odds_percent(log_odds_[c]);
+  }
+  // a known cell never reads 50, and its percent agrees with its state
+  if (next == CellState::kFree) pct = std::min<std::uint8_t>(pct, 49);
+  else pct = std::max<std::uint8_t>(pct, 51);
+  percent_[c] = pct;
+
+  const auto prev = static_cast<CellState>(state_[c]);
+  if (prev == next) return;
+  if (prev == CellState::kUnknown) ++known_cells_;
+  state_[c] = static_cast<std::uint8_t>(next);
+  if (!changed_mark_[c]) {
+    changed_mark_[c] = 1;
+    changed_.push_back(index);
+  }
+}
+
+void OccupancyGrid::integrate(const LaserScan& scan, const LaserConfig& laser) {
+  const bool counting = !occ_count_.empty();
+  const GridGeometry& g = geometry_;
+  const double sx = scan.sensor_pose.x, sy = scan.sensor_pose.y;
+  // a diverged estimate must not turn into wild cell coordinates
+  if (!std::isfinite(sx) || !std::isfinite(sy) || !std::isfinite(scan.sensor_pose.theta)) return;
+  const int x0 = g.world_to_cell_x(sx), y0 = g.world_to_cell_y(sy);
+  const bool start_inside = g.in_bounds(x0, y0);
+  const int beams = std::min(static_cast<int>(scan.ranges.size()), laser.beams);
+  const double hit_range_limit = laser.range_max * (1.0 - laser.sigma);
+  std::uint8_t* touched = touched_.data();
+
+  for (int i = 0; i < beams; ++i) {
+    const double range = std::min(static_cast<double>(scan.ranges[static_cast<std::size_t>(i)]), laser.range_max);
+    if (!(range >= laser.range_min)) continue;  // also drops NaN
+    const bool echo = static_cast<std::size_t>(i) < scan.hit.size() && scan.hit[static_cast<std::size_t>(i)];
+    const double a = scan.sensor_pose.theta + laser.angle(i);
+    const int x1 = g.world_to_cell_x(sx + range * std::cos(a));
+    const int y1 = g.world_to_cell_y(sy + range * std::sin(a));
+
+    // integer Bresenham over n cells from (x0, y0) to (x1, y1) inclusive
+    const int dx = std::abs(x1 - x0), dy = -std::abs(y1 - y0);
+    const int step_x = x0 < x1 ? 1 : -1, step_y = y0 < y1 ? 1 : -1;
+    const int n = std::max(dx, -dy) + 1;
+    // cells [0, misses) were crossed; the end cell (n - 1) may be a hit
+    int misses;
+    bool end_hit;
+    if (counting) {
+      const int mark_cells = static_cast<int>(std::floor(laser.sigma * range / g.resolution)) + 1;
+      misses = std::max(0, n - mark_cells);
+      end_hit = echo && range < hit_range_limit;
+    } else {
+      end_hit = echo;
+      misses = end_hit ? n - 1 : n;  // a beam without echo clears its end cell too
+    }
+    const bool end_inside = g.in_bounds(x1, y1);
+    int err = dx + dy;
+    if (start_inside && end_inside) {
+      // the grid is convex: the whole beam is inside, step the index directly
+      int c = g.index(x0, y0);
+      const int cx = step_x, cy = step_y * g.width;
+      for (int k = 0; k < misses; ++k) {
+        if (touched[c] == kNone) {
+          touched[c] = kMiss;
+          touched_list_.push_back(c);
+        }
+        // branch-free step: the minor-axis step is data dependent and mispredicts
+        const int e2 = 2 * err;
+        const int mx = -static_cast<int>(e2 >= dy), my = -static_cast<int>(e2 <= dx);
+        err += (dy & mx) + (dx & my);
+        c += (cx & mx) + (cy & my);
+      }
+    } else {
+      int x = x0, y = y0;
+      for (int k = 0; k < misses; ++k) {
+        if (g.in_bounds(x, y) && touched[g.index(x, y)] == kNone) {
+          touched[g.index(x, y)] = kMiss;
+          touched_list_.push_back(g.index(x, y));
+        }
+        const int e2 = 2 * err;
+        if (e2 >= dy) { err += dy; x += step_x; }
+        if (e2 <= dx) { err += dx; y += step_y; }
+      }
+    }
+    if (end_hit && end_inside) {
+      const int c = g.index(x1, y1);
+      if (touched[c] == kNone) touched_list_.push_back(c);
+      touched[c] = kHit;  // a hit wins over a miss of the same scan
+    }
+  }
+
+  for (const int c : touched_list_) {
+    update_cell(c, touched[c] == kHit);
+    touched[c] = kNone;
+  }
+  touched_list_.clear();
+}
+
+void OccupancyGrid::set_state(int index, CellState state) {
+  const auto c = static_cast<std::size_t>(index);
+  const bool occupied = state == CellState::kOccupied;
+  if (!occ_count_.empty()) {
+    const auto h = static_cast<std::uint8_t>(config_.counting_horizon);
+    total_count_[c] = state == CellState::kUnknown ? 0 : h;
+    occ_count_[c] = occupied ? h : 0;
+  } else {
+    log_odds_[c] = state == CellState::kUnknown ? 0.0f
+                   : static_cast<float>(occupied ? config_.log_odds_max : config_.log_odds_min);
+  }
+  if (state == CellState::kUnknown) percent_[c] = 50;
+  else if (!occ_count_.empty()) percent_[c] = occupied ? 100 : 0;
+  else percent_[c] = std::clamp<std::uint8_t>(log_odds_percent(log_odds_[c]), occupied ? 51 : 0, occupied ? 100 : 49);
+  const auto prev = static_cast<CellState>(state_[c]);
+  if (prev == state) return;
+  if (prev == CellState::kUnknown) ++known_cells_;
+  if (state == CellState::kUnknown) --known_cells_;
+  state_[c] = static_cast<std::uint8_t>(state);
+  if (!changed_mark_[c]) {
+    changed_mark_[c] = 1;
+    changed_.push_back(index);
+  }
+}
+
+std::vector<int> OccupancyGrid::take_changed() {
+  for (const int c : changed_) changed_mark_[static_cast<std::size_t>(c)] = 0;
+  std::vector<int> out;
+  out.swap(changed_);
+  changed_.reserve(out.capacity());
+  return out;
+}
+
+}  // namespace explora

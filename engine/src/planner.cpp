@@ -1,0 +1,44 @@
+#include "explora/planner.h"
+
+#include "explora/config.h"
+#include "explora/error.h"
+#include "planners/builtin.h"
+#include "registry.h"
+
+namespace explora {
+namespace {
+
+detail::Registry<PlannerRegistration>& registry() {
+  static detail::Registry<PlannerRegistration>* r = [] {
+    auto* reg = new detail::Registry<PlannerRegistration>();
+    for (auto& b : builtin_planners()) reg->add(std::move(b));
+    return reg;
+  }();
+  return *r;
+}
+
+}  // namespace
+
+void PlannerConfig::validate(Validator& check) const {
+  check.one_of("name", name, registry().names());
+  check.gt("replanning_period", replanning_period, 0.0);
+  check.ge("cluster_min_size", cluster_min_size, 1);
+  auto pc = check.nested("path_cost");
+  path_cost.validate(pc);
+}
+
+void register_planner(PlannerRegistration registration) { registry().add(std::move(registration)); }
+
+std::vector<PlannerRegistration> planners() { return registry().all(); }
+
+std::unique_ptr<Planner> make_planner(const TrialConfig& config) {
+  const PlannerRegistration* r = registry().find(config.planner.name);
+  if (!r) {
+    std::string names;
+    for (const auto& n : registry().names()) names += (names.empty() ? "" : ", ") + n;
+    throw InputError({"configuration", 0, 0}, "planner.name", config.planner.name, "must be one of: " + names);
+  }
+  return r->factory(config);
+}
+
+}  // namespace explora

@@ -1,0 +1,13 @@
+// The strategies that ship with the library, registered on first use of the registry.
+#pragma once
+
+#include <vector>
+
+#include "explora/planner.h"
+
+namespace explora {
+
+std::vector<PlannerRegistration> builtin_planners();
+PlannerRegistration nearest_frontier_registration();
+
+}  // namespace explora

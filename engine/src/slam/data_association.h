@@ -1,0 +1,35 @@
+// Data association for the EKF back end: individual compatibility (a chi-square gate on the
+// Mahalanobis distance), nearest neighbour, and joint compatibility branch and bound (Neira and
+// Tardos 2001). The functions see only distances, so they serve every measurement model.
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+#include <vector>
+
+namespace explora {
+
+/// Lower regularised gamma function P(a, x).
+double regularized_gamma_p(double a, double x);
+/// Chi-square cumulative distribution with dof degrees of freedom.
+double chi2_cdf(double x, int dof);
+/// The p-quantile of the chi-square distribution (0 < p < 1, dof >= 1).
+double chi2_quantile(double p, int dof);
+
+/// Greedy nearest neighbour on a table d2(observation, landmark) of squared Mahalanobis distances
+/// (+inf where not computed): pairs in ascending distance below `gate`, each observation and each
+/// landmark at most once. Returns, per observation, its landmark column or -1.
+std::vector<int> associate_nearest_neighbour(const Eigen::MatrixXd& d2, double gate);
+
+/// Squared Mahalanobis distance of the joint innovation of a hypothesis (per observation its
+/// landmark column or -1), with the joint innovation covariance including cross-covariances.
+using JointDistance = std::function<double(const std::vector<int>& hypothesis)>;
+
+/// JCBB: the hypothesis with the most pairings whose joint distance passes the chi-square gate
+/// of `quantile` with measurement_dim * pairings degrees of freedom; ties go to the smaller joint
+/// distance. Candidates are the pairs with d2 below `individual_gate`. `max_nodes` bounds the search
+/// (deterministically) when many observations are ambiguous at once.
+std::vector<int> associate_jcbb(const Eigen::MatrixXd& d2, double individual_gate, double quantile,
+                                int measurement_dim, const JointDistance& joint_d2, int max_nodes = 20000);
+
+}  // namespace explora

@@ -1,0 +1,66 @@
+#include "slam/ekf_slam.h"
+
+#include <cassert>
+
+#include "explora/config.h"
+#include "explora/error.h"
+
+namespace explora {
+
+JointEkfOptions ekf_options(const EkfConfig& config) {
+  JointEkfOptions o;
+  o.association = config.association == "known" ? Association::kKnown
+                  : config.association == "jcbb" ? Association::kJcbb
+                                                 : Association::kNearestNeighbour;
+  o.gate_quantile = config.gate_quantile;
+  o.new_landmark_quantile = config.new_landmark_quantile;
+  o.confirm_after = config.confirm_after;
+  o.max_landmarks = config.max_landmarks;
+  o.joseph = config.joseph;
+  return o;
+}
+
+EkfSlam::EkfSlam(const EkfConfig& config, const OdometryConfig& odometry)
+    : odometry_(odometry), filter_(ekf_options(config)) {}
+
+void EkfSlam::initialize(const std::vector<Pose2>& start_poses) {
+  filter_.initialize(start_poses);
+  stats_ = {};
+  export_estimate();
+}
+
+void EkfSlam::step(const SlamStepInput& input) {
+  const int robots = filter_.robots();
+  assert(static_cast<int>(input.odometry.size()) == robots);
+  for (int r = 0; r < robots; ++r) filter_.predict(r, input.odometry[r], odometry_);
+  EkfUpdateStats total;
+  for (int r = 0; r < robots && r < static_cast<int>(input.observations.size()); ++r)
+    total += filter_.update(r, input.observations[r]);
+  if (const std::string problem = filter_.health_problem(); !problem.empty())
+    throw TrialFailure(input.step, "ekf: " + problem);
+  stats_ = {total.matched, total.new_landmarks, total.rejected, total.nis, total.nis_dof};
+  export_estimate();
+}
+
+void EkfSlam::export_estimate() {
+  const int robots = filter_.robots();
+  estimate_.poses.resize(robots);
+  estimate_.pose_covariances.resize(robots);
+  for (int r = 0; r < robots; ++r) {
+    estimate_.poses[r] = filter_.pose(r);
+    estimate_.pose_covariances[r] = filter_.pose_covariance(r);
+  }
+  estimate_.landmarks.clear();
+  for (int i = 0; i < filter_.landmarks(); ++i) {
+    // tentative landmarks stay in the filter but out of the map
+    if (!filter_.landmark_confirmed(i)) continue;
+    estimate_.landmarks.push_back({i, filter_.landmark_true_id(i), filter_.landmark(i), filter_.landmark_covariance(i)});
+  }
+}
+
+SlamRegistration ekf_registration() {
+  return {"ekf", "joint EKF over the team's poses and one shared landmark map (known, nn or jcbb association)",
+          [](const TrialConfig& config) { return std::make_unique<EkfSlam>(config.slam.ekf, config.odometry); }};
+}
+
+}  // namespace explora

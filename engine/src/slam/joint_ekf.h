@@ -1,0 +1,424 @@
+// One joint EKF over the poses of every robot of a team (3 each) and one shared landmark map
+// (reference 4.2), written once against a measurement model (measurement_model.h). State layout:
+// [x_r0, ..., x_r(N-1), m_0, ..., m_(M-1)]. Costs: a prediction touches only its robot's rows and
+// columns (O(n)); an update of one robot's q matched observations is one batch: B = P H^T is formed
+// from the robot and landmark columns only (H is never dense), and P changes by one symmetric
+// rank-2kq pass over its lower triangle, mirrored to the upper one.
+#pragma once
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "explora/geometry.h"
+#include "explora/robot.h"
+#include "slam/data_association.h"
+#include "slam/measurement_model.h"
+
+namespace explora {
+
+enum class Association { kKnown, kNearestNeighbour, kJcbb };
+
+struct JointEkfOptions {
+  Association association = Association::kNearestNeighbour;
+  double gate_quantile = 0.99;            // individual (and joint) compatibility gate
+  double new_landmark_quantile = 0.9999;  // farther than this from every landmark: a new one
+  int confirm_after = 1;                  // sightings before a landmark counts as confirmed
+  int max_landmarks = 1000;               // state capacity; later new landmarks are rejected
+  bool joseph = true;                     // Joseph-form covariance update
+};
+
+/// Association outcomes and consistency of one update (or a sum of them).
+struct EkfUpdateStats {
+  int matched = 0;
+  int new_landmarks = 0;
+  int rejected = 0;  // not used: between the gates, a duplicate pairing, or the map was full
+  double nis = 0.0;
+  int nis_dof = 0;
+
+  EkfUpdateStats& operator+=(const EkfUpdateStats& o) {
+    matched += o.matched;
+    new_landmarks += o.new_landmarks;
+    rejected += o.rejected;
+    nis += o.nis;
+    nis_dof += o.nis_dof;
+    return *this;
+  }
+};
+
+template <class Model> class JointEkf {
+ public:
+  static constexpr int kK = Model::kMeasurement;
+  static constexpr int kD = Model::kLandmark;
+  using Observation = typename Model::Observation;
+  using LandmarkVector = typename Model::LandmarkVector;
+  using LandmarkCovariance = Eigen::Matrix<double, kD, kD>;
+
+  explicit JointEkf(JointEkfOptions options = {}) : options_(options) {}
+
+  /// Known start poses with zero covariance (this fixes the global frame); no landmarks.
+  void initialize(const std::vector<Pose2>& start_poses);
+
+  int robots() const { return robots_; }
+  int landmarks() const { return static_cast<int>(landmarks_.size()); }
+  int state_size() const { return n_; }
+  const JointEkfOptions& options() const { return options_; }
+
+  Pose2 pose(int robot) const { return {x_[3 * robot], x_[3 * robot + 1], x_[3 * robot + 2]}; }
+  Eigen::Matrix3d pose_covariance(int robot) const { return P_.template block<3, 3>(3 * robot, 3 * robot); }
+  LandmarkVector landmark(int i) const { return x_.template segment<kD>(landmark_row(i)); }
+  LandmarkCovariance landmark_covariance(int i) const {
+    return P_.template block<kD, kD>(landmark_row(i), landmark_row(i));
+  }
+  int landmark_true_id(int i) const { return landmarks_[i].true_id; }
+  int landmark_sightings(int i) const { return landmarks_[i].sightings; }
+  bool landmark_confirmed(int i) const { return landmarks_[i].sightings >= options_.confirm_after; }
+  /// The state mean and covariance (views of the used part).
+  auto mean() const { return x_.head(n_); }
+  auto covariance() const { return P_.topLeftCorner(n_, n_); }
+
+  /// Prediction from an odometry increment with the rot1-trans-rot2 noise model (reference 1.3).
+  void predict(int robot, const OdometryIncrement& inc, const OdometryConfig& noise);
+  /// Prediction by unicycle motion (v, w) over dt, with the covariance of (v, w).
+  void predict_velocity(int robot, double v, double w, double dt, const Eigen::Matrix2d& vw_covariance);
+  /// General prediction: new mean, its Jacobian F w.r.t. the old pose, additive noise Q (pose space).
+  void predict(int robot, const Pose2& new_pose, const Eigen::Matrix3d& f, const Eigen::Matrix3d& q);
+
+  /// Associates one robot's observations, updates with the matched ones in one batch, then adds
+  /// the new landmarks from the updated pose.
+  EkfUpdateStats update(int robot, const std::vector<Observation>& observations);
+
+  /// Per observation: its landmark index or -1, and whether an unmatched one would start a landmark.
+  struct AssociationResult {
+    std::vector<int> match;
+    std::vector<char> is_new;
+  };
+  /// The association update() would use, without changing the filter.
+  AssociationResult associate(int robot, const std::vector<Observation>& observations) const;
+
+  /// Empty while the filter is healthy, else what went wrong (NaN, negative variance).
+  std::string health_problem() const;
+
+ private:
+  struct LandmarkInfo {
+    int true_id = -1;
+    int sightings = 0;
+  };
+  struct Pairing {
+    int observation;
+    int landmark;
+  };
+
+  int landmark_row(int i) const { return 3 * robots_ + kD * i; }
+  void reserve(int n);
+  Eigen::Vector3d pose_vector(int robot) const { return x_.template segment<3>(3 * robot); }
+  // squared Mahalanobis distance of observation i against landmark j, or +inf when it cannot pass
+  // `bound` (a cheap trace bound skips most far landmarks)
+  void individual_distances(int robot, const std::vector<Observation>& obs, double bound, Eigen::MatrixXd& d2) const;
+  double joint_distance(int robot, const std::vector<Observation>& obs, const std::vector<int>& hypothesis) const;
+  void joint_innovation(int robot, const std::vector<Observation>& obs, const std::vector<Pairing>& pairs,
+                        Eigen::VectorXd& nu, Eigen::MatrixXd& s, Eigen::MatrixXd* b) const;
+  EkfUpdateStats batch_update(int robot, const std::vector<Observation>& obs, const std::vector<Pairing>& pairs);
+  void add_landmark(int robot, const Observation& obs);
+  void mirror_lower();
+
+  JointEkfOptions options_;
+  int robots_ = 0;
+  int n_ = 0;
+  Eigen::VectorXd x_;
+  Eigen::MatrixXd P_;  // capacity x capacity; only the top-left n_ x n_ is used
+  std::vector<LandmarkInfo> landmarks_;
+  std::map<int, int> by_true_id_;  // for known association
+  Eigen::MatrixXd b_, k_, c_;       // scratch of the batch update, kept to avoid reallocation
+};
+
+// ---------------------------------------------------------------------------------------------
+
+template <class Model> void JointEkf<Model>::initialize(const std::vector<Pose2>& start_poses) {
+  robots_ = static_cast<int>(start_poses.size());
+  n_ = 3 * robots_;
+  landmarks_.clear();
+  by_true_id_.clear();
+  x_.setZero(n_ + kD * 16);
+  P_.setZero(n_ + kD * 16, n_ + kD * 16);
+  for (int r = 0; r < robots_; ++r) x_.template segment<3>(3 * r) << start_poses[r].x, start_poses[r].y, start_poses[r].theta;
+}
+
+template <class Model> void JointEkf<Model>::reserve(int n) {
+  if (n <= x_.size()) return;
+  const int cap = std::min(std::max(n, 2 * static_cast<int>(x_.size())), 3 * robots_ + kD * options_.max_landmarks);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(cap);
+  Eigen::MatrixXd p = Eigen::MatrixXd::Zero(cap, cap);
+  x.head(n_) = x_.head(n_);
+  p.topLeftCorner(n_, n_) = P_.topLeftCorner(n_, n_);
+  x_.swap(x);
+  P_.swap(p);
+}
+
+template <class Model>
+void JointEkf<Model>::predict(int robot, const Pose2& new_pose, const Eigen::Matrix3d& f, const Eigen::Matrix3d& q) {
+  const int r = 3 * robot;
+  // rows of the robot: F P_r,: (covers the other robots and every landmark), then the columns by symmetry
+  const Eigen::MatrixXd rows = f * P_.block(r, 0, 3, n_);
+  P_.block(r, 0, 3, n_) = rows;
+  P_.block(0, r, n_, 3) = rows.transpose();
+  Eigen::Matrix3d prr = rows.template block<3, 3>(0, r) * f.transpose() + q;
+  P_.template block<3, 3>(r, r) = 0.5 * (prr + prr.transpose());
+  x_.template segment<3>(r) << new_pose.x, new_pose.y, new_pose.theta;
+}
+
+template <class Model>
+void JointEkf<Model>::predict(int robot, const OdometryIncrement& inc, const OdometryConfig& noise) {
+  const Pose2 p = pose(robot);
+  const double h = p.theta + inc.rot1, c = std::cos(h), s = std::sin(h), t = inc.trans;
+  Eigen::Matrix3d f;
+  f << 1.0, 0.0, -t * s,
+      0.0, 1.0, t * c,
+      0.0, 0.0, 1.0;
+  // d(pose)/d(rot1, trans, rot2)
+  Eigen::Matrix3d g;
+  g << -t * s, c, 0.0,
+      t * c, s, 0.0,
+      1.0, 0.0, 1.0;
+  const Eigen::Vector3d sd = odometry_noise_stddev(inc, noise);
+  const Eigen::Matrix3d q = g * sd.cwiseAbs2().asDiagonal() * g.transpose();
+  predict(robot, apply_increment(p, inc), f, q);
+}
+
+template <class Model>
+void JointEkf<Model>::predict_velocity(int robot, double v, double w, double dt, const Eigen::Matrix2d& vw_covariance) {
+  const Pose2 p = pose(robot);
+  const double mid = p.theta + 0.5 * w * dt, c = std::cos(mid), s = std::sin(mid);
+  Eigen::Matrix3d f;
+  f << 1.0, 0.0, -v * dt * s,
+      0.0, 1.0, v * dt * c,
+      0.0, 0.0, 1.0;
+  Eigen::Matrix<double, 3, 2> g;
+  g << dt * c, -0.5 * v * dt * dt * s,
+      dt * s, 0.5 * v * dt * dt * c,
+      0.0, dt;
+  predict(robot, unicycle_step(p, v, w, dt), f, g * vw_covariance * g.transpose());
+}
+
+template <class Model>
+void JointEkf<Model>::individual_distances(int robot, const std::vector<Observation>& obs, double bound,
+                                           Eigen::MatrixXd& d2) const {
+  const int q = static_cast<int>(obs.size()), m = landmarks();
+  d2.setConstant(q, m, std::numeric_limits<double>::infinity());
+  const int r = 3 * robot;
+  const Eigen::Vector3d xr = pose_vector(robot);
+  const Eigen::Matrix3d prr = P_.template block<3, 3>(r, r);
+  for (int j = 0; j < m; ++j) {
+    const int l = landmark_row(j);
+    const auto pred = Model::predict(xr, landmark(j));
+    const Eigen::Matrix<double, kK, kD> cross = pred.h_r * P_.template block<3, kD>(r, l) * pred.h_m.transpose();
+    // S without R depends only on the pose and the landmark, so it is shared by every observation
+    const Eigen::Matrix<double, kK, kK> s0 = pred.h_r * prr * pred.h_r.transpose() + cross + cross.transpose() +
+                                             pred.h_m * P_.template block<kD, kD>(l, l) * pred.h_m.transpose();
+    const double trace0 = s0.trace();
+    for (int i = 0; i < q; ++i) {
+      const auto nu = Model::innovation(Model::measurement(obs[i]), pred.h);
+      const auto rc = Model::covariance(obs[i]);
+      // D^2 >= |nu|^2 / lambda_max(S) >= |nu|^2 / trace(S)
+      if (nu.squaredNorm() > bound * (trace0 + rc.trace())) continue;
+      const Eigen::Matrix<double, kK, kK> s = s0 + rc;
+      d2(i, j) = nu.dot(s.ldlt().solve(nu));
+    }
+  }
+}
+
+template <class Model>
+void JointEkf<Model>::joint_innovation(int robot, const std::vector<Observation>& obs, const std::vector<Pairing>& pairs,
+                                       Eigen::VectorXd& nu, Eigen::MatrixXd& s, Eigen::MatrixXd* b) const {
+  const int q = static_cast<int>(pairs.size()), r = 3 * robot;
+  const Eigen::Vector3d xr = pose_vector(robot);
+  nu.resize(kK * q);
+  s.resize(kK * q, kK * q);
+  std::vector<typename Model::Prediction> preds;
+  preds.reserve(q);
+  for (int a = 0; a < q; ++a) {
+    preds.push_back(Model::predict(xr, landmark(pairs[a].landmark)));
+    nu.template segment<kK>(kK * a) = Model::innovation(Model::measurement(obs[pairs[a].observation]), preds[a].h);
+  }
+  if (b) {
+    // B = P H^T from the robot and the landmark columns only
+    b->resize(n_, kK * q);
+    for (int a = 0; a < q; ++a) {
+      const int l = landmark_row(pairs[a].landmark);
+      b->middleCols(kK * a, kK).noalias() = P_.block(0, r, n_, 3) * preds[a].h_r.transpose();
+      b->middleCols(kK * a, kK).noalias() += P_.block(0, l, n_, kD) * preds[a].h_m.transpose();
+    }
+    for (int a = 0; a < q; ++a) {
+      const int l = landmark_row(pairs[a].landmark);
+      for (int c = 0; c < q; ++c)
+        s.template block<kK, kK>(kK * a, kK * c) = preds[a].h_r * b->template block<3, kK>(r, kK * c) +
+                                                   preds[a].h_m * b->template block<kD, kK>(l, kK * c);
+    }
+  } else {
+    // only the blocks of P between this robot and the paired landmarks (for JCBB)
+    for (int a = 0; a < q; ++a) {
+      const int la = landmark_row(pairs[a].landmark);
+      for (int c = 0; c < q; ++c) {
+        const int lc = landmark_row(pairs[c].landmark);
+        const auto& pa = preds[a];
+        const auto& pc = preds[c];
+        s.template block<kK, kK>(kK * a, kK * c) =
+            pa.h_r * P_.template block<3, 3>(r, r) * pc.h_r.transpose() +
+            pa.h_r * P_.template block<3, kD>(r, lc) * pc.h_m.transpose() +
+            pa.h_m * P_.template block<kD, 3>(la, r) * pc.h_r.transpose() +
+            pa.h_m * P_.template block<kD, kD>(la, lc) * pc.h_m.transpose();
+      }
+    }
+  }
+  for (int a = 0; a < q; ++a) s.template block<kK, kK>(kK * a, kK * a) += Model::covariance(obs[pairs[a].observation]);
+}
+
+template <class Model>
+double JointEkf<Model>::joint_distance(int robot, const std::vector<Observation>& obs,
+                                       const std::vector<int>& hypothesis) const {
+  std::vector<Pairing> pairs;
+  for (int i = 0; i < static_cast<int>(hypothesis.size()); ++i)
+    if (hypothesis[i] >= 0) pairs.push_back({i, hypothesis[i]});
+  if (pairs.empty()) return 0.0;
+  Eigen::VectorXd nu;
+  Eigen::MatrixXd s;
+  joint_innovation(robot, obs, pairs, nu, s, nullptr);
+  return nu.dot(s.ldlt().solve(nu));
+}
+
+template <class Model>
+typename JointEkf<Model>::AssociationResult JointEkf<Model>::associate(int robot, const std::vector<Observation>& obs) const {
+  const int q = static_cast<int>(obs.size());
+  AssociationResult out;
+  out.match.assign(q, -1);
+  out.is_new.assign(q, 0);
+  if (q == 0) return out;
+  if (options_.association == Association::kKnown) {
+    std::vector<char> used(landmarks(), 0);
+    for (int i = 0; i < q; ++i) {
+      const auto it = by_true_id_.find(Model::landmark_id(obs[i]));
+      if (it == by_true_id_.end()) {
+        // the same new id twice in one step: the first creates it, the second is left out
+        bool seen_before = false;
+        for (int e = 0; e < i; ++e) seen_before = seen_before || Model::landmark_id(obs[e]) == Model::landmark_id(obs[i]);
+        out.is_new[i] = !seen_before;
+      } else if (!used[it->second]) {
+        out.match[i] = it->second;
+        used[it->second] = 1;
+      }
+    }
+    return out;
+  }
+  const double gate = chi2_quantile(options_.gate_quantile, kK);
+  const double new_gate = chi2_quantile(options_.new_landmark_quantile, kK);
+  Eigen::MatrixXd d2;
+  individual_distances(robot, obs, std::max(gate, new_gate), d2);
+  if (options_.association == Association::kNearestNeighbour) {
+    out.match = associate_nearest_neighbour(d2, gate);
+  } else {
+    out.match = associate_jcbb(d2, gate, options_.gate_quantile, kK,
+                               [&](const std::vector<int>& h) { return joint_distance(robot, obs, h); });
+  }
+  for (int i = 0; i < q; ++i)
+    if (out.match[i] < 0) out.is_new[i] = landmarks() == 0 || d2.row(i).minCoeff() > new_gate;
+  return out;
+}
+
+template <class Model>
+EkfUpdateStats JointEkf<Model>::update(int robot, const std::vector<Observation>& obs) {
+  EkfUpdateStats stats;
+  const int q = static_cast<int>(obs.size());
+  if (q == 0) return stats;
+  const AssociationResult a = associate(robot, obs);
+  const std::vector<int>& match = a.match;
+  const std::vector<char>& is_new = a.is_new;
+  std::vector<Pairing> pairs;
+  for (int i = 0; i < q; ++i)
+    if (match[i] >= 0) pairs.push_back({i, match[i]});
+  if (!pairs.empty()) stats = batch_update(robot, obs, pairs);
+  for (const auto& p : pairs) ++landmarks_[p.landmark].sightings;
+  for (int i = 0; i < q; ++i) {
+    if (match[i] >= 0) continue;
+    if (is_new[i] && landmarks() < options_.max_landmarks) {
+      add_landmark(robot, obs[i]);
+      ++stats.new_landmarks;
+    } else {
+      ++stats.rejected;
+    }
+  }
+  return stats;
+}
+
+template <class Model>
+EkfUpdateStats JointEkf<Model>::batch_update(int robot, const std::vector<Observation>& obs,
+                                             const std::vector<Pairing>& pairs) {
+  EkfUpdateStats stats;
+  Eigen::VectorXd nu;
+  Eigen::MatrixXd s;
+  joint_innovation(robot, obs, pairs, nu, s, &b_);
+  const Eigen::LLT<Eigen::MatrixXd> llt(s);
+  // K = B S^-1
+  k_ = llt.solve(b_.transpose()).transpose();
+  stats.matched = static_cast<int>(pairs.size());
+  stats.nis = nu.dot(llt.solve(nu));
+  stats.nis_dof = static_cast<int>(nu.size());
+  x_.head(n_).noalias() += k_ * nu;
+  for (int r = 0; r < robots_; ++r) x_[3 * r + 2] = wrap_angle(x_[3 * r + 2]);
+  // Joseph form expanded with S = H P H^T + R, valid for any gain:
+  //   (I - KH) P (I - KH)^T + K R K^T = P - K B^T - B K^T + K S K^T = P - K C^T - C K^T,
+  // C = B - K S / 2; the plain form P - K B^T is the same with C = B / 2
+  if (options_.joseph) c_.noalias() = b_ - 0.5 * (k_ * s);
+  else c_ = 0.5 * b_;
+  auto p = P_.topLeftCorner(n_, n_);
+  p.template triangularView<Eigen::Lower>() -= k_ * c_.transpose();
+  p.template triangularView<Eigen::Lower>() -= c_ * k_.transpose();
+  mirror_lower();
+  return stats;
+}
+
+template <class Model> void JointEkf<Model>::mirror_lower() {
+  // blocked, so that reading rows of the column-major matrix stays in cache
+  constexpr int kBlock = 32;
+  for (int jb = 0; jb < n_; jb += kBlock) {
+    const int nj = std::min(kBlock, n_ - jb);
+    for (int ib = 0; ib < jb; ib += kBlock) {
+      const int ni = std::min(kBlock, n_ - ib);
+      P_.block(ib, jb, ni, nj) = P_.block(jb, ib, nj, ni).transpose();
+    }
+    for (int j = jb; j < jb + nj; ++j)
+      for (int i = jb; i < j; ++i) P_(i, j) = P_(j, i);
+  }
+}
+
+template <class Model> void JointEkf<Model>::add_landmark(int robot, const Observation& obs) {
+  const int r = 3 * robot, l = n_;
+  reserve(n_ + kD);
+  const auto inv = Model::inverse(pose_vector(robot), Model::measurement(obs));
+  // P_m,x = J_r P_r,x and P_mm = J_r P_rr J_r^T + J_z R J_z^T (reference 4.1)
+  const Eigen::Matrix<double, kD, Eigen::Dynamic> cross = inv.j_r * P_.block(r, 0, 3, n_);
+  n_ += kD;
+  P_.block(l, 0, kD, l) = cross;
+  P_.block(0, l, l, kD) = cross.transpose();
+  LandmarkCovariance pmm = cross.template block<kD, 3>(0, r) * inv.j_r.transpose() +
+                           inv.j_z * Model::covariance(obs) * inv.j_z.transpose();
+  P_.template block<kD, kD>(l, l) = 0.5 * (pmm + pmm.transpose());
+  x_.template segment<kD>(l) = inv.m;
+  by_true_id_.emplace(Model::landmark_id(obs), landmarks());
+  landmarks_.push_back({Model::landmark_id(obs), 1});
+}
+
+template <class Model> std::string JointEkf<Model>::health_problem() const {
+  for (int i = 0; i < n_; ++i) {
+    if (!std::isfinite(x_[i])) return "non-finite state at row " + std::to_string(i);
+    const double v = P_(i, i);
+    if (!std::isfinite(v)) return "non-finite variance at row " + std::to_string(i);
+    if (v < -1e-12) return "negative variance " + std::to_string(v) + " at row " + std::to_string(i);
+  }
+  return {};
+}
+
+}  // namespace explora

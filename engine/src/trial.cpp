@@ -1,0 +1,332 @@
+// The step loop. Order within a step (docs/architecture): true motion with the previous step's
+// commands, sensors, SLAM, grid at the estimated poses, planner, controller, metrics, record.
+#include "explora/trial.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "explora/error.h"
+#include "explora/frontier.h"
+#include "explora/laser.h"
+#include "explora/rng.h"
+#include "explora/stereo_camera.h"
+
+#ifndef EXPLORA_VERSION
+#define EXPLORA_VERSION "unknown"
+#endif
+
+namespace explora {
+
+std::string make_trial_id(const Scenario& scenario, const TrialConfig& config) {
+  const std::string key = scenario.content_hash + "\n" + config_to_json(config).dump();
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(fnv1a64(key.data(), key.size())));
+  return buf;
+}
+
+namespace {
+
+bool finite_pose(const Pose2& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta); }
+
+// where a sensor mounted at (ox, oy) in the robot frame sits in the world
+Pose2 mounted(const Pose2& robot, double ox, double oy) {
+  const Eigen::Vector2d p = robot.transform({ox, oy});
+  return {p.x(), p.y(), robot.theta};
+}
+
+}  // namespace
+
+struct Trial::State {
+  const Scenario* scenario;
+  TrialConfig config;
+  TrialInfo info;
+  World world;
+  std::vector<Eigen::Vector2d> footprint;
+  OccupancyGrid grid;
+  std::unique_ptr<SlamBackend> slam;
+  std::unique_ptr<Planner> planner;
+  Comms comms;
+
+  std::vector<Pose2> true_poses;
+  std::vector<Rng> odometry_rng, laser_rng, camera_rng;
+  std::vector<RobotDirective> directives;
+  std::vector<ControlOutput> control;
+  std::vector<bool> collided;
+  LaserScan scan;
+  SlamStepInput slam_input;
+  StepRecord record;
+
+  // explored-fraction bookkeeping, incremental over the grid's changed cells
+  std::vector<std::uint8_t> reachable;
+  std::vector<std::uint8_t> counted;
+  long reachable_cells = 0;
+  long explored_cells = 0;
+
+  // stuck detector: where each robot was when its current window began
+  std::vector<Pose2> anchor_pose;
+  std::vector<double> anchor_time;
+
+  std::vector<double> ate_sum_sq;
+  std::vector<long> ate_samples;
+  int step = 0;
+  double time = 0.0;
+  bool done = false;
+  TrialResult result;
+
+  State(const Scenario& s, const TrialConfig& c)
+      : scenario(&s),
+        config(c),
+        world(s, c.grid.resolution, c.grid.margin),
+        footprint(c.robot.footprint_points()),
+        grid(world.geometry(), c.grid),
+        slam(make_slam_backend(c)),
+        planner(make_planner(c)),
+        comms(c.comms, c.robots, Rng::stream(c.seed, StreamKind::kComms, 0)) {}
+};
+
+Trial::Trial(const Scenario& scenario, const TrialConfig& config) {
+  validate_config(config);
+  state_ = std::make_unique<State>(scenario, config);
+  State& s = *state_;
+  const int n = config.robots;
+
+  Rng placement = Rng::stream(config.seed, StreamKind::kPlacement, 0);
+  s.true_poses = choose_start_poses(scenario, s.world, n, config.robot, config.camera, placement);
+  for (int r = 0; r < n; ++r) {
+    s.odometry_rng.push_back(Rng::stream(config.seed, StreamKind::kOdometry, r));
+    s.laser_rng.push_back(Rng::stream(config.seed, StreamKind::kLaser, r));
+    s.camera_rng.push_back(Rng::stream(config.seed, StreamKind::kCamera, r));
+  }
+  s.directives.assign(n, RobotDirective{});
+  s.control.assign(n, ControlOutput{});
+  s.collided.assign(n, false);
+  s.anchor_pose = s.true_poses;
+  s.anchor_time.assign(n, 0.0);
+  s.ate_sum_sq.assign(n, 0.0);
+  s.ate_samples.assign(n, 0);
+  s.result.metrics.path_length_m.assign(n, 0.0);
+
+  s.info.trial_id = make_trial_id(scenario, config);
+  s.info.scenario_name = scenario.name;
+  s.info.scenario_hash = scenario.content_hash;
+  s.info.scenario_content = scenario.content;
+  s.info.planner = config.planner.name;
+  s.info.slam = config.slam.backend;
+  s.info.robots = n;
+  s.info.seed = config.seed;
+  s.info.config_json = config_to_json(config).dump();
+  s.info.code_version = EXPLORA_VERSION;
+  s.info.start_poses = s.true_poses;
+
+  s.reachable = s.world.reachable_free(s.true_poses);
+  s.counted.assign(s.reachable.size(), 0);
+  for (auto v : s.reachable) s.reachable_cells += v;
+
+  // the start poses are known: they fix the global frame of every estimator
+  s.slam->initialize(s.true_poses);
+  s.slam_input.odometry.assign(n, OdometryIncrement{});
+  s.slam_input.observations.assign(n, {});
+}
+
+Trial::~Trial() = default;
+
+const TrialInfo& Trial::info() const { return state_->info; }
+bool Trial::finished() const { return state_->done; }
+const TrialResult& Trial::result() const { return state_->result; }
+const World& Trial::world() const { return state_->world; }
+const OccupancyGrid& Trial::grid() const { return state_->grid; }
+const TeamEstimate& Trial::estimate() const { return state_->slam->estimate(); }
+const std::vector<Pose2>& Trial::true_poses() const { return state_->true_poses; }
+int Trial::steps_done() const { return state_->step; }
+
+bool Trial::step(TrialRecorder* recorder) {
+  State& s = *state_;
+  if (s.done) return false;
+  const TrialConfig& c = s.config;
+  const int n = c.robots;
+  const double dt = c.simulation.dt;
+  ++s.step;
+  s.time = s.step * dt;
+  StepRecord& rec = s.record;
+  rec.events.clear();
+  rec.robots.resize(n);
+
+  // 1. true motion with the commands of the previous step; a blocked motion keeps the old pose
+  for (int r = 0; r < n; ++r) {
+    const Pose2 before = s.true_poses[r];
+    const VelocityCommand cmd = s.control[r].command;
+    Pose2 after = unicycle_step(before, cmd.v, cmd.w, dt);
+    s.collided[r] = false;
+    if (s.world.footprint_collides(after, s.footprint)) {
+      s.collided[r] = true;
+      ++s.result.metrics.collisions;
+      Pose2 turned{before.x, before.y, after.theta};  // turning in place may still be possible
+      after = s.world.footprint_collides(turned, s.footprint) ? before : turned;
+    }
+    s.true_poses[r] = after;
+    s.result.metrics.path_length_m[r] += std::hypot(after.x - before.x, after.y - before.y);
+    // 2. odometry of that motion
+    s.slam_input.odometry[r] = sample_odometry(odometry_increment(before, after), c.odometry, s.odometry_rng[r]);
+    simulate_stereo(s.world, after, c.camera, s.camera_rng[r], s.slam_input.observations[r]);
+  }
+
+  // 3. SLAM
+  s.slam_input.step = s.step;
+  s.slam_input.oracle_poses = &s.true_poses;
+  s.slam->step(s.slam_input);
+  const TeamEstimate& est = s.slam->estimate();
+  for (int r = 0; r < n; ++r)
+    if (!finite_pose(est.poses[r]))
+      throw TrialFailure(s.step, "estimated pose of robot " + std::to_string(r) + " is not finite");
+
+  // 4. laser scans from the true poses, integrated at the estimated poses
+  for (int r = 0; r < n; ++r) {
+    simulate_laser(s.world, s.true_poses[r], c.laser, s.laser_rng[r], s.scan);
+    int hits = 0;
+    for (bool h : s.scan.hit) hits += h;
+    rec.robots[r].laser_hits = hits;
+    s.scan.sensor_pose = mounted(est.poses[r], c.laser.offset_x, c.laser.offset_y);
+    s.grid.integrate(s.scan, c.laser);
+  }
+  for (int cell : s.grid.take_changed())
+    if (s.reachable[cell] && !s.counted[cell] && s.grid.state(cell) != CellState::kUnknown) {
+      s.counted[cell] = 1;
+      ++s.explored_cells;
+    }
+
+  // 5. planner
+  s.comms.deliver(s.true_poses);
+  TeamView view;
+  view.step = s.step;
+  view.time = s.time;
+  view.config = &c;
+  view.grid = &s.grid;
+  view.estimate = &est;
+  view.last_control = &s.control;
+  s.planner->plan(view, s.comms, s.directives, rec.events);
+  for (const Message& m : s.comms.take_sent())
+    rec.events.push_back({s.step, m.from, "MESSAGE",
+                          {{"type", m.type}, {"to", m.to}, {"values", m.values}}});
+
+  // 6. controller, steering by the estimated pose
+  for (int r = 0; r < n; ++r) {
+    const RobotDirective& d = s.directives[r];
+    ControlOutput out;
+    if (d.mode == RobotDirective::Mode::kFollowPath)
+      out = follow_path(s.grid, est.poses[r], d.path, c.controller, c.robot.v_max, c.robot.w_max);
+    else if (d.mode == RobotDirective::Mode::kVelocity)
+      out.command = d.velocity;
+    s.control[r] = out;
+  }
+
+  // 7. metrics and the record of this step
+  const double explored =
+      s.reachable_cells ? static_cast<double>(s.explored_cells) / static_cast<double>(s.reachable_cells) : 0.0;
+  rec.team.step = s.step;
+  rec.team.time = s.time;
+  rec.team.explored_fraction = explored;
+  rec.team.known_cells = s.grid.known_cells();
+  rec.team.landmarks_mapped = static_cast<int>(est.landmarks.size());
+  rec.team.slam = s.slam->last_step_stats();
+  rec.team.frontier_cells = -1;  // counted only on grid-snapshot steps (a full-grid pass)
+  bool all_stuck = true;
+  for (int r = 0; r < n; ++r) {
+    RobotStepRecord& rr = rec.robots[r];
+    rr.true_pose = s.true_poses[r];
+    rr.estimated_pose = est.poses[r];
+    rr.pose_covariance = est.pose_covariances[r];
+    rr.command = s.control[r].command;
+    rr.has_goal = s.directives[r].has_goal;
+    rr.goal = s.directives[r].goal;
+    rr.observations = static_cast<int>(s.slam_input.observations[r].size());
+    rr.collided = s.collided[r];
+    rr.behaviour = s.directives[r].behaviour;
+    const double ex = est.poses[r].x - s.true_poses[r].x, ey = est.poses[r].y - s.true_poses[r].y;
+    s.ate_sum_sq[r] += ex * ex + ey * ey;
+    ++s.ate_samples[r];
+    const Pose2& a = s.anchor_pose[r];
+    if (std::hypot(s.true_poses[r].x - a.x, s.true_poses[r].y - a.y) > c.simulation.stuck_distance) {
+      s.anchor_pose[r] = s.true_poses[r];
+      s.anchor_time[r] = s.time;
+    }
+    all_stuck = all_stuck && s.time - s.anchor_time[r] >= c.simulation.stuck_time;
+  }
+
+  // 8. termination
+  std::string termination, reason;
+  if (s.planner->finished()) {
+    termination = "done";
+    reason = "no reachable frontier left";
+  } else if (all_stuck) {
+    termination = "stuck";
+    reason = "no robot moved " + Validator::str(c.simulation.stuck_distance) + " m in " +
+             Validator::str(c.simulation.stuck_time) + " s";
+  } else if (s.step >= c.simulation.max_steps) {
+    termination = "step_cap";
+    reason = "step cap of " + std::to_string(c.simulation.max_steps) + " reached";
+  }
+  const bool last = !termination.empty();
+  if (last || (c.recording.grid_every > 0 && s.step % c.recording.grid_every == 0)) {
+    rec.team.frontier_cells = static_cast<int>(find_frontier_cells(s.grid).size());
+    if (recorder) recorder->record_grid(s.step, s.grid.geometry(), s.grid.states());
+  }
+  if (recorder) recorder->record_step(rec);
+
+  if (last) {
+    TrialMetrics& m = s.result.metrics;
+    s.done = true;
+    s.result.status = "finished";
+    s.result.termination = termination;
+    s.result.reason = reason;
+    m.steps = s.step;
+    m.exploration_time_s = s.time;
+    m.explored_fraction = explored;
+    m.occupancy_accuracy = occupancy_accuracy(s.world.occupied(), s.grid);
+    m.path_length_total_m = 0;
+    for (double l : m.path_length_m) m.path_length_total_m += l;
+    m.landmarks_mapped = static_cast<int>(est.landmarks.size());
+    if (c.slam.backend != "none") {
+      double sum = 0;
+      long count = 0;
+      for (int r = 0; r < n; ++r) {
+        sum += s.ate_sum_sq[r];
+        count += s.ate_samples[r];
+      }
+      m.ate_rms_m = count ? std::sqrt(sum / static_cast<double>(count)) : kNoValue;
+    }
+    if (recorder && c.recording.landmarks && !est.landmarks.empty()) recorder->record_landmarks(est.landmarks);
+    if (recorder) recorder->finish(s.result);
+  }
+  return !s.done;
+}
+
+TrialResult Trial::run(TrialRecorder* recorder) {
+  State& s = *state_;
+  if (recorder) recorder->begin(s.info);
+  try {
+    while (step(recorder)) {
+    }
+  } catch (const TrialFailure& e) {
+    s.done = true;
+    s.result.status = "failed";
+    s.result.termination = "error";
+    s.result.reason = e.what();
+    s.result.metrics.steps = s.step;
+    if (recorder) recorder->finish(s.result);
+  } catch (const std::exception& e) {
+    s.done = true;
+    s.result.status = "failed";
+    s.result.termination = "error";
+    s.result.reason = std::string("step ") + std::to_string(s.step) + ": " + e.what();
+    s.result.metrics.steps = s.step;
+    if (recorder) recorder->finish(s.result);
+  }
+  return s.result;
+}
+
+TrialResult run_trial(const Scenario& scenario, const TrialConfig& config, TrialRecorder* recorder) {
+  Trial trial(scenario, config);
+  return trial.run(recorder);
+}
+
+}  // namespace explora

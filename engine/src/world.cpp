@@ -1,0 +1,361 @@
+// The simulator's truth: wall segments in a uniform bucket grid (CSR) for ray casting by a DDA
+// over buckets, a supercover truth raster, footprint collision and a landmark spatial hash.
+#include "explora/world.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+
+namespace explora {
+namespace {
+
+constexpr double kBucketSize = 1.0;  // m; a few walls per bucket in building-like scenarios
+constexpr double kBucketEps = 1e-6;  // m; segments on a bucket edge go into both buckets
+
+// Liang-Barsky: narrows [t0, t1] of a + t d to the box; false when nothing is left.
+bool clip_to_box(const Eigen::Vector2d& a, const Eigen::Vector2d& d, double xmin, double ymin, double xmax,
+                 double ymax, double& t0, double& t1) {
+  const double p[4] = {-d.x(), d.x(), -d.y(), d.y()};
+  const double q[4] = {a.x() - xmin, xmax - a.x(), a.y() - ymin, ymax - a.y()};
+  for (int i = 0; i < 4; ++i) {
+    if (p[i] == 0.0) {
+      if (q[i] < 0.0) return false;
+      continue;
+    }
+    const double r = q[i] / p[i];
+    if (p[i] < 0.0) {
+      if (r > t1) return false;
+      t0 = std::max(t0, r);
+    } else {
+      if (r < t0) return false;
+      t1 = std::min(t1, r);
+    }
+  }
+  return t0 <= t1;
+}
+
+}  // namespace
+
+World::World(const Scenario& scenario, double resolution, double margin)
+    : scenario_(&scenario),
+      geometry_(GridGeometry::covering(scenario.bounds, resolution, margin)),
+      segments_(scenario.all_segments()) {
+  // the bucket grid spans the bounds, every wall and every landmark
+  double xmin = scenario.bounds.xmin, ymin = scenario.bounds.ymin;
+  double xmax = scenario.bounds.xmax, ymax = scenario.bounds.ymax;
+  for (const Segment& s : segments_) {
+    xmin = std::min({xmin, s.a.x(), s.b.x()});
+    ymin = std::min({ymin, s.a.y(), s.b.y()});
+    xmax = std::max({xmax, s.a.x(), s.b.x()});
+    ymax = std::max({ymax, s.a.y(), s.b.y()});
+  }
+  for (const Landmark& l : scenario.landmarks) {
+    xmin = std::min(xmin, l.position.x());
+    ymin = std::min(ymin, l.position.y());
+    xmax = std::max(xmax, l.position.x());
+    ymax = std::max(ymax, l.position.y());
+  }
+  bucket_size_ = kBucketSize;
+  bucket_x0_ = xmin - 1e-3;
+  bucket_y0_ = ymin - 1e-3;
+  buckets_x_ = std::max(1, static_cast<int>(std::ceil((xmax + 1e-3 - bucket_x0_) / bucket_size_)));
+  buckets_y_ = std::max(1, static_cast<int>(std::ceil((ymax + 1e-3 - bucket_y0_) / bucket_size_)));
+  const int nb = buckets_x_ * buckets_y_;
+  auto bx = [&](double x) {
+    return std::clamp(static_cast<int>(std::floor((x - bucket_x0_) / bucket_size_)), 0, buckets_x_ - 1);
+  };
+  auto by = [&](double y) {
+    return std::clamp(static_cast<int>(std::floor((y - bucket_y0_) / bucket_size_)), 0, buckets_y_ - 1);
+  };
+
+  // segments into every bucket whose (slightly grown) box they touch; two passes build the CSR
+  bucket_start_.assign(nb + 1, 0);
+  for (int pass = 0; pass < 2; ++pass) {
+    std::vector<int> fill;
+    if (pass == 1) {
+      for (int i = 0; i < nb; ++i) bucket_start_[i + 1] += bucket_start_[i];
+      bucket_items_.assign(bucket_start_[nb], 0);
+      fill.assign(bucket_start_.begin(), bucket_start_.end() - 1);
+    }
+    for (int si = 0; si < static_cast<int>(segments_.size()); ++si) {
+      const Segment& s = segments_[si];
+      const Eigen::Vector2d d = s.b - s.a;
+      const int x0 = bx(std::min(s.a.x(), s.b.x()) - kBucketEps), x1 = bx(std::max(s.a.x(), s.b.x()) + kBucketEps);
+      const int y0 = by(std::min(s.a.y(), s.b.y()) - kBucketEps), y1 = by(std::max(s.a.y(), s.b.y()) + kBucketEps);
+      for (int iy = y0; iy <= y1; ++iy) {
+        for (int ix = x0; ix <= x1; ++ix) {
+          double t0 = 0.0, t1 = 1.0;
+          const double cx = bucket_x0_ + ix * bucket_size_, cy = bucket_y0_ + iy * bucket_size_;
+          if (!clip_to_box(s.a, d, cx - kBucketEps, cy - kBucketEps, cx + bucket_size_ + kBucketEps,
+                           cy + bucket_size_ + kBucketEps, t0, t1))
+            continue;
+          const int b = iy * buckets_x_ + ix;
+          if (pass == 0) {
+            ++bucket_start_[b + 1];
+          } else {
+            bucket_items_[fill[b]++] = si;
+          }
+        }
+      }
+    }
+  }
+
+  // landmarks hashed into the same buckets
+  landmark_bucket_start_.assign(nb + 1, 0);
+  const auto& lms = scenario.landmarks;
+  for (const Landmark& l : lms) ++landmark_bucket_start_[by(l.position.y()) * buckets_x_ + bx(l.position.x()) + 1];
+  for (int i = 0; i < nb; ++i) landmark_bucket_start_[i + 1] += landmark_bucket_start_[i];
+  landmark_bucket_items_.assign(lms.size(), 0);
+  {
+    std::vector<int> fill(landmark_bucket_start_.begin(), landmark_bucket_start_.end() - 1);
+    for (int i = 0; i < static_cast<int>(lms.size()); ++i) {
+      landmark_bucket_items_[fill[by(lms[i].position.y()) * buckets_x_ + bx(lms[i].position.x())]++] = i;
+    }
+  }
+
+  // truth raster: supercover lines keep every wall 4-connected, so no diagonal gap lets a flood
+  // fill (or a metric) leak through
+  occupied_.assign(geometry_.size(), 0);
+  const GridGeometry& g = geometry_;
+  auto mark = [&](int ix, int iy) {
+    if (g.in_bounds(ix, iy)) occupied_[g.index(ix, iy)] = 1;
+  };
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  for (const Segment& s : segments_) {
+    const double ax = (s.a.x() - g.origin_x) / g.resolution, ay = (s.a.y() - g.origin_y) / g.resolution;
+    const double dx = (s.b.x() - g.origin_x) / g.resolution - ax, dy = (s.b.y() - g.origin_y) / g.resolution - ay;
+    int ix = static_cast<int>(std::floor(ax)), iy = static_cast<int>(std::floor(ay));
+    const int sx = dx > 0 ? 1 : -1, sy = dy > 0 ? 1 : -1;
+    double tmx = dx != 0.0 ? ((sx > 0 ? ix + 1 : ix) - ax) / dx : kInf;
+    double tmy = dy != 0.0 ? ((sy > 0 ? iy + 1 : iy) - ay) / dy : kInf;
+    const double tdx = dx != 0.0 ? 1.0 / std::abs(dx) : kInf, tdy = dy != 0.0 ? 1.0 / std::abs(dy) : kInf;
+    mark(ix, iy);
+    while (std::min(tmx, tmy) <= 1.0) {
+      if (std::abs(tmx - tmy) < 1e-9) {
+        // through a cell corner: both side cells, so the line stays 4-connected
+        mark(ix + sx, iy);
+        mark(ix, iy + sy);
+        ix += sx;
+        iy += sy;
+        tmx += tdx;
+        tmy += tdy;
+      } else if (tmx < tmy) {
+        ix += sx;
+        tmx += tdx;
+      } else {
+        iy += sy;
+        tmy += tdy;
+      }
+      mark(ix, iy);
+    }
+  }
+  for (const auto& poly : scenario.polygons) {
+    if (poly.size() < 3) continue;
+    double pxmin = kInf, pymin = kInf, pxmax = -kInf, pymax = -kInf;
+    for (const auto& v : poly) {
+      pxmin = std::min(pxmin, v.x());
+      pymin = std::min(pymin, v.y());
+      pxmax = std::max(pxmax, v.x());
+      pymax = std::max(pymax, v.y());
+    }
+    const int x0 = std::max(0, g.world_to_cell_x(pxmin)), x1 = std::min(g.width - 1, g.world_to_cell_x(pxmax));
+    const int y0 = std::max(0, g.world_to_cell_y(pymin)), y1 = std::min(g.height - 1, g.world_to_cell_y(pymax));
+    for (int iy = y0; iy <= y1; ++iy)
+      for (int ix = x0; ix <= x1; ++ix)
+        if (point_in_polygon(g.cell_center(ix, iy), poly)) occupied_[g.index(ix, iy)] = 1;
+  }
+}
+
+// Amanatides-Woo over buckets along a + s (b - a), s in [0, 1]. visit(bucket, s_exit) returns true
+// to stop; s_exit is where the line leaves that bucket, so everything before it has been visited.
+template <class F>
+void World::walk_buckets(const Eigen::Vector2d& a, const Eigen::Vector2d& b, F&& visit) const {
+  const Eigen::Vector2d d = b - a;
+  double s0 = 0.0, s1 = 1.0;
+  const double gx1 = bucket_x0_ + buckets_x_ * bucket_size_, gy1 = bucket_y0_ + buckets_y_ * bucket_size_;
+  if (!clip_to_box(a, d, bucket_x0_, bucket_y0_, gx1, gy1, s0, s1)) return;
+  const Eigen::Vector2d p = a + s0 * d;
+  int ix = std::clamp(static_cast<int>(std::floor((p.x() - bucket_x0_) / bucket_size_)), 0, buckets_x_ - 1);
+  int iy = std::clamp(static_cast<int>(std::floor((p.y() - bucket_y0_) / bucket_size_)), 0, buckets_y_ - 1);
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const int sx = d.x() > 0 ? 1 : -1, sy = d.y() > 0 ? 1 : -1;
+  double tmx = d.x() != 0.0 ? (bucket_x0_ + (sx > 0 ? ix + 1 : ix) * bucket_size_ - a.x()) / d.x() : kInf;
+  double tmy = d.y() != 0.0 ? (bucket_y0_ + (sy > 0 ? iy + 1 : iy) * bucket_size_ - a.y()) / d.y() : kInf;
+  const double tdx = d.x() != 0.0 ? bucket_size_ / std::abs(d.x()) : kInf;
+  const double tdy = d.y() != 0.0 ? bucket_size_ / std::abs(d.y()) : kInf;
+  for (;;) {
+    const double s_exit = std::min({tmx, tmy, s1});
+    if (visit(iy * buckets_x_ + ix, s_exit)) return;
+    if (s_exit >= s1) return;
+    if (tmx < tmy) {
+      ix += sx;
+      tmx += tdx;
+      if (ix < 0 || ix >= buckets_x_) return;
+    } else {
+      iy += sy;
+      tmy += tdy;
+      if (iy < 0 || iy >= buckets_y_) return;
+    }
+  }
+}
+
+double World::cast_ray(const Eigen::Vector2d& origin, double angle, double max_range) const {
+  const Eigen::Vector2d dir(std::cos(angle), std::sin(angle));
+  double best = std::numeric_limits<double>::infinity();
+  walk_buckets(origin, origin + max_range * dir, [&](int bucket, double s_exit) {
+    for (int k = bucket_start_[bucket]; k < bucket_start_[bucket + 1]; ++k) {
+      const double t = ray_segment_distance(origin, dir, segments_[bucket_items_[k]]);
+      if (t >= 0.0 && t < best) best = t;
+    }
+    return best <= s_exit * max_range + 1e-9;
+  });
+  return best < max_range ? best : max_range;
+}
+
+bool World::line_of_sight(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double end_margin) const {
+  const double len = (b - a).norm();
+  if (len <= 1e-12) return true;
+  const Eigen::Vector2d dir = (b - a) / len;
+  const double limit = len - end_margin;
+  if (limit <= 0.0) return true;
+  bool blocked = false;
+  walk_buckets(a, b, [&](int bucket, double s_exit) {
+    for (int k = bucket_start_[bucket]; k < bucket_start_[bucket + 1]; ++k) {
+      const double t = ray_segment_distance(a, dir, segments_[bucket_items_[k]]);
+      if (t >= 0.0 && t <= limit) {
+        blocked = true;
+        return true;
+      }
+    }
+    return s_exit * len >= limit;
+  });
+  return !blocked;
+}
+
+bool World::footprint_collides(const Pose2& pose, const std::vector<Eigen::Vector2d>& footprint) const {
+  thread_local std::vector<Eigen::Vector2d> poly;
+  poly.resize(footprint.size());
+  const Bounds& bounds = scenario_->bounds;
+  double xmin = std::numeric_limits<double>::infinity(), ymin = xmin, xmax = -xmin, ymax = -xmin;
+  for (std::size_t i = 0; i < footprint.size(); ++i) {
+    poly[i] = pose.transform(footprint[i]);
+    if (!bounds.contains(poly[i].x(), poly[i].y())) return true;
+    xmin = std::min(xmin, poly[i].x());
+    ymin = std::min(ymin, poly[i].y());
+    xmax = std::max(xmax, poly[i].x());
+    ymax = std::max(ymax, poly[i].y());
+  }
+  const std::size_t n = poly.size();
+  auto bx = [&](double x) {
+    return std::clamp(static_cast<int>(std::floor((x - bucket_x0_) / bucket_size_)), 0, buckets_x_ - 1);
+  };
+  auto by = [&](double y) {
+    return std::clamp(static_cast<int>(std::floor((y - bucket_y0_) / bucket_size_)), 0, buckets_y_ - 1);
+  };
+  const int x0 = bx(xmin), x1 = bx(xmax), y0 = by(ymin), y1 = by(ymax);
+  for (int iy = y0; iy <= y1; ++iy) {
+    for (int ix = x0; ix <= x1; ++ix) {
+      const int b = iy * buckets_x_ + ix;
+      for (int k = bucket_start_[b]; k < bucket_start_[b + 1]; ++k) {
+        const Segment& s = segments_[bucket_items_[k]];
+        if (std::max(s.a.x(), s.b.x()) < xmin || std::min(s.a.x(), s.b.x()) > xmax ||
+            std::max(s.a.y(), s.b.y()) < ymin || std::min(s.a.y(), s.b.y()) > ymax)
+          continue;
+        // a wall wholly inside the footprint crosses no edge, so test an endpoint as well
+        if (point_in_polygon(s.a, poly)) return true;
+        for (std::size_t i = 0, j = n - 1; i < n; j = i++)
+          if (segments_intersect({poly[j], poly[i]}, s)) return true;
+      }
+    }
+  }
+  // a footprint wholly inside a solid polygon touches none of its edges
+  for (const auto& solid : scenario_->polygons)
+    if (solid.size() >= 3 && point_in_polygon(poly[0], solid)) return true;
+  return false;
+}
+
+double World::clearance(const Eigen::Vector2d& p) const {
+  double best = std::numeric_limits<double>::infinity();
+  if (segments_.empty()) return best;
+  const int cx = static_cast<int>(std::floor((p.x() - bucket_x0_) / bucket_size_));
+  const int cy = static_cast<int>(std::floor((p.y() - bucket_y0_) / bucket_size_));
+  if (cx < 0 || cy < 0 || cx >= buckets_x_ || cy >= buckets_y_) {
+    for (const Segment& s : segments_) best = std::min(best, point_segment_distance(p, s));
+    return best;
+  }
+  // rings of buckets around p's; after ring k every unvisited wall is >= k buckets away
+  const int kmax = std::max({cx, cy, buckets_x_ - 1 - cx, buckets_y_ - 1 - cy});
+  for (int k = 0; k <= kmax; ++k) {
+    for (int iy = cy - k; iy <= cy + k; ++iy) {
+      if (iy < 0 || iy >= buckets_y_) continue;
+      const bool edge_row = iy == cy - k || iy == cy + k;
+      for (int ix = cx - k; ix <= cx + k; ix += (edge_row || k == 0) ? 1 : 2 * k) {
+        if (ix < 0 || ix >= buckets_x_) continue;
+        const int b = iy * buckets_x_ + ix;
+        for (int j = bucket_start_[b]; j < bucket_start_[b + 1]; ++j)
+          best = std::min(best, point_segment_distance(p, segments_[bucket_items_[j]]));
+      }
+    }
+    if (best <= k * bucket_size_) break;
+  }
+  return best;
+}
+
+std::vector<std::uint8_t> World::reachable_free(const std::vector<Pose2>& from) const {
+  const GridGeometry& g = geometry_;
+  const Bounds& bounds = scenario_->bounds;
+  std::vector<std::uint8_t> reach(g.size(), 0);
+  // free = not a truth wall and centre inside the scenario bounds (robots cannot leave them)
+  auto free_cell = [&](int ix, int iy) {
+    if (!g.in_bounds(ix, iy) || occupied_[g.index(ix, iy)]) return false;
+    const Eigen::Vector2d c = g.cell_center(ix, iy);
+    return bounds.contains(c.x(), c.y());
+  };
+  std::vector<int> queue;
+  for (const Pose2& p : from) {
+    const int ix = g.world_to_cell_x(p.x), iy = g.world_to_cell_y(p.y);
+    if (!free_cell(ix, iy) || reach[g.index(ix, iy)]) continue;
+    reach[g.index(ix, iy)] = 1;
+    queue.push_back(g.index(ix, iy));
+  }
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const int ix = g.cell_x(queue[head]), iy = g.cell_y(queue[head]);
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        if ((dx | dy) == 0 || !free_cell(ix + dx, iy + dy)) continue;
+        const int n = g.index(ix + dx, iy + dy);
+        if (reach[n]) continue;
+        reach[n] = 1;
+        queue.push_back(n);
+      }
+    }
+  }
+  return reach;
+}
+
+void World::landmarks_near(const Eigen::Vector2d& p, double radius, std::vector<int>& out) const {
+  out.clear();
+  const auto& lms = scenario_->landmarks;
+  if (lms.empty()) return;
+  auto bx = [&](double x) {
+    return std::clamp(static_cast<int>(std::floor((x - bucket_x0_) / bucket_size_)), 0, buckets_x_ - 1);
+  };
+  auto by = [&](double y) {
+    return std::clamp(static_cast<int>(std::floor((y - bucket_y0_) / bucket_size_)), 0, buckets_y_ - 1);
+  };
+  const double r2 = radius * radius;
+  const int x0 = bx(p.x() - radius), x1 = bx(p.x() + radius), y0 = by(p.y() - radius), y1 = by(p.y() + radius);
+  for (int iy = y0; iy <= y1; ++iy) {
+    for (int ix = x0; ix <= x1; ++ix) {
+      const int b = iy * buckets_x_ + ix;
+      for (int k = landmark_bucket_start_[b]; k < landmark_bucket_start_[b + 1]; ++k) {
+        const int i = landmark_bucket_items_[k];
+        if ((lms[i].position.head<2>() - p).squaredNorm() <= r2) out.push_back(i);
+      }
+    }
+  }
+  std::sort(out.begin(), out.end());
+}
+
+}  // namespace explora

@@ -1,0 +1,6 @@
+file(GLOB EXPLORA_REPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(explora_report ${EXPLORA_REPORT_SOURCES})
+add_library(explora::report ALIAS explora_report)
+target_include_directories(explora_report PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(explora_report PUBLIC explora::engine PRIVATE explora_options PkgConfig::CAIRO fmt::fmt)

@@ -1,0 +1,114 @@
+// The `explora` command, run as a user would run it.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Output {
+  int status = -1;
+  std::string text;  // stdout and stderr together
+};
+
+Output run(const std::string& args) {
+  const std::string cmd = std::string(EXPLORA_BINARY) + " " + args + " 2>&1";
+  Output out;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return out;
+  std::array<char, 4096> buf;
+  while (std::size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.text.append(buf.data(), n);
+  const int status = pclose(pipe);
+  out.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return out;
+}
+
+fs::path temp_dir() {
+  const fs::path d = fs::temp_directory_path() / ("explora_cli_test_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+
+TEST(Cli, ListShowsStrategiesBackEndsAndScenarios) {
+  const Output o = run("list --fields");
+  EXPECT_EQ(o.status, 0) << o.text;
+  for (const char* s : {"nearest-frontier", "none", "small", "blocks", "rooms", "planner.path_cost.inflate_cells"})
+    EXPECT_NE(o.text.find(s), std::string::npos) << s;
+}
+
+TEST(Cli, RunPrintsJsonAndRecordsTheTrialOnce) {
+  const fs::path db = temp_dir() / "run.db";
+  fs::remove(db);
+  const Output first = run("run small --robots 1 --seed 3 --db " + db.string() + " --json");
+  ASSERT_EQ(first.status, 0) << first.text;
+  const auto j = nlohmann::json::parse(first.text);
+  for (const char* k : {"trial_id", "status", "termination", "exploration_time_s", "steps", "explored_fraction",
+                        "path_length_m"})
+    EXPECT_TRUE(j.contains(k)) << k;
+  EXPECT_EQ(j["status"], "finished");
+  EXPECT_EQ(j["already_recorded"], false);
+  EXPECT_GE(j["explored_fraction"].get<double>(), 0.95);
+
+  // the same inputs are the same trial: it is read back, not run again
+  const Output again = run("run small --robots 1 --seed 3 --db " + db.string() + " --json");
+  ASSERT_EQ(again.status, 0) << again.text;
+  const auto k = nlohmann::json::parse(again.text);
+  EXPECT_EQ(k["already_recorded"], true);
+  EXPECT_EQ(k["trial_id"], j["trial_id"]);
+  EXPECT_EQ(k["steps"], j["steps"]);
+  EXPECT_EQ(k["exploration_time_s"], j["exploration_time_s"]);
+
+  const Output summary = run("summary " + db.string());
+  EXPECT_EQ(summary.status, 0) << summary.text;
+  EXPECT_NE(summary.text.find(j["trial_id"].get<std::string>()), std::string::npos);
+  EXPECT_NE(summary.text.find("1 trials, 0 failed"), std::string::npos) << summary.text;
+}
+
+TEST(Cli, SetOverrideReachesTheTrial) {
+  const fs::path db = temp_dir() / "set.db";
+  fs::remove(db);
+  const Output o = run("run small --set simulation.max_steps=10 --db " + db.string() + " --json");
+  ASSERT_EQ(o.status, 0) << o.text;
+  const auto j = nlohmann::json::parse(o.text);
+  EXPECT_EQ(j["steps"], 10);
+  EXPECT_EQ(j["termination"], "step_cap");
+}
+
+TEST(Cli, BadInputGivesExitTwoAndAPreciseMessage) {
+  const fs::path dir = temp_dir();
+  const Output unknown = run("run small --set laser.beamz=3 --db " + (dir / "x.db").string());
+  EXPECT_EQ(unknown.status, 2);
+  EXPECT_NE(unknown.text.find("laser.beamz"), std::string::npos) << unknown.text;
+  EXPECT_NE(unknown.text.find("unknown key"), std::string::npos) << unknown.text;
+
+  const fs::path bad = dir / "bad.yaml";
+  std::ofstream(bad) << "name: bad\nbounds: [0, 0, 10, 10]\nwalls: [[0, 0, 10, 0]]\nrobots: {starts: [[1, 1, zero]]}\n";
+  const Output check = run("scenario check " + bad.string());
+  EXPECT_EQ(check.status, 2);
+  EXPECT_NE(check.text.find(bad.string() + ":4:"), std::string::npos) << check.text;
+
+  const Output missing = run("scenario check " + (dir / "nope.yaml").string());
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.text.find("nope.yaml"), std::string::npos) << missing.text;
+
+  const Output planner = run("run small --planner teleport --db " + (dir / "y.db").string());
+  EXPECT_EQ(planner.status, 2);
+  EXPECT_NE(planner.text.find("teleport"), std::string::npos) << planner.text;
+}
+
+TEST(Cli, ScenarioCheckDescribesBundledScenarios) {
+  for (const char* name : {"small", "blocks", "rooms"}) {
+    const Output o = run(std::string("scenario check ") + name);
+    EXPECT_EQ(o.status, 0) << o.text;
+    EXPECT_NE(o.text.find("landmarks"), std::string::npos);
+  }
+}
+
+}  // namespace

@@ -1,0 +1,150 @@
+#include "explora/config.h"
+
+#include <gtest/gtest.h>
+
+namespace explora {
+namespace {
+
+TEST(Config, DefaultsAreValid) {
+  TrialConfig config;
+  Validator check;
+  config.validate(check);
+  for (const auto& i : check.issues()) ADD_FAILURE() << i.field << " = " << i.value << ": " << i.rule;
+  EXPECT_TRUE(check.ok());
+}
+
+TEST(Config, DefaultsMatchTheReferenceTable) {
+  // reference section 6, the original tool's defaults
+  const TrialConfig c;
+  EXPECT_EQ(c.simulation.dt, 0.5);
+  EXPECT_EQ(c.simulation.max_steps, 20000);
+  EXPECT_EQ(c.robot.v_max, 0.35);
+  EXPECT_EQ(c.robot.w_max, 0.25);
+  EXPECT_EQ(c.odometry.alpha1, 0.04);
+  EXPECT_EQ(c.laser.beams, 300);
+  EXPECT_EQ(c.laser.range_max, 6.0);
+  EXPECT_EQ(c.camera.focal_px, 300.0);
+  EXPECT_EQ(c.camera.baseline, 0.1);
+  EXPECT_EQ(c.grid.resolution, 0.1);
+  EXPECT_EQ(c.planner.replanning_period, 15.0);
+  EXPECT_EQ(c.planner.path_cost.inflate_cells, 3);
+  EXPECT_EQ(c.planner.cluster_min_size, 6);
+}
+
+TEST(Config, YamlOverridesOnlyTheGivenFields) {
+  TrialConfig c;
+  apply_config_yaml(c, "robots: 3\nlaser:\n  beams: 180\n  range_max: 8\nrobot:\n  footprint: [-0.2, 0.2, 0.2, 0.2, 0.2, -0.2]\n",
+                    "test.yaml");
+  EXPECT_EQ(c.robots, 3);
+  EXPECT_EQ(c.laser.beams, 180);
+  EXPECT_EQ(c.laser.range_max, 8.0);
+  EXPECT_EQ(c.laser.sigma, 0.1);  // untouched
+  EXPECT_EQ(c.robot.footprint.size(), 6u);
+}
+
+TEST(Config, UnknownKeyNamesFileLineColumnAndKnownKeys) {
+  TrialConfig c;
+  try {
+    apply_config_yaml(c, "robots: 2\nlaser:\n  beams: 10\n  bemas: 3\n", "cfg.yaml");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().file, "cfg.yaml");
+    EXPECT_EQ(e.where().line, 4);
+    EXPECT_EQ(e.where().column, 3);
+    EXPECT_EQ(e.key(), "laser.bemas");
+    EXPECT_EQ(e.value(), "3");
+    EXPECT_NE(e.rule().find("unknown key"), std::string::npos);
+    EXPECT_NE(e.rule().find("beams"), std::string::npos);
+  }
+}
+
+TEST(Config, WrongTypeIsRefused) {
+  TrialConfig c;
+  try {
+    apply_config_yaml(c, "laser:\n  beams: many\n", "cfg.yaml");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "laser.beams");
+    EXPECT_EQ(e.value(), "many");
+    EXPECT_EQ(e.where().line, 2);
+    EXPECT_NE(std::string(e.what()).find("must be an integer"), std::string::npos);
+  }
+  EXPECT_THROW(apply_config_yaml(c, "laser: 3\n", "cfg.yaml"), InputError);
+  EXPECT_THROW(apply_config_yaml(c, "robot:\n  footprint: [1, x]\n", "cfg.yaml"), InputError);
+  EXPECT_THROW(apply_config_yaml(c, "seed: -4\n", "cfg.yaml"), InputError);
+  EXPECT_THROW(apply_config_yaml(c, "laser: {beams: [\n", "cfg.yaml"), InputError);  // syntax
+}
+
+TEST(Config, OverridesReachNestedFields) {
+  TrialConfig c;
+  apply_config_override(c, "planner.path_cost.inflate_cells=5");
+  apply_config_override(c, "odometry.noise_form=variance");
+  apply_config_override(c, "robot.footprint=[-0.1, 0.1, 0.1, 0.1, 0.1, -0.1]");
+  EXPECT_EQ(c.planner.path_cost.inflate_cells, 5);
+  EXPECT_EQ(c.odometry.noise_form, "variance");
+  EXPECT_EQ(c.robot.footprint.size(), 6u);
+  try {
+    apply_config_override(c, "laser.beamz=3");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().file, "--set");
+    EXPECT_EQ(e.key(), "laser.beamz");
+  }
+  EXPECT_THROW(apply_config_override(c, "no-equals-sign"), InputError);
+  EXPECT_THROW(apply_config_override(c, "laser..beams=3"), InputError);
+}
+
+TEST(Config, ValidationLocatesTheFieldThroughProvenance) {
+  TrialConfig c;
+  ConfigProvenance where;
+  apply_config_yaml(c, "simulation:\n  dt: -1\n", "bad.yaml", &where);
+  try {
+    validate_config(c, where);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().file, "bad.yaml");
+    EXPECT_EQ(e.where().line, 2);
+    EXPECT_EQ(e.key(), "simulation.dt");
+    EXPECT_EQ(e.value(), "-1");
+    EXPECT_EQ(e.rule(), "must be > 0");
+  }
+  TrialConfig d;
+  d.planner.name = "no-such-strategy";
+  EXPECT_THROW(validate_config(d), InputError);
+  d = TrialConfig{};
+  d.slam.backend = "magic";
+  EXPECT_THROW(validate_config(d), InputError);
+}
+
+TEST(Config, JsonRoundTripKeepsEveryField) {
+  TrialConfig c;
+  c.robots = 4;
+  c.seed = 0xfedcba9876543210ULL;  // above 2^63: must survive as unsigned
+  c.laser.sigma = 0.123456789012345;
+  c.odometry.noise_form = "variance";
+  c.robot.footprint = {-1, 1, 1, 1, 0, -1};
+  const auto json = config_to_json(c);
+  const TrialConfig back = config_from_json(json);
+  EXPECT_EQ(config_to_json(back).dump(), json.dump());
+  EXPECT_EQ(back.seed, c.seed);
+  EXPECT_EQ(back.laser.sigma, c.laser.sigma);
+}
+
+TEST(Config, DescribeListsEveryFieldWithUnits) {
+  const auto fields = describe_config(TrialConfig{});
+  bool found = false;
+  for (const auto& f : fields) {
+    EXPECT_FALSE(f.doc.empty()) << f.path;
+    if (f.path == "planner.path_cost.inflate_cells") {
+      found = true;
+      EXPECT_EQ(f.type, "int");
+      EXPECT_EQ(f.value, "3");
+      EXPECT_EQ(f.unit, "cells");
+    }
+  }
+  EXPECT_TRUE(found);
+  EXPECT_GT(fields.size(), 60u);
+}
+
+}  // namespace
+}  // namespace explora

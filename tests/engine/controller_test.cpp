@@ -1,0 +1,162 @@
+#include "explora/controller.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace explora {
+namespace {
+
+constexpr double kVMax = 0.35, kWMax = 0.25;
+
+OccupancyGrid free_grid(int width, int height) {
+  GridGeometry g;
+  g.resolution = 0.1;
+  g.width = width;
+  g.height = height;
+  OccupancyGrid grid(g, GridConfig{});
+  for (int c = 0; c < g.size(); ++c) grid.set_state(c, CellState::kFree);
+  return grid;
+}
+
+TEST(ControllerConfig, Validates) {
+  Validator ok;
+  ControllerConfig{}.validate(ok);
+  EXPECT_TRUE(ok.ok());
+  ControllerConfig bad;
+  bad.window_cells = 8;
+  bad.avoid_sigma = 0;
+  bad.k_turn = -1;
+  Validator check;
+  bad.validate(check);
+  EXPECT_EQ(check.issues().size(), 3u);
+}
+
+TEST(UnicycleLaw, SignsAndClamps) {
+  const ControllerConfig config;
+  const Pose2 pose{0, 0, 0};
+  VelocityCommand ahead = unicycle_law(pose, {1, 0}, config, kVMax, kWMax);
+  EXPECT_DOUBLE_EQ(ahead.w, 0.0);
+  EXPECT_DOUBLE_EQ(ahead.v, kVMax);
+
+  VelocityCommand left = unicycle_law(pose, {0, 1}, config, kVMax, kWMax);
+  EXPECT_DOUBLE_EQ(left.w, kWMax);  // 0.9 * pi/2 clamped
+  EXPECT_NEAR(left.v, kVMax / (6.0 * kPi / 2 + 1.0), 1e-12);
+  EXPECT_DOUBLE_EQ(unicycle_law(pose, {0, -1}, config, kVMax, kWMax).w, -kWMax);
+
+  VelocityCommand slight = unicycle_law(pose, {std::cos(0.1), std::sin(0.1)}, config, kVMax, kWMax);
+  EXPECT_NEAR(slight.w, 0.09, 1e-12);
+  EXPECT_NEAR(slight.v, kVMax / 1.6, 1e-12);
+
+  // the angle is wrapped: heading almost -pi, target almost +pi is a 0.1 rad turn, not a circle
+  VelocityCommand wrapped = unicycle_law({0, 0, -kPi + 0.05}, {std::cos(kPi - 0.05), std::sin(kPi - 0.05)}, config,
+                                         kVMax, kWMax);
+  EXPECT_NEAR(wrapped.w, -0.09, 1e-9);
+  EXPECT_EQ(unicycle_law(pose, {0, 0}, config, kVMax, kWMax).v, 0.0);
+}
+
+TEST(SteerTo, OpenSpaceHeadsTowardTheGoal) {
+  const OccupancyGrid grid = free_grid(40, 40);
+  const ControllerConfig config;
+  const Pose2 pose{2.05, 2.05, 0.0};
+  ControlOutput ahead = steer_to(grid, pose, {3.5, 2.05}, config, kVMax, kWMax);
+  EXPECT_FALSE(ahead.local_minimum);
+  EXPECT_NEAR(ahead.command.w, 0.0, 1e-9);
+  EXPECT_NEAR(ahead.command.v, kVMax, 1e-9);
+  EXPECT_EQ(ahead.carrot, Eigen::Vector2d(3.5, 2.05));
+
+  ControlOutput left = steer_to(grid, pose, {2.05, 3.5}, config, kVMax, kWMax);
+  EXPECT_FALSE(left.local_minimum);
+  EXPECT_DOUBLE_EQ(left.command.w, kWMax);
+  ControlOutput right = steer_to(grid, pose, {2.5, 1.0}, config, kVMax, kWMax);
+  EXPECT_LT(right.command.w, 0.0);
+  // a far goal still gives a direction
+  ControlOutput far = steer_to(grid, pose, {500.0, 2.05}, config, kVMax, kWMax);
+  EXPECT_FALSE(far.local_minimum);
+  EXPECT_NEAR(far.command.w, 0.0, 1e-9);
+}
+
+TEST(SteerTo, TurnsAwayFromAWall) {
+  OccupancyGrid grid = free_grid(40, 40);
+  const GridGeometry& g = grid.geometry();
+  for (int x = 0; x < 40; ++x) grid.set_state(g.index(x, 22), CellState::kOccupied);  // 2 cells to the left
+  const ControllerConfig config;
+  const Pose2 pose{2.05, 2.05, 0.0};
+  ControlOutput out = steer_to(grid, pose, {3.5, 2.05}, config, kVMax, kWMax);
+  EXPECT_FALSE(out.local_minimum);
+  EXPECT_LT(out.command.w, 0.0);
+  EXPECT_GT(out.command.v, 0.0);
+}
+
+TEST(SteerTo, LocalMinimumStopsButTurnsTowardTheGoal) {
+  const OccupancyGrid grid = free_grid(40, 40);
+  const ControllerConfig config;
+  // the goal is the robot's own cell: the minimum sits at the window centre
+  ControlOutput out = steer_to(grid, {2.05, 2.05, 0.0}, {2.05, 2.09}, config, kVMax, kWMax);
+  EXPECT_TRUE(out.local_minimum);
+  EXPECT_EQ(out.command.v, 0.0);
+  EXPECT_DOUBLE_EQ(out.command.w, kWMax);
+}
+
+TEST(ChooseCarrot, FarthestPathCellInSight) {
+  OccupancyGrid grid = free_grid(30, 30);
+  const GridGeometry& g = grid.geometry();
+  // an L-shaped path: east along y = 15 to x = 10, then north along x = 10
+  std::vector<int> path;
+  for (int x = 5; x <= 10; ++x) path.push_back(g.index(x, 15));
+  for (int y = 16; y <= 28; ++y) path.push_back(g.index(10, y));
+  const ControllerConfig config;
+  const Pose2 pose{0.55, 1.55, 0.0};
+
+  // open space: 1.5 m along the path (x = 5..10 is 0.5 m, then 1 m north)
+  const Eigen::Vector2d open = choose_carrot(grid, pose, path, config);
+  EXPECT_NEAR((open - g.cell_center(10, 25)).norm(), 0.0, 0.11);
+
+  // a block hides the northern leg: the carrot stays at the corner
+  for (int y = 16; y <= 29; ++y)
+    for (int x = 6; x <= 9; ++x) grid.set_state(g.index(x, y), CellState::kOccupied);
+  const Eigen::Vector2d corner = choose_carrot(grid, pose, path, config);
+  EXPECT_EQ(corner, g.cell_center(10, 15));
+
+  // unknown cells do not block sight
+  for (int y = 16; y <= 29; ++y)
+    for (int x = 6; x <= 9; ++x) grid.set_state(g.index(x, y), CellState::kUnknown);
+  EXPECT_EQ(choose_carrot(grid, pose, path, config), open);
+}
+
+TEST(ChooseCarrot, ResumesFromTheNearestPathCell) {
+  const OccupancyGrid grid = free_grid(60, 10);
+  const GridGeometry& g = grid.geometry();
+  std::vector<int> path;
+  for (int x = 0; x < 60; ++x) path.push_back(g.index(x, 5));
+  ControllerConfig config;
+  config.carrot_distance = 0.5;
+  // the robot has already driven to x = 20
+  const Eigen::Vector2d carrot = choose_carrot(grid, {2.05, 0.55, 0.0}, path, config);
+  EXPECT_NEAR(carrot.x(), g.cell_center(25, 5).x(), 0.11);
+}
+
+TEST(FollowPath, ReportsGoalReachedNearTheEnd) {
+  const OccupancyGrid grid = free_grid(40, 40);
+  const GridGeometry& g = grid.geometry();
+  std::vector<int> path;
+  for (int x = 5; x <= 30; ++x) path.push_back(g.index(x, 20));
+  const ControllerConfig config;
+
+  ControlOutput far = follow_path(grid, {0.55, 2.05, 0.0}, path, config, kVMax, kWMax);
+  EXPECT_FALSE(far.goal_reached);
+  EXPECT_GT(far.command.v, 0.0);
+  EXPECT_NEAR(far.command.w, 0.0, 1e-9);
+
+  ControlOutput near = follow_path(grid, {2.83, 2.05, 0.0}, path, config, kVMax, kWMax);  // 2.2 cells away
+  EXPECT_TRUE(near.goal_reached);
+  EXPECT_EQ(near.command.v, 0.0);
+  EXPECT_EQ(near.command.w, 0.0);
+
+  ControlOutput none = follow_path(grid, {1.0, 1.0, 0.0}, {}, config, kVMax, kWMax);
+  EXPECT_TRUE(none.goal_reached);
+  EXPECT_EQ(none.command.v, 0.0);
+}
+
+}  // namespace
+}  // namespace explora

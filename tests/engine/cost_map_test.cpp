@@ -1,0 +1,217 @@
+#include "explora/cost_map.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+
+namespace explora {
+namespace {
+
+// counting model: a forced free cell reads 0 %, an occupied one 100 %, which keeps the
+// penalties easy to compute by hand
+OccupancyGrid make_grid(int width, int height, CellState fill_state) {
+  GridGeometry g;
+  g.resolution = 0.1;
+  g.width = width;
+  g.height = height;
+  GridConfig config;
+  config.model = "counting";
+  OccupancyGrid grid(g, config);
+  for (int c = 0; c < g.size(); ++c) grid.set_state(c, fill_state);
+  return grid;
+}
+
+PathCostConfig plain() {
+  PathCostConfig config;
+  config.proximity_weight = 0;
+  config.inflated_cost = 0;
+  config.inflate_cells = 1;
+  return config;
+}
+
+TEST(PathCostConfig, Validates) {
+  Validator ok;
+  PathCostConfig{}.validate(ok);
+  EXPECT_TRUE(ok.ok());
+  PathCostConfig bad;
+  bad.inflate_cells = -1;
+  bad.straight_cost = 0;
+  Validator check;
+  bad.validate(check);
+  EXPECT_EQ(check.issues().size(), 2u);
+}
+
+TEST(CostMap, OctileCostsOnAFreeGrid) {
+  const OccupancyGrid grid = make_grid(5, 4, CellState::kFree);
+  const GridGeometry& g = grid.geometry();
+  CostMap map;
+  map.compute(grid, g.index(1, 1), plain());
+  EXPECT_EQ(map.start(), g.index(1, 1));
+  for (int c = 0; c < g.size(); ++c) {
+    const int dx = std::abs(g.cell_x(c) - 1), dy = std::abs(g.cell_y(c) - 1);
+    EXPECT_DOUBLE_EQ(map.cost(c), 142.0 * std::min(dx, dy) + 100.0 * (std::max(dx, dy) - std::min(dx, dy)));
+  }
+}
+
+TEST(CostMap, ProximityPenaltyCountsOutsideCellsAsOccupied) {
+  const OccupancyGrid grid = make_grid(5, 5, CellState::kFree);
+  const GridGeometry& g = grid.geometry();
+  PathCostConfig config = plain();
+  config.proximity_weight = 100;
+  CostMap map;
+  map.compute(grid, g.index(2, 2), config);
+  // (2, 3): its 3x3 window is inside the grid and free
+  EXPECT_NEAR(map.cost(g.index(2, 3)), 100.0, 1e-3);
+  // (2, 4): 3 of its 9 window cells lie outside: 100 x (300 / 9)
+  EXPECT_NEAR(map.cost(g.index(2, 4)), 200.0 + 100.0 * 300.0 / 9.0, 1e-2);
+  // (4, 4) by the diagonal: 5 of 9 outside
+  EXPECT_NEAR(map.cost(g.index(4, 4)), 284.0 + 100.0 * 500.0 / 9.0, 1e-2);
+
+  // inflation: every cell of a (2r+1)^2 window touching an occupied cell pays inflated_cost
+  OccupancyGrid walled = make_grid(7, 7, CellState::kFree);
+  const GridGeometry& w = walled.geometry();
+  walled.set_state(w.index(5, 3), CellState::kOccupied);
+  config.proximity_weight = 0;
+  config.inflated_cost = 2000;
+  map.compute(walled, w.index(3, 3), config);
+  EXPECT_NEAR(map.cost(w.index(2, 3)), 100.0, 1e-3);
+  EXPECT_NEAR(map.cost(w.index(4, 3)), 2100.0, 1e-3);
+}
+
+TEST(CostMap, FullyUnknownSurroundingsCostAbout5000) {
+  OccupancyGrid grid = make_grid(9, 9, CellState::kUnknown);
+  const GridGeometry& g = grid.geometry();
+  // a free line through unknown space: each window holds 7 free cells of 49 with r = 3
+  for (int x = 0; x < 9; ++x) grid.set_state(g.index(x, 4), CellState::kFree);
+  PathCostConfig config;
+  config.inflated_cost = 0;
+  CostMap map;
+  map.compute(grid, g.index(4, 4), config);
+  EXPECT_NEAR(map.cost(g.index(5, 4)) - 100.0, 100.0 * 50.0 * 42.0 / 49.0, 1e-2);
+  EXPECT_FALSE(map.reachable(g.index(4, 5)));  // unknown cells are not traversable
+}
+
+TEST(CostMap, BlockedCellsAreUnreachable) {
+  OccupancyGrid grid = make_grid(6, 5, CellState::kFree);
+  const GridGeometry& g = grid.geometry();
+  for (int y = 0; y < 5; ++y) grid.set_state(g.index(3, y), CellState::kOccupied);
+  CostMap map;
+  map.compute(grid, g.index(0, 2), plain());
+  for (int c = 0; c < g.size(); ++c) EXPECT_EQ(map.reachable(c), g.cell_x(c) < 3) << c;
+  EXPECT_TRUE(map.path_to(g.index(5, 2)).empty());
+}
+
+TEST(CostMap, NoCornerCutting) {
+  OccupancyGrid grid = make_grid(3, 3, CellState::kFree);
+  const GridGeometry& g = grid.geometry();
+  grid.set_state(g.index(1, 0), CellState::kOccupied);
+  CostMap map;
+  map.compute(grid, g.index(0, 0), plain());
+  EXPECT_DOUBLE_EQ(map.cost(g.index(1, 1)), 142.0);  // one blocked neighbour: diagonal allowed
+  grid.set_state(g.index(0, 1), CellState::kOccupied);
+  map.compute(grid, g.index(0, 0), plain());
+  EXPECT_FALSE(map.reachable(g.index(1, 1)));  // squeezing between two blocked cells
+  EXPECT_TRUE(map.reachable(g.index(0, 0)));
+}
+
+TEST(CostMap, StartCellIsAlwaysExpanded) {
+  OccupancyGrid grid = make_grid(4, 4, CellState::kFree);
+  const GridGeometry& g = grid.geometry();
+  grid.set_state(g.index(1, 1), CellState::kUnknown);
+  CostMap map;
+  map.compute(grid, g.index(1, 1), plain());
+  EXPECT_DOUBLE_EQ(map.cost(g.index(1, 1)), 0.0);
+  EXPECT_DOUBLE_EQ(map.cost(g.index(3, 1)), 200.0);
+}
+
+TEST(CostMap, EarlyStopSettlesTheNearestTargetFirst) {
+  const OccupancyGrid grid = make_grid(8, 8, CellState::kFree);
+  const GridGeometry& g = grid.geometry();
+  std::vector<std::uint8_t> targets(static_cast<std::size_t>(g.size()), 0);
+  const int far = g.index(7, 0), near = g.index(0, 3);
+  targets[static_cast<std::size_t>(far)] = 1;
+  targets[static_cast<std::size_t>(near)] = 1;
+  CostMap map;
+  map.compute(grid, g.index(0, 0), plain(), targets, 1);
+  EXPECT_EQ(map.settled_targets(), std::vector<int>{near});
+  EXPECT_DOUBLE_EQ(map.max_target_cost(), 300.0);
+  EXPECT_FALSE(map.reachable(far));  // not settled: no tentative cost is reported
+  EXPECT_FALSE(map.reachable(g.index(7, 7)));
+  EXPECT_EQ(map.path_to(near).size(), 4u);
+
+  map.compute(grid, g.index(0, 0), plain(), targets, 0);
+  EXPECT_EQ(map.settled_targets(), (std::vector<int>{near, far}));
+  EXPECT_DOUBLE_EQ(map.max_target_cost(), 700.0);
+  map.compute(grid, g.index(0, 0), plain(), targets, 5);  // more than marked: all of them
+  EXPECT_EQ(map.settled_targets().size(), 2u);
+
+  // an unreachable target: the search runs to exhaustion
+  OccupancyGrid walled = make_grid(8, 8, CellState::kFree);
+  for (int y = 0; y < 8; ++y) walled.set_state(g.index(5, y), CellState::kOccupied);
+  map.compute(walled, g.index(0, 0), plain(), targets, 0);
+  EXPECT_EQ(map.settled_targets(), std::vector<int>{near});
+  EXPECT_TRUE(map.reachable(g.index(4, 7)));
+  map.compute(walled, g.index(0, 0), plain());
+  EXPECT_TRUE(map.settled_targets().empty());
+  EXPECT_DOUBLE_EQ(map.max_target_cost(), 0.0);
+}
+
+TEST(CostMap, PathIsConnectedFromStartToGoal) {
+  OccupancyGrid grid = make_grid(12, 10, CellState::kFree);
+  const GridGeometry& g = grid.geometry();
+  for (int y = 0; y < 8; ++y) grid.set_state(g.index(6, y), CellState::kOccupied);
+  CostMap map;
+  const int start = g.index(1, 1), goal = g.index(10, 2);
+  map.compute(grid, start, PathCostConfig{});
+  const std::vector<int> path = map.path_to(goal);
+  ASSERT_GE(path.size(), 2u);
+  EXPECT_EQ(path.front(), start);
+  EXPECT_EQ(path.back(), goal);
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const int dx = std::abs(g.cell_x(path[i]) - g.cell_x(path[i - 1]));
+    const int dy = std::abs(g.cell_y(path[i]) - g.cell_y(path[i - 1]));
+    EXPECT_EQ(std::max(dx, dy), 1);
+    EXPECT_EQ(grid.state(path[i]), CellState::kFree);
+    EXPECT_LT(map.cost(path[i - 1]), map.cost(path[i]));
+  }
+  EXPECT_EQ(map.path_to(start), std::vector<int>{start});
+}
+
+TEST(CostMap, PenaltiesKeepAPathInTheCorridorCentre) {
+  // corridor y = 1..5 between walls at y = 0 and y = 6
+  OccupancyGrid grid = make_grid(24, 7, CellState::kFree);
+  const GridGeometry& g = grid.geometry();
+  for (int x = 0; x < 24; ++x) {
+    grid.set_state(g.index(x, 0), CellState::kOccupied);
+    grid.set_state(g.index(x, 6), CellState::kOccupied);
+  }
+  PathCostConfig config;
+  config.inflate_cells = 2;
+  CostMap map;
+  map.compute(grid, g.index(2, 1), config);
+  const std::vector<int> path = map.path_to(g.index(21, 1));
+  ASSERT_FALSE(path.empty());
+  for (int c : path) {
+    if (g.cell_x(c) >= 6 && g.cell_x(c) <= 17) {
+      EXPECT_EQ(g.cell_y(c), 3) << g.cell_x(c);
+    }
+  }
+  // without penalties the straight line along the wall is as cheap as anything
+  map.compute(grid, g.index(2, 1), plain());
+  EXPECT_DOUBLE_EQ(map.cost(g.index(21, 1)), 1900.0);
+}
+
+TEST(CostMap, ReusedObjectGivesTheSameAnswer) {
+  OccupancyGrid grid = make_grid(16, 16, CellState::kFree);
+  const GridGeometry& g = grid.geometry();
+  grid.set_state(g.index(8, 8), CellState::kOccupied);
+  CostMap a, b;
+  a.compute(grid, g.index(0, 0), PathCostConfig{});
+  b.compute(grid, g.index(15, 15), PathCostConfig{});
+  b.compute(grid, g.index(0, 0), PathCostConfig{});
+  for (int c = 0; c < g.size(); ++c) EXPECT_EQ(a.cost(c), b.cost(c));
+}
+
+}  // namespace
+}  // namespace explora

@@ -1,0 +1,122 @@
+// Full trials on the bundled `small` scenario, recorded in real SQLite files.
+#include "explora/trial.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "explora/store.h"
+
+namespace explora {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path temp_db(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("explora_trial_test_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path p = dir / name;
+  fs::remove(p);
+  return p;
+}
+
+TrialConfig small_config(int robots, std::uint64_t seed) {
+  TrialConfig c;
+  c.robots = robots;
+  c.seed = seed;
+  return c;
+}
+
+class SmallTrial : public ::testing::TestWithParam<int> {};
+
+TEST_P(SmallTrial, ExploresAlmostAllReachableFreeSpace) {
+  const Scenario scenario = load_scenario("small");
+  const TrialConfig config = small_config(GetParam(), 1);
+  const fs::path db = temp_db("small_" + std::to_string(GetParam()) + ".db");
+  auto store = Store::open(db.string(), OpenMode::kReadWrite);
+  auto recorder = store->make_recorder();
+  Trial trial(scenario, config);
+  const TrialResult r = trial.run(recorder.get());
+  EXPECT_EQ(r.status, "finished") << r.reason;
+  EXPECT_EQ(r.termination, "done") << r.reason;
+  EXPECT_GE(r.metrics.explored_fraction, 0.95);
+  EXPECT_GT(r.metrics.occupancy_accuracy, 0.95);
+  EXPECT_LT(r.metrics.steps, config.simulation.max_steps);
+  EXPECT_EQ(r.metrics.exploration_time_s, r.metrics.steps * config.simulation.dt);
+  ASSERT_EQ(r.metrics.path_length_m.size(), static_cast<std::size_t>(GetParam()));
+  for (double l : r.metrics.path_length_m) EXPECT_GT(l, 1.0);
+
+  // what the store holds is what the trial did
+  const auto stored = store->trial(trial.info().trial_id);
+  ASSERT_TRUE(stored);
+  EXPECT_EQ(stored->status, "finished");
+  EXPECT_EQ(stored->steps, r.metrics.steps);
+  const auto steps = store->robot_steps(trial.info().trial_id);
+  EXPECT_EQ(steps.size(), static_cast<std::size_t>(r.metrics.steps * GetParam()));
+  const auto team = store->team_steps(trial.info().trial_id);
+  ASSERT_EQ(team.size(), static_cast<std::size_t>(r.metrics.steps));
+  EXPECT_DOUBLE_EQ(team.back().record.explored_fraction, r.metrics.explored_fraction);
+  for (std::size_t i = 1; i < team.size(); ++i)
+    EXPECT_GE(team[i].record.explored_fraction, team[i - 1].record.explored_fraction);  // knowledge only grows
+  EXPECT_FALSE(store->grids(trial.info().trial_id).empty());
+  bool end_event = false;
+  for (const auto& e : store->events(trial.info().trial_id)) end_event = end_event || e.type == "END";
+  EXPECT_TRUE(end_event);
+}
+
+INSTANTIATE_TEST_SUITE_P(Robots, SmallTrial, ::testing::Values(1, 3));
+
+TEST(Trial, SameSeedSameDatabaseContentOtherSeedDiffers) {
+  const Scenario scenario = load_scenario("small");
+  auto run_into = [&](const std::string& name, std::uint64_t seed) {
+    const fs::path db = temp_db(name);
+    auto store = Store::open(db.string(), OpenMode::kReadWrite);
+    auto recorder = store->make_recorder();
+    Trial trial(scenario, small_config(2, seed));
+    trial.run(recorder.get());
+    return std::make_pair(trial.info().trial_id, store->content_digest(trial.info().trial_id));
+  };
+  const auto a = run_into("det_a.db", 7);
+  const auto b = run_into("det_b.db", 7);
+  const auto c = run_into("det_c.db", 8);
+  EXPECT_EQ(a.first, b.first);
+  EXPECT_EQ(a.second, b.second);
+  EXPECT_NE(a.first, c.first);
+  EXPECT_NE(a.second, c.second);
+}
+
+TEST(Trial, TrialIdDependsOnScenarioContentAndConfiguration) {
+  const Scenario small = load_scenario("small");
+  const Scenario blocks = load_scenario("blocks");
+  TrialConfig c;
+  EXPECT_EQ(make_trial_id(small, c), make_trial_id(small, c));
+  EXPECT_NE(make_trial_id(small, c), make_trial_id(blocks, c));
+  TrialConfig d = c;
+  d.laser.beams = 299;
+  EXPECT_NE(make_trial_id(small, c), make_trial_id(small, d));
+  EXPECT_EQ(make_trial_id(small, c).size(), 16u);
+}
+
+TEST(Trial, StepCapEndsATrialThatNeverFinishes) {
+  const Scenario scenario = load_scenario("small");
+  TrialConfig c = small_config(1, 1);
+  c.simulation.max_steps = 25;
+  const TrialResult r = run_trial(scenario, c);
+  EXPECT_EQ(r.status, "finished");
+  EXPECT_EQ(r.termination, "step_cap");
+  EXPECT_EQ(r.metrics.steps, 25);
+  EXPECT_LT(r.metrics.explored_fraction, 0.95);
+}
+
+TEST(Trial, BadConfigurationIsRefusedBeforeAnyStep) {
+  const Scenario scenario = load_scenario("small");
+  TrialConfig c;
+  c.robots = 9;  // small has fewer fixed starts
+  EXPECT_THROW(Trial(scenario, c), InputError);
+  c = TrialConfig{};
+  c.laser.beams = 0;
+  EXPECT_THROW(Trial(scenario, c), InputError);
+}
+
+}  // namespace
+}  // namespace explora

@@ -1,0 +1,216 @@
+#include "explora/world.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "explora/rng.h"
+
+namespace explora {
+namespace {
+
+std::vector<Segment> box_walls(double x0, double y0, double x1, double y1) {
+  return {{{x0, y0}, {x1, y0}}, {{x1, y0}, {x1, y1}}, {{x1, y1}, {x0, y1}}, {{x0, y1}, {x0, y0}}};
+}
+
+Scenario box_scenario(double w, double h) {
+  Scenario s;
+  s.name = "box";
+  s.bounds = {0.0, 0.0, w, h};
+  s.walls = box_walls(0.0, 0.0, w, h);
+  return s;
+}
+
+// the nearest hit over every segment, the reference the bucket walk must reproduce
+double brute_force_ray(const std::vector<Segment>& segs, const Eigen::Vector2d& o, double angle, double max_range) {
+  const Eigen::Vector2d d(std::cos(angle), std::sin(angle));
+  double best = max_range;
+  for (const Segment& s : segs) {
+    const double t = ray_segment_distance(o, d, s);
+    if (t >= 0.0 && t < best) best = t;
+  }
+  return best;
+}
+
+TEST(GridGeometry, CoveringAddsTheMarginOnEverySide) {
+  const GridGeometry g = GridGeometry::covering({0.0, 0.0, 38.0, 26.0}, 0.1, 8.0);
+  EXPECT_DOUBLE_EQ(g.origin_x, -8.0);
+  EXPECT_DOUBLE_EQ(g.origin_y, -8.0);
+  EXPECT_EQ(g.width, 540);
+  EXPECT_EQ(g.height, 420);
+  const GridGeometry h = GridGeometry::covering({0.0, 0.0, 1.05, 1.0}, 0.1, 0.0);
+  EXPECT_EQ(h.width, 11);  // a partial cell still gets covered
+  EXPECT_EQ(h.height, 10);
+}
+
+TEST(World, CastRayInABoxMatchesAnalyticDistances) {
+  const Scenario s = box_scenario(10.0, 8.0);
+  const World world(s, 0.1, 1.0);
+  const Eigen::Vector2d o(5.0, 4.0);
+  EXPECT_NEAR(world.cast_ray(o, 0.0, 20.0), 5.0, 1e-9);
+  EXPECT_NEAR(world.cast_ray(o, kPi / 2, 20.0), 4.0, 1e-9);
+  EXPECT_NEAR(world.cast_ray(o, kPi, 20.0), 5.0, 1e-9);
+  EXPECT_NEAR(world.cast_ray(o, -kPi / 2, 20.0), 4.0, 1e-9);
+  // 45 degrees meets the top wall y = 8 at x = 9
+  EXPECT_NEAR(world.cast_ray(o, kPi / 4, 20.0), 4.0 * std::sqrt(2.0), 1e-9);
+  // 30 degrees meets the right wall x = 10 at y = 4 + 5 tan(30)
+  EXPECT_NEAR(world.cast_ray(o, kPi / 6, 20.0), 5.0 / std::cos(kPi / 6), 1e-9);
+  // nothing within range
+  EXPECT_DOUBLE_EQ(world.cast_ray(o, 0.0, 3.0), 3.0);
+}
+
+TEST(World, CastRayHitsDiagonalWalls) {
+  Scenario s = box_scenario(10.0, 10.0);
+  s.walls.push_back({{1.0, 7.0}, {7.0, 1.0}});  // x + y = 8
+  const World world(s, 0.1, 0.5);
+  EXPECT_NEAR(world.cast_ray({1.0, 1.0}, kPi / 4, 20.0), 3.0 * std::sqrt(2.0), 1e-9);
+  // along +x from (1, 2) the wall is met at x = 6
+  EXPECT_NEAR(world.cast_ray({1.0, 2.0}, 0.0, 20.0), 5.0, 1e-9);
+}
+
+TEST(World, CastRayAgreesWithBruteForceAmongRandomWalls) {
+  Scenario s = box_scenario(20.0, 15.0);
+  Rng rng(11);
+  for (int i = 0; i < 60; ++i) {
+    const Eigen::Vector2d a(rng.uniform(0.0, 20.0), rng.uniform(0.0, 15.0));
+    const double ang = rng.uniform(-kPi, kPi), len = rng.uniform(0.2, 4.0);
+    s.walls.push_back({a, a + len * Eigen::Vector2d(std::cos(ang), std::sin(ang))});
+  }
+  // walls on bucket edges and through bucket corners
+  s.walls.push_back({{3.0, 2.0}, {3.0, 9.0}});
+  s.walls.push_back({{4.0, 4.0}, {9.0, 9.0}});
+  const World world(s, 0.1, 1.0);
+  const auto segs = s.all_segments();
+  for (int i = 0; i < 5000; ++i) {
+    const Eigen::Vector2d o(rng.uniform(0.0, 20.0), rng.uniform(0.0, 15.0));
+    const double ang = rng.uniform(-kPi, kPi);
+    ASSERT_NEAR(world.cast_ray(o, ang, 8.0), brute_force_ray(segs, o, ang, 8.0), 1e-9) << i;
+  }
+  // rays from integer points along the axes and diagonals, the bucket grid's worst case
+  for (int x = 1; x < 20; ++x)
+    for (int y = 1; y < 15; ++y)
+      for (int k = 0; k < 8; ++k)
+        ASSERT_NEAR(world.cast_ray({x, y}, k * kPi / 4, 30.0), brute_force_ray(segs, {x, y}, k * kPi / 4, 30.0), 1e-9);
+}
+
+TEST(World, LineOfSightBlockedByWallsExceptNearTheEnd) {
+  Scenario s = box_scenario(10.0, 10.0);
+  s.walls.push_back({{5.0, 2.0}, {5.0, 8.0}});
+  const World world(s, 0.1, 0.5);
+  EXPECT_FALSE(world.line_of_sight({2.0, 5.0}, {8.0, 5.0}, 0.0));
+  EXPECT_TRUE(world.line_of_sight({2.0, 5.0}, {4.0, 5.0}, 0.0));
+  EXPECT_TRUE(world.line_of_sight({2.0, 9.0}, {8.0, 9.0}, 0.0));  // passes above the wall's end
+  // a target on the wall is seen only when hits near it are ignored
+  EXPECT_FALSE(world.line_of_sight({2.0, 5.0}, {5.0, 5.0}, 0.0));
+  EXPECT_TRUE(world.line_of_sight({2.0, 5.0}, {5.0, 5.0}, 0.05));
+  // but the margin does not hide a wall well before the target
+  EXPECT_FALSE(world.line_of_sight({2.0, 5.0}, {5.2, 5.0}, 0.05));
+}
+
+TEST(World, FootprintCollidesWithWallsBoundsAndEnclosedWalls) {
+  Scenario s = box_scenario(10.0, 10.0);
+  s.walls.push_back({{7.0, 7.0}, {7.1, 7.1}});  // a short wall that fits inside the footprint
+  s.polygons.push_back({{2.0, 2.0}, {4.0, 2.0}, {4.0, 4.0}, {2.0, 4.0}});
+  const World world(s, 0.1, 0.5);
+  const std::vector<Eigen::Vector2d> fp = {{-0.25, 0.25}, {0.25, 0.25}, {0.25, -0.25}, {-0.25, -0.25}};
+  EXPECT_FALSE(world.footprint_collides({5.0, 5.0, 0.3}, fp));
+  EXPECT_TRUE(world.footprint_collides({9.8, 5.0, 0.0}, fp));        // crosses the right wall
+  EXPECT_FALSE(world.footprint_collides({9.7, 5.0, 0.0}, fp));       // 5 cm from it
+  EXPECT_TRUE(world.footprint_collides({9.7, 5.0, kPi / 4}, fp));    // rotated corner reaches it
+  EXPECT_TRUE(world.footprint_collides({7.05, 7.05, 0.0}, fp));      // wall wholly inside
+  EXPECT_TRUE(world.footprint_collides({3.0, 3.0, 0.0}, fp));        // inside the solid block
+  EXPECT_TRUE(world.footprint_collides({4.1, 3.0, 0.0}, fp));        // touching its edge
+  EXPECT_FALSE(world.footprint_collides({4.4, 3.0, 0.0}, fp));
+}
+
+TEST(World, FootprintOutsideBoundsCollides) {
+  Scenario s;
+  s.bounds = {0.0, 0.0, 10.0, 10.0};  // no walls at all
+  const World world(s, 0.1, 0.5);
+  const std::vector<Eigen::Vector2d> fp = {{-0.25, 0.25}, {0.25, 0.25}, {0.25, -0.25}, {-0.25, -0.25}};
+  EXPECT_FALSE(world.footprint_collides({5.0, 5.0, 0.0}, fp));
+  EXPECT_TRUE(world.footprint_collides({0.1, 5.0, 0.0}, fp));
+}
+
+TEST(World, ClearanceIsTheDistanceToTheNearestWall) {
+  Scenario s = box_scenario(20.0, 15.0);
+  s.walls.push_back({{6.0, 3.0}, {12.0, 9.0}});
+  const World world(s, 0.1, 0.5);
+  EXPECT_NEAR(world.clearance({10.0, 1.0}), 1.0, 1e-12);
+  // the diagonal wall lies on y = x - 3, |10 - 7.5 - 3| / sqrt(2) away
+  EXPECT_NEAR(world.clearance({10.0, 7.5}), 0.5 / std::sqrt(2.0), 1e-12);
+  Rng rng(5);
+  const auto segs = s.all_segments();
+  for (int i = 0; i < 2000; ++i) {
+    const Eigen::Vector2d p(rng.uniform(-1.0, 21.0), rng.uniform(-1.0, 16.0));
+    double best = 1e300;
+    for (const Segment& seg : segs) best = std::min(best, point_segment_distance(p, seg));
+    ASSERT_NEAR(world.clearance(p), best, 1e-12);
+  }
+}
+
+TEST(World, TruthRasterHasNoDiagonalLeaks) {
+  // a square room rotated by various angles inside an outer box: its inside must not be
+  // 8-connected to the outside through the rasterised walls
+  for (const double angle : {0.0, 0.3, kPi / 4, 1.1}) {
+    Scenario s = box_scenario(12.0, 12.0);
+    const Eigen::Vector2d c(6.0, 6.0);
+    std::vector<Eigen::Vector2d> corners;
+    for (int k = 0; k < 4; ++k) {
+      const double a = angle + kPi / 4 + k * kPi / 2;
+      corners.push_back(c + 3.0 * Eigen::Vector2d(std::cos(a), std::sin(a)));
+    }
+    for (int k = 0; k < 4; ++k) s.walls.push_back({corners[k], corners[(k + 1) % 4]});
+    const World world(s, 0.1, 1.0);
+    const GridGeometry& g = world.geometry();
+    const auto inside = world.reachable_free({{6.0, 6.0, 0.0}});
+    const auto outside = world.reachable_free({{0.5, 0.5, 0.0}});
+    int n_inside = 0, n_outside = 0;
+    for (int i = 0; i < g.size(); ++i) {
+      ASSERT_FALSE(inside[i] && outside[i]) << "leak at angle " << angle;
+      n_inside += inside[i];
+      n_outside += outside[i];
+    }
+    // the room is 18 m^2 (1800 cells) less its wall cells; the outside 144 - 18 m^2
+    EXPECT_GT(n_inside, 1500);
+    EXPECT_LT(n_inside, 1800);
+    EXPECT_GT(n_outside, 11500);
+    EXPECT_LT(n_outside, 12600);
+  }
+}
+
+TEST(World, TruthRasterMarksWallsAndFillsSolidPolygons) {
+  Scenario s = box_scenario(10.0, 10.0);
+  s.polygons.push_back({{2.0, 2.0}, {4.0, 2.0}, {3.0, 4.0}});
+  const World world(s, 0.1, 0.5);
+  const GridGeometry& g = world.geometry();
+  const auto& occ = world.occupied();
+  EXPECT_EQ(occ[g.index_at(5.05, 0.0)], 1);     // on the bottom wall
+  EXPECT_EQ(occ[g.index_at(3.05, 2.55)], 1);    // inside the triangle
+  EXPECT_EQ(occ[g.index_at(5.05, 5.05)], 0);    // open floor
+  EXPECT_EQ(occ[g.index_at(2.15, 3.85)], 0);    // beside the triangle's apex
+  const auto reach = world.reachable_free({{5.0, 5.0, 0.0}});
+  EXPECT_EQ(reach[g.index_at(3.05, 2.55)], 0);
+  EXPECT_EQ(reach[g.index_at(-0.25, 5.0)], 0);  // the margin outside the bounds is never reachable
+}
+
+TEST(World, LandmarksNearMatchesBruteForce) {
+  Scenario s = box_scenario(20.0, 15.0);
+  Rng rng(9);
+  for (int i = 0; i < 400; ++i)
+    s.landmarks.push_back({i, {rng.uniform(0.0, 20.0), rng.uniform(0.0, 15.0), 1.0}});
+  const World world(s, 0.1, 0.5);
+  std::vector<int> got;
+  for (int q = 0; q < 200; ++q) {
+    const Eigen::Vector2d p(rng.uniform(-2.0, 22.0), rng.uniform(-2.0, 17.0));
+    const double r = rng.uniform(0.5, 6.0);
+    world.landmarks_near(p, r, got);
+    std::vector<int> want;
+    for (int i = 0; i < 400; ++i)
+      if ((s.landmarks[i].position.head<2>() - p).norm() <= r) want.push_back(i);
+    ASSERT_EQ(got, want);
+  }
+}
+
+}  // namespace
+}  // namespace explora

@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Installs the Debian packages explora needs that are missing (checked with dpkg), through
+# apt-get, via sudo where not root. Usage: tools/install-deps.sh [build|demo|all]
+set -euo pipefail
+build_packages=(cmake g++ make pkg-config libeigen3-dev libyaml-cpp-dev libsqlite3-dev sqlite3
+  libcairo2-dev libosmesa6-dev libcli11-dev nlohmann-json3-dev libfmt-dev zlib1g-dev
+  libgtest-dev libgmock-dev libbenchmark-dev fonts-dejavu-core)
+missing=()
+for p in "${build_packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then exit 0; fi
+echo "installing missing Debian packages: ${missing[*]}"
+sudo_cmd=()
+if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
