@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   explora::cli::Action scenario = explora::cli::add_scenario_command(app);
   explora::cli::Action list = explora::cli::add_list_command(app);
   explora::cli::Action summary = explora::cli::add_summary_command(app);
+  explora::cli::Action render = explora::cli::add_render_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("scenario")) return scenario();
     if (app.got_subcommand("list")) return list();
     if (app.got_subcommand("summary")) return summary();
+    if (app.got_subcommand("render")) return render();
   } catch (const explora::InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;

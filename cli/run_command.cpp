@@ -108,7 +108,8 @@ int run(const RunOptions& o) {
     j["seed"] = info.seed;
     j["db"] = o.db;
     j["already_recorded"] = from_store;
-    for (auto& [k, v] : result.to_json().items()) j[k] = v;
+    const nlohmann::ordered_json metrics = result.to_json();  // items() of a temporary would dangle
+    for (const auto& [k, v] : metrics.items()) j[k] = v;
     std::cout << j.dump() << "\n";
   } else {
     print_summary(info, result, o.db, from_store);

@@ -3,4 +3,8 @@ add_library(explora_render ${EXPLORA_RENDER_SOURCES})
 add_library(explora::render ALIAS explora_render)
 target_include_directories(explora_render PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(explora_render PUBLIC explora::engine PRIVATE explora_options PkgConfig::CAIRO PkgConfig::OSMESA fmt::fmt)
+# EGL (surfaceless) beside OSMesa: both come from Mesa (libegl-dev, libosmesa6-dev); gl* entry
+# points are fetched at run time from the chosen backend, so libGL itself is not linked
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+target_link_libraries(explora_render PUBLIC explora::engine PkgConfig::CAIRO
+  PRIVATE explora_options PkgConfig::OSMESA PkgConfig::EGL fmt::fmt)

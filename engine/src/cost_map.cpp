@@ -111,11 +111,16 @@ void CostMap::compute(const OccupancyGrid& grid, int start, const PathCostConfig
   for (; pending > 0 && !stopped; ++current) {
     auto& bucket = buckets_[current % ring];
     if (bucket.empty()) continue;
+    // stale entries (a cheaper one came later) stay stale: drop them before sorting
+    const std::size_t before = bucket.size();
+    bucket.erase(std::remove_if(bucket.begin(), bucket.end(),
+                                [this](const std::pair<double, int>& e) { return e.first != cost_[static_cast<std::size_t>(e.second)]; }),
+                 bucket.end());
+    pending -= before - bucket.size();
     std::sort(bucket.begin(), bucket.end());
     std::size_t i = 0;
     for (; i < bucket.size(); ++i) {
       const auto [d, c] = bucket[i];
-      if (d != cost_[static_cast<std::size_t>(c)]) continue;  // stale entry
       if (need > 0 && targets[static_cast<std::size_t>(c)] != 0) {
         settled_targets_.push_back(c);
         if (static_cast<int>(settled_targets_.size()) >= need) {

@@ -20,9 +20,12 @@ constexpr std::array<int, 8> kDy = {-1, -1, -1, 0, 0, 1, 1, 1};
 }  // namespace
 
 std::vector<int> find_frontier_cells(const OccupancyGrid& grid) {
-  const GridGeometry& g = grid.geometry();
+  return find_frontier_cells(grid.geometry(), grid.states());
+}
+
+std::vector<int> find_frontier_cells(const GridGeometry& g, const std::vector<std::uint8_t>& states) {
   const int w = g.width, h = g.height;
-  const std::uint8_t* s = grid.states().data();
+  const std::uint8_t* s = states.data();
   // separable 3x3 OR of one bit per state (1 unknown, 2 free, 4 occupied): a row pass, then a
   // column pass over three rows; cells outside the grid add no bit
   thread_local std::vector<std::uint8_t> row_bits;

@@ -16,6 +16,7 @@ void LaserConfig::validate(Validator& check) const {
   check.ge("range_min", range_min, 0.0);
   check.gt("range_max", range_max, range_min);
   check.ge("sigma", sigma, 0.0);
+  check.one_of("noise_form", noise_form, {"squared", "linear"});
 }
 
 double LaserConfig::angle(int beam) const {
@@ -41,7 +42,9 @@ void simulate_laser(const World& world, const Pose2& robot_pose, const LaserConf
       scan.ranges[i] = static_cast<float>(config.range_min);
       scan.hit[i] = false;
     } else {
-      const double noisy = d + rng.normal() * (config.sigma * d / 3.0);
+      const double relative = config.sigma * d / 3.0;
+      const double stddev = config.noise_form == "linear" ? relative : relative * relative;
+      const double noisy = d + rng.normal() * stddev;
       scan.ranges[i] = static_cast<float>(std::clamp(noisy, config.range_min, config.range_max));
       scan.hit[i] = true;
     }

@@ -51,16 +51,14 @@ double occupancy_accuracy(const std::vector<std::uint8_t>& truth_occupied, const
       const CellState s = grid.state(i);
       if (s == CellState::kUnknown) continue;
       ++known;
-      if (s == CellState::kFree) {
-        correct += truth_occupied[i] == 0;
-        continue;
-      }
-      // an occupied estimate is right when a wall lies within the tolerance (beam-end quantisation)
-      bool near_wall = false;
-      for (int dy = -tolerance_cells; dy <= tolerance_cells && !near_wall; ++dy)
-        for (int dx = -tolerance_cells; dx <= tolerance_cells && !near_wall; ++dx)
-          near_wall = g.in_bounds(ix + dx, iy + dy) && truth_occupied[g.index(ix + dx, iy + dy)];
-      correct += near_wall;
+      // right when a truth cell of the same class lies within the tolerance: walls are
+      // rasterised whole cells thick, beam ends and grazing beams are off by up to a cell
+      const std::uint8_t wanted = s == CellState::kOccupied ? 1 : 0;
+      bool match = false;
+      for (int dy = -tolerance_cells; dy <= tolerance_cells && !match; ++dy)
+        for (int dx = -tolerance_cells; dx <= tolerance_cells && !match; ++dx)
+          match = g.in_bounds(ix + dx, iy + dy) && truth_occupied[g.index(ix + dx, iy + dy)] == wanted;
+      correct += match;
     }
   return known ? static_cast<double>(correct) / static_cast<double>(known) : 0.0;
 }

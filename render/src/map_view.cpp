@@ -237,6 +237,10 @@ void MapView::draw(cairo_t* cr, const Frame& frame, int width, int height) {
   cairo_clip(cr);
   set_colour(cr, style_.background);
   cairo_paint(cr);
+  // map content stays inside the map area, clear of the panel
+  cairo_save(cr);
+  cairo_rectangle(cr, 0, 0, l.panel_x, height);
+  cairo_clip(cr);
   draw_grid(cr, l, frame);
 
   // static layer: cached for raster targets, drawn directly into vector ones
@@ -290,8 +294,14 @@ void MapView::draw(cairo_t* cr, const Frame& frame, int width, int height) {
     const Eigen::Vector2d c = p.transform({cam.offset_x, cam.offset_y});
     cairo_save(cr);
     cairo_transform(cr, &l.world);
+    // the part of the opening the walls leave visible: a fan of rays
+    constexpr int kRays = 32;
     cairo_move_to(cr, c.x(), c.y());
-    cairo_arc(cr, c.x(), c.y(), cam.range_max, p.theta - half_fov, p.theta + half_fov);
+    for (int i = 0; i <= kRays; ++i) {
+      const double a = p.theta - half_fov + 2.0 * half_fov * i / kRays;
+      const double d = trial_.world().cast_ray(c, a, cam.range_max);
+      cairo_line_to(cr, c.x() + d * std::cos(a), c.y() + d * std::sin(a));
+    }
     cairo_close_path(cr);
     cairo_restore(cr);
     set_colour(cr, style_.robot_colour(rf.robot), style_.fov_alpha);
@@ -397,6 +407,7 @@ void MapView::draw(cairo_t* cr, const Frame& frame, int width, int height) {
     stroke_px(cr, lw);
   }
 
+  cairo_restore(cr);
   if (options_.legend) draw_panel(cr, l, frame);
   cairo_restore(cr);
 }
@@ -424,7 +435,7 @@ void MapView::draw_panel(cairo_t* cr, const Layout& l, const Frame& frame) {
   if (frame.final && std::isfinite(trial_.map_error_rms()))
     text(fmt::format("map error {:.3f} m rms", trial_.map_error_rms()), f);
   else if (t.slam != "none")
-    text("map error: at the end", 0.85 * f);
+    text(frame.final ? "map error: not recorded" : "map error: at the end", 0.85 * f);
   y += 0.6 * f;
 
   // legend: one sample glyph and a label per entry

@@ -5,34 +5,11 @@
 #include <cmath>
 
 #include "explora/error.h"
+#include "explora/frontier.h"
 #include "explora/occupancy_grid.h"
 
 namespace explora::render {
 
-std::vector<int> stored_frontier_cells(const GridGeometry& g, const std::vector<std::uint8_t>& s) {
-  constexpr auto kFree = static_cast<std::uint8_t>(CellState::kFree);
-  constexpr auto kUnknown = static_cast<std::uint8_t>(CellState::kUnknown);
-  constexpr auto kOccupied = static_cast<std::uint8_t>(CellState::kOccupied);
-  std::vector<int> out;
-  if (static_cast<int>(s.size()) != g.size()) return out;
-  for (int y = 0; y < g.height; ++y) {
-    for (int x = 0; x < g.width; ++x) {
-      const int c = g.index(x, y);
-      if (s[c] != kFree) continue;
-      bool unknown = false, occupied = false;
-      // cells outside the grid count as neither unknown nor occupied
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          if ((dx == 0 && dy == 0) || !g.in_bounds(x + dx, y + dy)) continue;
-          const std::uint8_t v = s[g.index(x + dx, y + dy)];
-          unknown |= v == kUnknown;
-          occupied |= v == kOccupied;
-        }
-      if (unknown && !occupied) out.push_back(c);
-    }
-  }
-  return out;
-}
 
 std::unique_ptr<TrialFrames> TrialFrames::load(const Store& store, const std::string& trial_id) {
   const SourceLocation where{store.path(), 0, 0};
@@ -94,7 +71,7 @@ std::unique_ptr<TrialFrames> TrialFrames::load(const Store& store, const std::st
 
   f->grids_ = store.grids(trial_id);
   std::stable_sort(f->grids_.begin(), f->grids_.end(), [](const auto& a, const auto& b) { return a.step < b.step; });
-  for (const StoredGrid& g : f->grids_) f->frontiers_.push_back(stored_frontier_cells(g.geometry, g.states));
+  for (const StoredGrid& g : f->grids_) f->frontiers_.push_back(find_frontier_cells(g.geometry, g.states));
   f->landmarks_ = store.landmarks(trial_id);
 
   f->map_error_rms_ = std::nan("");

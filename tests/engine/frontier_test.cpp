@@ -148,3 +148,18 @@ TEST(FrontierClusters, SmallClusterIsDropped) {
 
 }  // namespace
 }  // namespace explora
+
+namespace explora {
+namespace {
+
+TEST(Frontier, StoredStatesGiveTheSameCellsAsTheGrid) {
+  GridGeometry g;
+  g.width = 5;
+  g.height = 1;
+  const auto F = static_cast<std::uint8_t>(CellState::kFree), U = static_cast<std::uint8_t>(CellState::kUnknown),
+             O = static_cast<std::uint8_t>(CellState::kOccupied);
+  EXPECT_EQ(find_frontier_cells(g, {F, F, U, F, O}), (std::vector<int>{1}));
+}
+
+}  // namespace
+}  // namespace explora

@@ -71,7 +71,7 @@ TEST(Laser, NoEchoGivesMaxRangeAndTooCloseGivesMinRange) {
   EXPECT_FALSE(scan.hit[1]);
 }
 
-TEST(Laser, RangeNoiseStddevIsSigmaTimesRangeOverThree) {
+TEST(Laser, LinearRangeNoiseStddevIsSigmaTimesRangeOverThree) {
   const Scenario s = box_scenario(10.0, 8.0);
   const World world(s, 0.1, 0.5);
   LaserConfig c;
@@ -79,6 +79,7 @@ TEST(Laser, RangeNoiseStddevIsSigmaTimesRangeOverThree) {
   c.angle_min_deg = 0;
   c.angle_max_deg = 0;
   c.sigma = 0.1;
+  c.noise_form = "linear";
   c.range_max = 6.0;
   Rng rng(3);
   LaserScan scan;
@@ -91,6 +92,32 @@ TEST(Laser, RangeNoiseStddevIsSigmaTimesRangeOverThree) {
     s2 += e * e;
   }
   const double want = 0.1 * 5.0 / 3.0;
+  const double mean = s1 / n, sd = std::sqrt(s2 / n - mean * mean);
+  EXPECT_NEAR(sd / want, 1.0, 0.03);                   // 6 relative standard errors
+  EXPECT_NEAR(mean, 0.0, 5 * want / std::sqrt(n));
+}
+
+TEST(Laser, SquaredRangeNoiseStddevIsTheSquareOfSigmaTimesRangeOverThree) {
+  const Scenario s = box_scenario(10.0, 8.0);
+  const World world(s, 0.1, 0.5);
+  LaserConfig c;
+  c.beams = 1;
+  c.angle_min_deg = 0;
+  c.angle_max_deg = 0;
+  c.sigma = 0.1;
+  c.noise_form = "squared";  // the original tool: (sigma r / 3)^2 as the std-dev
+  c.range_max = 6.0;
+  Rng rng(3);
+  LaserScan scan;
+  const int n = 20000;
+  double s1 = 0, s2 = 0;
+  for (int i = 0; i < n; ++i) {
+    simulate_laser(world, {5.0, 4.0, 0.0}, c, rng, scan);  // wall 5 m ahead
+    const double e = scan.ranges[0] - 5.0;
+    s1 += e;
+    s2 += e * e;
+  }
+  const double want = (0.1 * 5.0 / 3.0) * (0.1 * 5.0 / 3.0);
   const double mean = s1 / n, sd = std::sqrt(s2 / n - mean * mean);
   EXPECT_NEAR(sd / want, 1.0, 0.03);                   // 6 relative standard errors
   EXPECT_NEAR(mean, 0.0, 5 * want / std::sqrt(n));

@@ -15,6 +15,8 @@ struct FrontierCluster {
 
 /// Every frontier cell of the grid, in increasing index order.
 std::vector<int> find_frontier_cells(const OccupancyGrid& grid);
+/// The same over stored CellState bytes (a recorded grid snapshot).
+std::vector<int> find_frontier_cells(const GridGeometry& geometry, const std::vector<std::uint8_t>& states);
 
 /// Groups frontier cells into 8-connected clusters of at least min_size cells, ordered by their
 /// smallest cell index (deterministic).

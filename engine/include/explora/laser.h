@@ -1,6 +1,7 @@
 // The laser range finder that feeds the occupancy grid.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "explora/geometry.h"
@@ -17,7 +18,10 @@ struct LaserConfig {
   double angle_max_deg = 120;   // deg, last beam; typically 120
   double range_min = 0.0;       // m, readings below are dropped; typically 0
   double range_max = 6.0;       // m, no echo beyond; typically 6
-  double sigma = 0.1;           // relative noise; the beam's std-dev is sigma*range/3; typically 0.1
+  double sigma = 0.1;           // relative noise, see noise_form; typically 0.1
+  // "squared": range std-dev (sigma*range/3)^2, what the original tool computes (0.04 m at 6 m);
+  // "linear": std-dev sigma*range/3 (0.2 m at 6 m), the formula its documentation states
+  std::string noise_form = "squared";
   double offset_x = 0.0;        // m, sensor position in the robot frame; typically 0
   double offset_y = 0.0;        // m; typically 0
 
@@ -27,7 +31,8 @@ struct LaserConfig {
     v.field("angle_max_deg", angle_max_deg, "deg", "last beam angle relative to the heading");
     v.field("range_min", range_min, "m", "shortest valid reading");
     v.field("range_max", range_max, "m", "longest reading (no echo beyond)");
-    v.field("sigma", sigma, "1", "relative range noise: std-dev = sigma * range / 3");
+    v.field("sigma", sigma, "1", "relative range noise (see noise_form)");
+    v.field("noise_form", noise_form, "", "squared: std-dev (sigma*range/3)^2 (original tool); linear: sigma*range/3");
     v.field("offset_x", offset_x, "m", "sensor x in the robot frame");
     v.field("offset_y", offset_y, "m", "sensor y in the robot frame");
   }

@@ -42,8 +42,8 @@ struct TrialResult {
 /// the estimate, over the reachable free cells.
 double explored_fraction(const std::vector<std::uint8_t>& reachable_free, const OccupancyGrid& grid);
 
-/// Occupancy accuracy over the known cells: free-known on a truth-free cell, occupied-known within
-/// `tolerance_cells` of a truth-occupied cell.
+/// Occupancy accuracy over the known cells: a known cell is right when a truth cell of the same
+/// class (free or occupied) lies within `tolerance_cells` of it.
 double occupancy_accuracy(const std::vector<std::uint8_t>& truth_occupied, const OccupancyGrid& grid,
                           int tolerance_cells = 1);
 

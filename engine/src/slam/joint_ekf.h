@@ -370,12 +370,17 @@ EkfUpdateStats JointEkf<Model>::batch_update(int robot, const std::vector<Observ
   for (int r = 0; r < robots_; ++r) x_[3 * r + 2] = wrap_angle(x_[3 * r + 2]);
   // Joseph form expanded with S = H P H^T + R, valid for any gain:
   //   (I - KH) P (I - KH)^T + K R K^T = P - K B^T - B K^T + K S K^T = P - K C^T - C K^T,
-  // C = B - K S / 2; the plain form P - K B^T is the same with C = B / 2
-  if (options_.joseph) c_.noalias() = b_ - 0.5 * (k_ * s);
-  else c_ = 0.5 * b_;
+  // C = B - K S / 2, a symmetric rank-2kq update; the plain form is P - K B^T
   auto p = P_.topLeftCorner(n_, n_);
-  p.template triangularView<Eigen::Lower>() -= k_ * c_.transpose();
-  p.template triangularView<Eigen::Lower>() -= c_ * k_.transpose();
+  if (options_.joseph) {
+    c_.noalias() = b_ - 0.5 * (k_ * s);
+    p.template triangularView<Eigen::Lower>() -= k_ * c_.transpose();
+    p.template triangularView<Eigen::Lower>() -= c_ * k_.transpose();
+  } else {
+    // K B^T = W W^T with W = B L^-T (S = L L^T): a rank-kq downdate, half the Joseph form's flops
+    c_ = llt.matrixL().solve(b_.transpose()).transpose();
+    p.template selfadjointView<Eigen::Lower>().rankUpdate(c_, -1.0);
+  }
   mirror_lower();
   return stats;
 }

@@ -87,8 +87,5 @@ class TrialFrames {
   double map_error_rms_ = 0.0;
 };
 
-/// Frontier cells of stored CellState bytes: free cells with an unknown cell and no occupied cell
-/// in their 3x3 neighbourhood (the rule of explora/frontier.h), in increasing index order.
-std::vector<int> stored_frontier_cells(const GridGeometry& geometry, const std::vector<std::uint8_t>& states);
 
 }  // namespace explora::render

@@ -1,0 +1,273 @@
+#include "slam/ekf_slam.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <cmath>
+
+#include "explora/config.h"
+#include "explora/error.h"
+#include "explora/rng.h"
+#include "slam/data_association.h"
+
+namespace explora {
+namespace {
+
+Eigen::Vector3d vec(const Pose2& p) { return {p.x, p.y, p.theta}; }
+Pose2 pose(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+// central differences of a pose-valued function, wrapping the heading difference
+template <int Cols, class F> Eigen::Matrix<double, 3, Cols> numeric_jacobian(F f, const Eigen::Matrix<double, Cols, 1>& x) {
+  constexpr double h = 1e-6;
+  Eigen::Matrix<double, 3, Cols> j;
+  for (int c = 0; c < Cols; ++c) {
+    Eigen::Matrix<double, Cols, 1> a = x, b = x;
+    a[c] += h;
+    b[c] -= h;
+    Eigen::Vector3d d = f(a) - f(b);
+    d.z() = wrap_angle(d.z());
+    j.col(c) = d / (2 * h);
+  }
+  return j;
+}
+
+TEST(EkfSlam, PredictionPropagatesWithTheMotionJacobians) {
+  OdometryConfig noise;
+  JointEkf<StereoPointModel> ekf;
+  ekf.initialize({Pose2{0.5, -1.0, 0.3}});
+  const OdometryIncrement a{0.2, 0.5, -0.1}, b{-0.4, 0.3, 0.25};
+  ekf.predict(0, a, noise);
+  const Eigen::Matrix3d p1 = ekf.pose_covariance(0);
+  const Pose2 x1 = ekf.pose(0);
+  ekf.predict(0, b, noise);
+
+  // F and G of the second step by numerical differentiation of apply_increment
+  const auto f = numeric_jacobian<3>([&](const Eigen::Vector3d& x) { return vec(apply_increment(pose(x), b)); }, vec(x1));
+  const auto g = numeric_jacobian<3>(
+      [&](const Eigen::Vector3d& u) { return vec(apply_increment(x1, {u.x(), u.y(), u.z()})); },
+      Eigen::Vector3d(b.rot1, b.trans, b.rot2));
+  const Eigen::Vector3d sd = odometry_noise_stddev(b, noise);
+  const Eigen::Matrix3d expected = f * p1 * f.transpose() + g * sd.cwiseAbs2().asDiagonal() * g.transpose();
+  EXPECT_LT((ekf.pose_covariance(0) - expected).norm(), 1e-9);
+  EXPECT_LT((vec(ekf.pose(0)) - vec(apply_increment(x1, b))).norm(), 1e-12);
+
+  // the velocity model the same way
+  const double v = 0.3, w = 0.2, dt = 0.5;
+  const Eigen::Matrix2d m = Eigen::Vector2d(0.01, 0.004).asDiagonal();
+  const Pose2 x2 = ekf.pose(0);
+  const Eigen::Matrix3d p2 = ekf.pose_covariance(0);
+  ekf.predict_velocity(0, v, w, dt, m);
+  const auto fv = numeric_jacobian<3>([&](const Eigen::Vector3d& x) { return vec(unicycle_step(pose(x), v, w, dt)); }, vec(x2));
+  const auto gv = numeric_jacobian<2>([&](const Eigen::Vector2d& u) { return vec(unicycle_step(x2, u.x(), u.y(), dt)); },
+                                      Eigen::Vector2d(v, w));
+  EXPECT_LT((ekf.pose_covariance(0) - (fv * p2 * fv.transpose() + gv * m * gv.transpose())).norm(), 1e-9);
+}
+
+TEST(EkfSlam, OneLandmarkUpdateMatchesHandComputation) {
+  OdometryConfig noise;
+  noise.alpha1 = 0.0;
+  noise.alpha2 = 0.1;
+  noise.alpha3 = 0.2;
+  noise.alpha4 = 0.0;
+  JointEkf<StereoPointModel> ekf(JointEkfOptions{Association::kKnown, 0.99, 0.9999, 1, 10, true});
+  ekf.initialize({Pose2{0, 0, 0}});
+  // 1 m straight ahead: sd = (0.1, 0.2, 0.1), G = [0 1 0; 1 0 0; 1 0 1], so P_rr = G Q G^T
+  ekf.predict(0, OdometryIncrement{0.0, 1.0, 0.0}, noise);
+  Eigen::Matrix3d prr;
+  prr << 0.04, 0, 0,  //
+      0, 0.01, 0.01,  //
+      0, 0.01, 0.02;
+  EXPECT_LT((ekf.pose_covariance(0) - prr).norm(), 1e-12);
+
+  // first sighting at z = (2, 0, 0.5) from (1, 0, 0): m = (3, 0, 0.5), J_r = [1 0 0; 0 1 2; 0 0 0],
+  // P_mr = J_r P_rr, P_mm = J_r P_rr J_r^T + R
+  ekf.update(0, {{5, {2.0, 0.0, 0.5}, 0.01 * Eigen::Matrix3d::Identity()}});
+  Eigen::Matrix<double, 6, 6> p;
+  p << 0.04, 0, 0, 0.04, 0, 0,  //
+      0, 0.01, 0.01, 0, 0.03, 0,  //
+      0, 0.01, 0.02, 0, 0.05, 0,  //
+      0.04, 0, 0, 0.05, 0, 0,  //
+      0, 0.03, 0.05, 0, 0.14, 0,  //
+      0, 0, 0, 0, 0, 0.01;
+  Eigen::Matrix<double, 6, 1> x;
+  x << 1, 0, 0, 3, 0, 0.5;
+  ASSERT_EQ(ekf.state_size(), 6);
+  EXPECT_LT((ekf.covariance() - p).norm(), 1e-12);
+  EXPECT_LT((ekf.mean() - x).norm(), 1e-12);
+
+  // second sighting: h = (2, 0, 0.5), H = [H_r H_m] with H_r = [-1 0 0; 0 -1 -2; 0 0 0], H_m = I
+  const Eigen::Vector3d z(2.1, 0.05, 0.45);
+  const Eigen::Matrix3d r = Eigen::Vector3d(0.02, 0.01, 0.03).asDiagonal();
+  Eigen::Matrix<double, 3, 6> h;
+  h << -1, 0, 0, 1, 0, 0,  //
+      0, -1, -2, 0, 1, 0,  //
+      0, 0, 0, 0, 0, 1;
+  const Eigen::Vector3d nu = z - Eigen::Vector3d(2.0, 0.0, 0.5);
+  const Eigen::Matrix3d s = h * p * h.transpose() + r;
+  // by hand: S = diag(0.03, 0.06, 0.04) + R ... with the cross terms, S_xx = 0.04 - 2 * 0.04 + 0.05 + 0.02
+  EXPECT_NEAR(s(0, 0), 0.03, 1e-12);
+  const Eigen::Matrix<double, 6, 3> k = p * h.transpose() * s.inverse();
+  const Eigen::Matrix<double, 6, 6> ikh = Eigen::Matrix<double, 6, 6>::Identity() - k * h;
+  const Eigen::Matrix<double, 6, 6> p_new = ikh * p * ikh.transpose() + k * r * k.transpose();
+  const Eigen::Matrix<double, 6, 1> x_new = x + k * nu;
+
+  const EkfUpdateStats st = ekf.update(0, {{5, z, r}});
+  EXPECT_EQ(st.matched, 1);
+  EXPECT_EQ(st.nis_dof, 3);
+  EXPECT_NEAR(st.nis, nu.dot(s.inverse() * nu), 1e-10);
+  EXPECT_LT((ekf.mean() - x_new).norm(), 1e-12);
+  EXPECT_LT((ekf.covariance() - p_new).norm(), 1e-12);
+}
+
+// a robot driving one circle (radius 2 m) among landmarks, with the real odometry noise and
+// Gaussian point noise of known covariance
+struct LoopSim {
+  static constexpr int kSteps = 63;
+  OdometryConfig noise;
+  std::vector<Eigen::Vector3d> landmarks;
+  Eigen::Matrix3d r = Eigen::Vector3d(0.05 * 0.05, 0.04 * 0.04, 0.03 * 0.03).asDiagonal();
+  LoopSim() {
+    for (int i = 0; i < 8; ++i) {
+      const double a = 2 * kPi * i / 8;
+      landmarks.emplace_back(3.5 * std::cos(a), 2.0 + 3.5 * std::sin(a), 0.3 + 0.1 * i);
+    }
+  }
+  std::vector<StereoObservation> observe(const Pose2& truth, Rng& rng) const {
+    const Eigen::Matrix3d l = r.llt().matrixL();
+    std::vector<StereoObservation> out;
+    for (int i = 0; i < static_cast<int>(landmarks.size()); ++i) {
+      const auto p = StereoPointModel::predict(vec(truth), landmarks[i]).h;
+      if (p.head<2>().norm() > 5.0) continue;
+      out.push_back({i, p + l * Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal()), r});
+    }
+    return out;
+  }
+};
+
+TEST(EkfSlam, AveragePoseNeesInsideChiSquareBounds) {
+  const LoopSim sim;
+  const OdometryIncrement step{0.05, 0.2, 0.05};
+  // 300 runs: the mean NEES of 60 runs strays just past the bounds at half a loop (3.72 > 3.65) while
+  // 1000 runs give 2.98 and 3.02, i.e. consistent; the bounds shrink as 1/sqrt(runs)
+  constexpr int kRuns = 300;
+  double nees_final = 0.0, nees_mid = 0.0;
+  for (int run = 0; run < kRuns; ++run) {
+    Rng odo = Rng::stream(1000 + run, StreamKind::kOdometry, 0);
+    Rng cam = Rng::stream(1000 + run, StreamKind::kCamera, 0);
+    JointEkf<StereoPointModel> ekf(JointEkfOptions{Association::kKnown, 0.99, 0.9999, 1, 100, true});
+    Pose2 truth{0, 0, 0};
+    ekf.initialize({truth});
+    for (int k = 0; k < LoopSim::kSteps; ++k) {
+      truth = apply_increment(truth, step);
+      ekf.predict(0, sample_odometry(step, sim.noise, odo), sim.noise);
+      ekf.update(0, sim.observe(truth, cam));
+      if (k == LoopSim::kSteps / 2 || k == LoopSim::kSteps - 1) {
+        Eigen::Vector3d e = vec(ekf.pose(0)) - vec(truth);
+        e.z() = wrap_angle(e.z());
+        const double nees = e.dot(ekf.pose_covariance(0).inverse() * e);
+        (k == LoopSim::kSteps - 1 ? nees_final : nees_mid) += nees / kRuns;
+      }
+    }
+  }
+  // two-sided 95% bounds of the mean of kRuns chi-square(3) values (reference 4.4)
+  const double lo = chi2_quantile(0.025, 3 * kRuns) / kRuns, hi = chi2_quantile(0.975, 3 * kRuns) / kRuns;
+  EXPECT_GT(nees_final, lo);
+  EXPECT_LT(nees_final, hi);
+  EXPECT_GT(nees_mid, lo);
+  EXPECT_LT(nees_mid, hi);
+}
+
+TEST(EkfSlam, CovarianceStaysSymmetricPositiveSemidefinite) {
+  const LoopSim sim;
+  // two robots on the same circle, half a turn apart, with nearest-neighbour association
+  EkfConfig config;
+  EkfSlam slam(config, sim.noise);
+  std::vector<Pose2> truth = {{0, 0, 0}, apply_increment({0, 0, 0}, {0, 0, 0})};
+  for (int k = 0; k < 31; ++k) truth[1] = apply_increment(truth[1], {0.05, 0.2, 0.05});
+  slam.initialize(truth);
+  Rng rng(7);
+  for (int k = 0; k < 400; ++k) {
+    SlamStepInput in;
+    in.step = k;
+    for (auto& t : truth) {
+      const OdometryIncrement inc{0.05, 0.2, 0.05};
+      t = apply_increment(t, inc);
+      in.odometry.push_back(sample_odometry(inc, sim.noise, rng));
+      in.observations.push_back(sim.observe(t, rng));
+    }
+    slam.step(in);
+    if (k % 100 == 99) {
+      const Eigen::MatrixXd p = slam.filter().covariance();
+      EXPECT_EQ((p - p.transpose()).cwiseAbs().maxCoeff(), 0.0);
+      // a pivoted LDL^T of a PSD matrix has no negative pivot
+      EXPECT_GT(p.ldlt().vectorD().minCoeff(), -1e-12);
+    }
+  }
+  // nearest neighbour found the 8 landmarks; a consistent filter starts a spurious one for about
+  // 1e-4 of its ~5000 observations (the new-landmark gate), so allow one
+  EXPECT_GE(slam.filter().landmarks(), 8);
+  EXPECT_LE(slam.filter().landmarks(), 9);
+  const auto& e = slam.estimate();
+  for (const auto& l : e.landmarks) EXPECT_LT((l.position - sim.landmarks[l.true_id]).norm(), 0.3);
+}
+
+TEST(EkfSlam, TentativeLandmarksAreNotExported) {
+  EkfConfig config;
+  config.association = "known";
+  config.confirm_after = 2;
+  EkfSlam slam(config, OdometryConfig{});
+  slam.initialize({Pose2{0, 0, 0}});
+  const Eigen::Matrix3d r = 0.01 * Eigen::Matrix3d::Identity();
+  SlamStepInput in;
+  in.odometry = {OdometryIncrement{}};
+  in.observations = {{{3, {2.0, 0.0, 0.5}, r}, {4, {2.0, 1.0, 0.5}, r}}};
+  slam.step(in);
+  EXPECT_EQ(slam.last_step_stats().new_landmarks, 2);
+  EXPECT_EQ(slam.filter().landmarks(), 2);
+  EXPECT_TRUE(slam.estimate().landmarks.empty());
+  in.observations = {{{4, {2.0, 1.0, 0.5}, r}}};
+  slam.step(in);
+  EXPECT_EQ(slam.last_step_stats().matched, 1);
+  ASSERT_EQ(slam.estimate().landmarks.size(), 1u);
+  EXPECT_EQ(slam.estimate().landmarks[0].true_id, 4);
+}
+
+TEST(EkfSlam, AmbiguousObservationsAreRejected) {
+  JointEkf<StereoPointModel> ekf;
+  ekf.initialize({Pose2{0, 0, 0}});
+  const Eigen::Matrix3d r = 0.01 * Eigen::Matrix3d::Identity();
+  ekf.update(0, {{0, {2.0, 0.0, 0.5}, r}});
+  // D^2 = 0.25 / 0.02 = 12.5 on one axis: outside the 0.99 gate (11.34), inside the 0.9999 one (21.1)
+  const EkfUpdateStats st = ekf.update(0, {{1, {2.5, 0.0, 0.5}, r}});
+  EXPECT_EQ(st.rejected, 1);
+  EXPECT_EQ(st.new_landmarks, 0);
+  EXPECT_EQ(ekf.update(0, {{1, {2.8, 0.0, 0.5}, r}}).new_landmarks, 1);
+}
+
+TEST(EkfSlam, RegisteredFactoryTakesTheTrialConfig) {
+  TrialConfig config;
+  config.slam.backend = "ekf";
+  config.slam.ekf.association = "jcbb";
+  const auto backend = ekf_registration().factory(config);
+  EXPECT_EQ(backend->name(), "ekf");
+  EXPECT_EQ(dynamic_cast<EkfSlam&>(*backend).filter().options().association, Association::kJcbb);
+}
+
+TEST(EkfSlam, NonFiniteInputFailsTheTrial) {
+  EkfSlam slam(EkfConfig{}, OdometryConfig{});
+  slam.initialize({Pose2{0, 0, 0}});
+  SlamStepInput in;
+  in.step = 12;
+  in.odometry = {OdometryIncrement{0.0, std::nan(""), 0.0}};
+  in.observations = {{}};
+  try {
+    slam.step(in);
+    FAIL() << "no TrialFailure";
+  } catch (const TrialFailure& f) {
+    EXPECT_EQ(f.step(), 12);
+  }
+}
+
+}  // namespace
+}  // namespace explora
