@@ -1,6 +1,11 @@
 #include "explora/metrics.h"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
+
+#include "explora/scenario.h"
+#include "explora/slam.h"
 
 namespace explora {
 namespace {
@@ -27,7 +32,50 @@ nlohmann::ordered_json TrialResult::to_json() const {
   j["map_error_mrxt"] = number_or_null(metrics.map_error_mrxt);
   j["ate_rms_m"] = number_or_null(metrics.ate_rms_m);
   j["landmarks_mapped"] = metrics.landmarks_mapped;
+  j["map_error_median_m"] = number_or_null(metrics.map_error_median_m);
+  j["map_error_max_m"] = number_or_null(metrics.map_error_max_m);
+  j["landmarks_seen"] = metrics.landmarks_seen;
+  j["landmark_duplicates"] = metrics.landmark_duplicates;
+  j["ate_rms_per_robot_m"] = metrics.ate_rms_per_robot_m;
+  j["final_pose_error_m"] = metrics.final_pose_error_m;
+  j["nees_mean"] = number_or_null(metrics.nees_mean);
+  j["nees_in_bounds_fraction"] = number_or_null(metrics.nees_in_bounds_fraction);
+  j["nis_mean"] = number_or_null(metrics.nis_mean);
+  j["nees_mean_per_robot"] = metrics.nees_mean_per_robot;
+  j["dead_reckoning_ate_rms_m"] = number_or_null(metrics.dead_reckoning_ate_rms_m);
+  j["dead_reckoning_ate_rms_per_robot_m"] = metrics.dead_reckoning_ate_rms_per_robot_m;
   return j;
+}
+
+MapError landmark_map_error(const std::vector<LandmarkEstimate>& estimate, const std::vector<Landmark>& truth) {
+  std::map<int, const Landmark*> by_id;
+  for (const Landmark& l : truth) by_id[l.id] = &l;
+  std::map<int, int> times_mapped;
+  std::vector<double> errors;
+  for (const LandmarkEstimate& e : estimate) {
+    const auto it = by_id.find(e.true_id);
+    if (it == by_id.end()) continue;
+    ++times_mapped[e.true_id];
+    errors.push_back((e.position - it->second->position).norm());
+  }
+  MapError out;
+  out.mapped = static_cast<int>(errors.size());
+  for (const auto& [id, n] : times_mapped) out.duplicates += n - 1;
+  if (errors.empty()) return out;
+  double sum = 0, sum_sq = 0;
+  for (double e : errors) {
+    sum += e;
+    sum_sq += e * e;
+  }
+  const double n = static_cast<double>(errors.size());
+  out.rms_m = std::sqrt(sum_sq / n);
+  out.mean_m = sum / n;
+  out.mrxt = std::sqrt(sum / n);
+  std::sort(errors.begin(), errors.end());
+  const std::size_t m = errors.size();
+  out.median_m = m % 2 ? errors[m / 2] : 0.5 * (errors[m / 2 - 1] + errors[m / 2]);
+  out.max_m = errors.back();
+  return out;
 }
 
 double explored_fraction(const std::vector<std::uint8_t>& reachable_free, const OccupancyGrid& grid) {

@@ -2,6 +2,9 @@
 // commands, sensors, SLAM, grid at the estimated poses, planner, controller, metrics, record.
 #include "explora/trial.h"
 
+#include <algorithm>
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
 #include <cmath>
 #include <cstdio>
 
@@ -10,6 +13,7 @@
 #include "explora/laser.h"
 #include "explora/rng.h"
 #include "explora/stereo_camera.h"
+#include "slam/data_association.h"
 
 #ifndef EXPLORA_VERSION
 #define EXPLORA_VERSION "unknown"
@@ -68,6 +72,11 @@ struct Trial::State {
 
   std::vector<double> ate_sum_sq;
   std::vector<long> ate_samples;
+  // consistency: pose NEES per robot-step against the two-sided 95% chi2(3) bounds
+  double nees_lo = 0, nees_hi = 0, nees_sum = 0, nis_sum = 0;
+  long nees_samples = 0, nees_in_bounds = 0, nis_dof_sum = 0;
+  std::vector<std::uint8_t> landmark_seen;  // by true landmark id
+  std::vector<int> landmark_index;          // true id -> index into the scenario's landmarks
   int step = 0;
   double time = 0.0;
   bool done = false;
@@ -124,6 +133,11 @@ Trial::Trial(const Scenario& scenario, const TrialConfig& config) {
 
   // the start poses are known: they fix the global frame of every estimator
   s.slam->initialize(s.true_poses);
+  s.nees_lo = chi2_quantile(0.025, 3);
+  s.nees_hi = chi2_quantile(0.975, 3);
+  int max_id = -1;
+  for (const Landmark& l : scenario.landmarks) max_id = std::max(max_id, l.id);
+  s.landmark_seen.assign(static_cast<std::size_t>(max_id + 1), 0);
   s.slam_input.odometry.assign(n, OdometryIncrement{});
   s.slam_input.observations.assign(n, {});
 }
@@ -229,6 +243,12 @@ bool Trial::step(TrialRecorder* recorder) {
   rec.team.landmarks_mapped = static_cast<int>(est.landmarks.size());
   rec.team.slam = s.slam->last_step_stats();
   rec.team.frontier_cells = -1;  // counted only on grid-snapshot steps (a full-grid pass)
+  rec.team.nees = 0;
+  rec.team.nees_dof = 0;
+  if (rec.team.slam.nis_dof > 0) {
+    s.nis_sum += rec.team.slam.nis;
+    s.nis_dof_sum += rec.team.slam.nis_dof;
+  }
   bool all_stuck = true;
   for (int r = 0; r < n; ++r) {
     RobotStepRecord& rr = rec.robots[r];
@@ -244,6 +264,20 @@ bool Trial::step(TrialRecorder* recorder) {
     const double ex = est.poses[r].x - s.true_poses[r].x, ey = est.poses[r].y - s.true_poses[r].y;
     s.ate_sum_sq[r] += ex * ex + ey * ey;
     ++s.ate_samples[r];
+    for (const StereoObservation& o : s.slam_input.observations[r])
+      if (o.landmark_id >= 0 && o.landmark_id < static_cast<int>(s.landmark_seen.size())) s.landmark_seen[o.landmark_id] = 1;
+    // a zero covariance (ground truth, or the known start) has no NEES
+    const Eigen::Matrix3d& P = est.pose_covariances[r];
+    if (P.determinant() > 1e-18) {
+      const Eigen::Vector3d e(ex, ey, wrap_angle(est.poses[r].theta - s.true_poses[r].theta));
+      const double nees = e.dot(P.ldlt().solve(e));
+      if (!std::isfinite(nees)) throw TrialFailure(s.step, "pose NEES of robot " + std::to_string(r) + " is not finite");
+      rec.team.nees += nees;
+      rec.team.nees_dof += 3;
+      s.nees_sum += nees;
+      ++s.nees_samples;
+      s.nees_in_bounds += nees >= s.nees_lo && nees <= s.nees_hi;
+    }
     const Pose2& a = s.anchor_pose[r];
     if (std::hypot(s.true_poses[r].x - a.x, s.true_poses[r].y - a.y) > c.simulation.stuck_distance) {
       s.anchor_pose[r] = s.true_poses[r];
@@ -285,14 +319,29 @@ bool Trial::step(TrialRecorder* recorder) {
     m.path_length_total_m = 0;
     for (double l : m.path_length_m) m.path_length_total_m += l;
     m.landmarks_mapped = static_cast<int>(est.landmarks.size());
+    for (auto seen : s.landmark_seen) m.landmarks_seen += seen;
     if (c.slam.backend != "none") {
       double sum = 0;
       long count = 0;
       for (int r = 0; r < n; ++r) {
         sum += s.ate_sum_sq[r];
         count += s.ate_samples[r];
+        m.ate_rms_per_robot_m.push_back(s.ate_samples[r] ? std::sqrt(s.ate_sum_sq[r] / s.ate_samples[r]) : kNoValue);
+        m.final_pose_error_m.push_back(std::hypot(est.poses[r].x - s.true_poses[r].x, est.poses[r].y - s.true_poses[r].y));
       }
       m.ate_rms_m = count ? std::sqrt(sum / static_cast<double>(count)) : kNoValue;
+      const MapError me = landmark_map_error(est.landmarks, s.scenario->landmarks);
+      m.map_error_rms_m = me.rms_m;
+      m.map_error_mean_m = me.mean_m;
+      m.map_error_median_m = me.median_m;
+      m.map_error_max_m = me.max_m;
+      m.map_error_mrxt = me.mrxt;
+      m.landmark_duplicates = me.duplicates;
+      if (s.nees_samples) {
+        m.nees_mean = s.nees_sum / static_cast<double>(s.nees_samples);
+        m.nees_in_bounds_fraction = static_cast<double>(s.nees_in_bounds) / static_cast<double>(s.nees_samples);
+      }
+      if (s.nis_dof_sum) m.nis_mean = s.nis_sum / static_cast<double>(s.nis_dof_sum);
     }
     if (recorder && c.recording.landmarks && !est.landmarks.empty()) recorder->record_landmarks(est.landmarks);
     if (recorder) recorder->finish(s.result);

@@ -1,5 +1,8 @@
 #include "explora/metrics.h"
 
+#include "explora/scenario.h"
+#include "explora/slam.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -59,6 +62,33 @@ TEST(Metrics, JsonHasNullForMissingValues) {
   EXPECT_TRUE(j["map_error_rms_m"].is_null());
   EXPECT_EQ(j["status"], "finished");
   EXPECT_TRUE(j.contains("exploration_time_s"));
+}
+
+}  // namespace
+}  // namespace explora
+
+namespace explora {
+namespace {
+
+TEST(Metrics, MapErrorByTrueIdentity) {
+  std::vector<Landmark> truth = {{0, {0, 0, 1}}, {1, {5, 0, 1}}, {7, {0, 5, 1}}};
+  std::vector<LandmarkEstimate> est(4);
+  est[0].true_id = 0;
+  est[0].position = {0.3, 0.4, 1};  // error 0.5
+  est[1].true_id = 1;
+  est[1].position = {5, 0, 1};      // error 0
+  est[2].true_id = 1;
+  est[2].position = {5, 1, 1};      // a duplicate, error 1
+  est[3].true_id = 42;              // no such true landmark: not counted
+  const MapError e = landmark_map_error(est, truth);
+  EXPECT_EQ(e.mapped, 3);
+  EXPECT_EQ(e.duplicates, 1);
+  EXPECT_NEAR(e.mean_m, 0.5, 1e-12);
+  EXPECT_NEAR(e.rms_m, std::sqrt((0.25 + 0 + 1) / 3), 1e-12);
+  EXPECT_NEAR(e.mrxt, std::sqrt(0.5), 1e-12);  // square root of the mean error (reference 2.8)
+  EXPECT_NEAR(e.median_m, 0.5, 1e-12);
+  EXPECT_NEAR(e.max_m, 1.0, 1e-12);
+  EXPECT_TRUE(std::isnan(landmark_map_error({}, truth).rms_m));
 }
 
 }  // namespace

@@ -28,7 +28,35 @@ struct TrialMetrics {
   double map_error_mrxt = kNoValue;
   double ate_rms_m = kNoValue;
   int landmarks_mapped = 0;
+  double map_error_median_m = kNoValue;
+  double map_error_max_m = kNoValue;
+  int landmarks_seen = 0;            // distinct true landmarks observed by any robot
+  int landmark_duplicates = 0;       // estimated landmarks beyond the first for one true landmark
+  std::vector<double> ate_rms_per_robot_m;
+  std::vector<double> final_pose_error_m;  // per robot, position error at the end
+  double nees_mean = kNoValue;             // mean pose NEES per robot-step (3 dof)
+  double nees_in_bounds_fraction = kNoValue;  // robot-steps with NEES inside the two-sided 95% chi2(3) bounds
+  double nis_mean = kNoValue;              // mean NIS per degree of freedom over the steps with updates
+  std::vector<double> nees_mean_per_robot;  // mean pose NEES of each robot (3 dof)
+  // dead reckoning beside the estimator (replays of recorded data; NaN / empty otherwise)
+  double dead_reckoning_ate_rms_m = kNoValue;
+  std::vector<double> dead_reckoning_ate_rms_per_robot_m;
 };
+
+/// Landmark map error by true identity (no alignment: the start poses fix the frame).
+struct MapError {
+  double rms_m = kNoValue;     // sqrt(mean |e|^2)
+  double mean_m = kNoValue;    // mean |e|
+  double median_m = kNoValue;
+  double max_m = kNoValue;
+  double mrxt = kNoValue;      // the original tool's sqrt(mean |e|) (reference 2.8), m^0.5
+  int mapped = 0;              // estimated landmarks with a true identity
+  int duplicates = 0;          // estimated landmarks beyond the first per true landmark
+};
+
+struct Landmark;
+struct LandmarkEstimate;
+MapError landmark_map_error(const std::vector<LandmarkEstimate>& estimate, const std::vector<Landmark>& truth);
 
 struct TrialResult {
   std::string status = "running";  // running | finished | failed

@@ -94,6 +94,19 @@ class Store {
   /// InputError when no such trial is stored.
   std::string content_digest(const std::string& trial_id) const;
 
+  /// What merge_from did, in trials.
+  struct MergeCounts {
+    int merged = 0;           // copied from the shard
+    int already_present = 0;  // completed here already: skipped, never duplicated
+    int incomplete = 0;       // still 'running' in the shard: skipped
+  };
+  /// Copies every completed trial of another store (a campaign shard) that this one lacks, with
+  /// all its rows, in one transaction (ATTACH + INSERT ... SELECT); merging twice changes
+  /// nothing. A trial left 'running' here is replaced by the shard's completed one. Throws
+  /// InputError naming the shard when it is not an explora store of this schema version, or is
+  /// this very file.
+  MergeCounts merge_from(const std::string& shard_path);
+
  private:
   struct Impl;
   explicit Store(std::unique_ptr<Impl> impl);

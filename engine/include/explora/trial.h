@@ -56,6 +56,8 @@ struct TeamStepRecord {
   int known_cells = 0;
   int landmarks_mapped = 0;
   SlamStepStats slam;
+  double nees = 0.0;  // sum over robots of the pose NEES (x, y, theta) against the truth; 0 without SLAM
+  int nees_dof = 0;   // 3 per robot whose covariance was invertible
 };
 
 struct StepRecord {
