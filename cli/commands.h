@@ -15,5 +15,6 @@ Action add_scenario_command(CLI::App& app);
 Action add_list_command(CLI::App& app);
 Action add_summary_command(CLI::App& app);
 Action add_render_command(CLI::App& app);
+Action add_replay_command(CLI::App& app);
 
 }  // namespace explora::cli

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   explora::cli::Action list = explora::cli::add_list_command(app);
   explora::cli::Action summary = explora::cli::add_summary_command(app);
   explora::cli::Action render = explora::cli::add_render_command(app);
+  explora::cli::Action replay = explora::cli::add_replay_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -23,6 +24,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("list")) return list();
     if (app.got_subcommand("summary")) return summary();
     if (app.got_subcommand("render")) return render();
+    if (app.got_subcommand("replay")) return replay();
   } catch (const explora::InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;
