@@ -2,6 +2,6 @@ file(GLOB EXPLORA_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_
 foreach(source ${EXPLORA_BENCH_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE explora::engine explora::render explora_options benchmark::benchmark)
+  target_link_libraries(${name} PRIVATE explora::engine explora::render explora::report explora_options benchmark::benchmark)
   target_compile_definitions(${name} PRIVATE EXPLORA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()

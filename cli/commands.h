@@ -15,6 +15,9 @@ Action add_scenario_command(CLI::App& app);
 Action add_list_command(CLI::App& app);
 Action add_summary_command(CLI::App& app);
 Action add_render_command(CLI::App& app);
+Action add_report_command(CLI::App& app);
+Action add_campaign_command(CLI::App& app);
+Action add_db_command(CLI::App& app);
 Action add_replay_command(CLI::App& app);
 
 }  // namespace explora::cli

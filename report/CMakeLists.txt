@@ -3,4 +3,8 @@ add_library(explora_report ${EXPLORA_REPORT_SOURCES})
 add_library(explora::report ALIAS explora_report)
 target_include_directories(explora_report PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(explora_report PUBLIC explora::engine PRIVATE explora_options PkgConfig::CAIRO fmt::fmt)
+# charts and the PDF are drawn with Cairo (SVG and PDF surfaces); thumbnails and the video come
+# from the renderer
+target_link_libraries(explora_report PUBLIC explora::engine PkgConfig::CAIRO
+  PRIVATE explora::render explora_options fmt::fmt)
+

@@ -64,6 +64,8 @@ void ControllerConfig::validate(Validator& check) const {
   check.gt("k_slow", k_slow, 0.0);
   check.ge("local_minimum_cells2", local_minimum_cells2, 0.0);
   check.ge("goal_tolerance_cells", goal_tolerance_cells, 0.0);
+  check.ge("bump_backoff_time", bump_backoff_time, 0.0);
+  check.gt("bump_backoff_speed", bump_backoff_speed, 0.0);
 }
 
 Eigen::Vector2d choose_carrot(const OccupancyGrid& grid, const Pose2& pose, const std::vector<int>& path,

@@ -25,6 +25,18 @@ void PlannerConfig::validate(Validator& check) const {
   check.ge("cluster_min_size", cluster_min_size, 1);
   auto pc = check.nested("path_cost");
   path_cost.validate(pc);
+  auto cu = check.nested("cost_utility");
+  cost_utility.validate(cu);
+  auto co = check.nested("coordinated");
+  coordinated.validate(co);
+  auto mk = check.nested("market");
+  market.validate(mk);
+  auto re = check.nested("reactive");
+  reactive.validate(re);
+  auto in = check.nested("integrated");
+  integrated.validate(in);
+  auto hy = check.nested("hybrid");
+  hybrid.validate(hy);
 }
 
 void register_planner(PlannerRegistration registration) { registry().add(std::move(registration)); }

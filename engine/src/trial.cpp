@@ -56,6 +56,9 @@ struct Trial::State {
   std::vector<RobotDirective> directives;
   std::vector<ControlOutput> control;
   std::vector<bool> collided;
+  // bumper: steps of reversing left after a blocked motion. A square robot touching a wall can
+  // neither drive on nor turn in place (its corners sweep into the wall), whatever it is told.
+  std::vector<int> backoff_steps;
   LaserScan scan;
   SlamStepInput slam_input;
   StepRecord record;
@@ -109,6 +112,7 @@ Trial::Trial(const Scenario& scenario, const TrialConfig& config) {
   s.directives.assign(n, RobotDirective{});
   s.control.assign(n, ControlOutput{});
   s.collided.assign(n, false);
+  s.backoff_steps.assign(n, 0);
   s.anchor_pose = s.true_poses;
   s.anchor_time.assign(n, 0.0);
   s.ate_sum_sq.assign(n, 0.0);
@@ -174,6 +178,7 @@ bool Trial::step(TrialRecorder* recorder) {
     if (s.world.footprint_collides(after, s.footprint)) {
       s.collided[r] = true;
       ++s.result.metrics.collisions;
+      if (cmd.v >= 0.0) s.backoff_steps[r] = static_cast<int>(std::ceil(c.controller.bump_backoff_time / dt));
       Pose2 turned{before.x, before.y, after.theta};  // turning in place may still be possible
       after = s.world.footprint_collides(turned, s.footprint) ? before : turned;
     }
@@ -230,6 +235,10 @@ bool Trial::step(TrialRecorder* recorder) {
       out = follow_path(s.grid, est.poses[r], d.path, c.controller, c.robot.v_max, c.robot.w_max);
     else if (d.mode == RobotDirective::Mode::kVelocity)
       out.command = d.velocity;
+    if (s.backoff_steps[r] > 0) {
+      --s.backoff_steps[r];
+      out.command = {-c.controller.bump_backoff_speed, 0.0};
+    }
     s.control[r] = out;
   }
 

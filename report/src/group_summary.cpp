@@ -8,12 +8,29 @@
 
 namespace explora::report {
 
+namespace {
+
+// a stored metric; missing or null is an absent value (NaN), never zero
+double metric(const nlohmann::json& j, const char* key) {
+  const auto it = j.find(key);
+  return it != j.end() && it->is_number() ? it->get<double>() : NAN;
+}
+
+// mean of the finite values; NaN when there is none
+double mean_of(const std::vector<double>& v) {
+  double sum = 0;
+  int n = 0;
+  for (double x : v)
+    if (std::isfinite(x)) sum += x, ++n;
+  return n ? sum / n : NAN;
+}
+
+}  // namespace
+
 std::vector<GroupSummary> summarize_groups(const Store& store) {
   struct Sums {
     GroupSummary g;
-    std::vector<double> times;
-    double explored = 0, path = 0;
-    int finished = 0;
+    std::vector<double> times, explored, path;
   };
   std::map<std::tuple<std::string, std::string, std::string, int>, Sums> groups;
   for (const StoredTrial& t : store.trials()) {
@@ -25,25 +42,24 @@ std::vector<GroupSummary> summarize_groups(const Store& store) {
     s.g.robots = t.robots;
     ++s.g.trials;
     if (t.status != "finished") continue;
-    const auto j = nlohmann::json::parse(t.metrics_json);
-    ++s.finished;
+    const auto j = nlohmann::json::parse(t.metrics_json.empty() ? "{}" : t.metrics_json);
     s.g.completed += t.termination == "done";
-    s.times.push_back(j.value("exploration_time_s", 0.0));
-    s.explored += j["explored_fraction"].is_number() ? j["explored_fraction"].get<double>() : 0.0;
-    s.path += j.value("path_length_m", 0.0);
+    s.times.push_back(metric(j, "exploration_time_s"));
+    s.explored.push_back(metric(j, "explored_fraction"));
+    s.path.push_back(metric(j, "path_length_m"));
   }
   std::vector<GroupSummary> out;
   for (auto& [key, s] : groups) {
-    if (s.finished > 0) {
-      double sum = 0;
-      for (double t : s.times) sum += t;
-      const double mean = sum / s.finished;
+    if (!s.times.empty()) {
+      const double mean = mean_of(s.times);
       double ss = 0;
-      for (double t : s.times) ss += (t - mean) * (t - mean);
+      int n = 0;
+      for (double t : s.times)
+        if (std::isfinite(t)) ss += (t - mean) * (t - mean), ++n;
       s.g.exploration_time_mean_s = mean;
-      s.g.exploration_time_std_s = s.finished > 1 ? std::sqrt(ss / (s.finished - 1)) : 0.0;
-      s.g.explored_fraction_mean = s.explored / s.finished;
-      s.g.path_length_mean_m = s.path / s.finished;
+      s.g.exploration_time_std_s = n > 1 ? std::sqrt(ss / (n - 1)) : 0.0;
+      s.g.explored_fraction_mean = mean_of(s.explored);
+      s.g.path_length_mean_m = mean_of(s.path);
     }
     out.push_back(s.g);
   }

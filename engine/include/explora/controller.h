@@ -22,6 +22,8 @@ struct ControllerConfig {
   double k_slow = 6.0;            // K2: v = v_max / (K2 |alpha| + 1); typically 6
   double local_minimum_cells2 = 1.5;  // cells^2, |direction|^2 below: local minimum; typically 1.5
   double goal_tolerance_cells = 3;    // cells, a path is complete within this of its goal; typically 3
+  double bump_backoff_time = 1.0;     // s, reversing after a blocked motion (bumper), 0 = off; typically 1
+  double bump_backoff_speed = 0.1;    // m/s, speed of that reversing; typically 0.1
 
   template <class V> void visit(V& v) {
     v.field("carrot_distance", carrot_distance, "m", "farthest path point in sight used as carrot");
@@ -34,6 +36,8 @@ struct ControllerConfig {
     v.field("k_slow", k_slow, "1/rad", "slow-down gain K2");
     v.field("local_minimum_cells2", local_minimum_cells2, "cells^2", "local-minimum threshold");
     v.field("goal_tolerance_cells", goal_tolerance_cells, "cells", "path complete within this of the goal");
+    v.field("bump_backoff_time", bump_backoff_time, "s", "reversing after a blocked motion (bumper); 0 = off");
+    v.field("bump_backoff_speed", bump_backoff_speed, "m/s", "speed of the reversing after a bump");
   }
   void validate(Validator& check) const;
 };

@@ -46,6 +46,11 @@ class DeliberativePlanner : public Planner {
   virtual std::optional<Choice> choose_goal(PlanContext& ctx) = 0;
   /// Called with every delivered message other than END, before any robot plans this step.
   virtual void receive(int /*robot*/, const Message& /*message*/, const TeamView& /*view*/) {}
+  /// Called once per step after receive() and before any robot plans (also on steps where no
+  /// robot replans): per-step work such as auction countdowns. `replanning` lists the robots that
+  /// will replan this step, in increasing order; a strategy may add robots to it.
+  virtual void before_planning(const TeamView& /*view*/, Comms& /*comms*/, std::vector<int>& /*replanning*/,
+                               std::vector<Event>& /*events*/) {}
 
   const TrialConfig& config() const { return config_; }
   /// A mask (one byte per cell) with the representatives of `clusters` set; reused scratch.

@@ -14,6 +14,12 @@
 #include "explora/controller.h"
 #include "explora/cost_map.h"
 #include "explora/occupancy_grid.h"
+#include "explora/planners/coordinated.h"
+#include "explora/planners/cost_utility.h"
+#include "explora/planners/hybrid.h"
+#include "explora/planners/integrated.h"
+#include "explora/planners/market.h"
+#include "explora/planners/reactive.h"
 #include "explora/slam.h"
 #include "explora/validator.h"
 
@@ -26,12 +32,24 @@ struct PlannerConfig {
   double replanning_period = 15.0;  // s, a robot replans at least this often; typically 15
   int cluster_min_size = 6;         // cells, smallest frontier cluster that is a target; typically 6
   PathCostConfig path_cost;
+  CostUtilityConfig cost_utility;
+  CoordinatedConfig coordinated;
+  MarketConfig market;
+  ReactiveConfig reactive;
+  IntegratedConfig integrated;
+  HybridConfig hybrid;
 
   template <class V> void visit(V& v) {
     v.field("name", name, "", "exploration strategy");
     v.field("replanning_period", replanning_period, "s", "longest time between two plans of a robot");
     v.field("cluster_min_size", cluster_min_size, "cells", "smallest frontier cluster that is a target");
     v.section("path_cost", path_cost);
+    v.section("cost_utility", cost_utility);
+    v.section("coordinated", coordinated);
+    v.section("market", market);
+    v.section("reactive", reactive);
+    v.section("integrated", integrated);
+    v.section("hybrid", hybrid);
   }
   void validate(Validator& check) const;
 };

@@ -48,6 +48,9 @@ void DeliberativePlanner::plan(const TeamView& view, Comms& comms, std::vector<R
   std::vector<int> replanning;
   for (int r = 0; r < n; ++r)
     if (needs_replan(r, view)) replanning.push_back(r);
+  before_planning(view, comms, replanning, events);
+  std::sort(replanning.begin(), replanning.end());
+  replanning.erase(std::unique(replanning.begin(), replanning.end()), replanning.end());
   if (replanning.empty()) return;
 
   // clusters once per step, shared by every robot that replans

@@ -16,7 +16,7 @@ struct GroupSummary {
   int robots = 0;
   int trials = 0;                       // recorded (finished or failed)
   int completed = 0;                    // finished with termination "done"
-  double exploration_time_mean_s = 0;   // over finished trials
+  double exploration_time_mean_s = 0;   // over finished trials (NaN where none reports it)
   double exploration_time_std_s = 0;    // sample std-dev (0 with one trial)
   double explored_fraction_mean = 0;
   double path_length_mean_m = 0;

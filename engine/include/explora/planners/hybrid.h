@@ -1,0 +1,69 @@
+// Configuration of the hybrid coordinated integrated strategy `hybrid` (reference 2.7, MRXT
+// tec0): a reactive layer whose sources are limited to the robot's expected safe zone, and a
+// deliberative exploration tree over gateways, frontier leaves and precise-pose leaves, switched
+// by a two-threshold localisation hysteresis.
+#pragma once
+
+#include "explora/planners/reactive.h"
+#include "explora/validator.h"
+
+namespace explora {
+
+struct HybridConfig {
+  BehaviourGain avoid_obstacles{100.0, 0.2};  // repulsive, occupied cells; typically 100 / 0.2 m
+  BehaviourGain go_to_frontier{2.0, 6.0};     // attractive, visible frontier cells; typically 2 / 6 m
+  BehaviourGain go_to_unexplored{0.05, 8.0};  // attractive, visible unknown cells; typically 0.05 / 8 m
+  BehaviourGain avoid_robots{0.25, 6.0};      // repulsive, teammates in the safe zone; typically 0.25 / 6 m
+  BehaviourGain go_to_precise{3.0, 2.66};     // attractive, visible precise-pose cells; typically 3 / 2.66 m
+  BehaviourGain go_to_goal{33.0, 10.0};       // attractive, the chosen gateway; typically 33 / 10 m
+  double esz_radius = 8.0;        // m, radius of the robot's expected safe zone (reactive sources); typically 8
+  int esz_dilation_cells = 2;     // cells, obstacle dilation of that zone; typically 2
+  double tree_radius = 8.0;       // m, radius of each tree node's safe zone; typically 8
+  int tree_dilation_cells = 2;    // cells, obstacle dilation of those zones; typically 2
+  int min_frontier_length = 1;    // cells, smallest frontier cluster that is a leaf; typically 1
+  int min_gateway_length = 5;     // cells, smallest gateway cluster that is a node; typically 5
+  double utility_radius = 8.0;    // m, radius of a leaf's zone (no dilation) whose cells it counts; typically 8
+  int planning_period = 15;       // steps between two builds of a robot's tree; typically 15 (7.5 s)
+  int stop_after_zero_plans = 3;  // plans in a row with root value 0 before END; typically 3
+  int max_tree_expansions = 400;  // gateway nodes expanded per tree at most (a guard); typically 400
+  double threshold_high = 0.06;   // m^2, dispersion above which a robot is badly localised; typically 0.06
+  double threshold_low = 0.02;    // m^2, dispersion below which it is well localised again; typically 0.02
+  int precise_clear_cells = 7;    // cells, side of the square of precise poses cleared when badly localised; typically 7
+  // s, a robot whose pose changed less than 0.1 m / 0.2 rad in this long is stalled (footprint
+  // against a wall): it drops its target and replans; 0 = off (reference); typically 10
+  double stall_time = 10.0;
+  // s, longest a badly localised robot tries to get back to its precise poses; past it the robot
+  // explores as a well-localised one until its dispersion falls below threshold_low (a single
+  // EKF robot may never get back below it); 0 = no limit; typically 60
+  double return_timeout = 60.0;
+
+  template <class V> void visit(V& v) {
+    v.section("avoid_obstacles", avoid_obstacles);
+    v.section("go_to_frontier", go_to_frontier);
+    v.section("go_to_unexplored", go_to_unexplored);
+    v.section("avoid_robots", avoid_robots);
+    v.section("go_to_precise", go_to_precise);
+    v.section("go_to_goal", go_to_goal);
+    v.field("esz_radius", esz_radius, "m", "radius of the robot's expected safe zone");
+    v.field("esz_dilation_cells", esz_dilation_cells, "cells", "obstacle dilation of the robot's safe zone");
+    v.field("tree_radius", tree_radius, "m", "radius of each tree node's safe zone");
+    v.field("tree_dilation_cells", tree_dilation_cells, "cells", "obstacle dilation of the tree's safe zones");
+    v.field("min_frontier_length", min_frontier_length, "cells", "smallest frontier cluster that is a leaf");
+    v.field("min_gateway_length", min_gateway_length, "cells", "smallest gateway cluster that is a node");
+    v.field("utility_radius", utility_radius, "m", "radius of a leaf's zone");
+    v.field("planning_period", planning_period, "steps", "steps between two tree builds of a robot");
+    v.field("stop_after_zero_plans", stop_after_zero_plans, "count", "plans in a row with root value 0 before END");
+    v.field("max_tree_expansions", max_tree_expansions, "count", "gateway nodes expanded per tree at most");
+    v.field("threshold_high", threshold_high, "m^2", "dispersion above which a robot is badly localised");
+    v.field("threshold_low", threshold_low, "m^2", "dispersion below which a robot is well localised");
+    v.field("precise_clear_cells", precise_clear_cells, "cells",
+            "side of the square of precise poses cleared when badly localised");
+    v.field("stall_time", stall_time, "s",
+            "a robot that neither moves 0.1 m nor turns 0.2 rad in this long is stalled (0 = off)");
+    v.field("return_timeout", return_timeout, "s",
+            "longest a badly localised robot tries to return to precise poses (0 = no limit)");
+  }
+  void validate(Validator& check) const;
+};
+
+}  // namespace explora

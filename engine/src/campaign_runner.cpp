@@ -1,0 +1,153 @@
+// The campaign worker pool: whole trials on worker threads, each with its own Store connection
+// on one file (WAL, busy timeout), skipping trials already completed there.
+#include <algorithm>
+#include <cassert>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
+
+#include "explora/campaign.h"
+#include "explora/store.h"
+#include "explora/trial.h"
+
+#ifndef EXPLORA_VERSION
+#define EXPLORA_VERSION "unknown"
+#endif
+
+namespace explora {
+
+TrialResult record_trial_spec(const TrialSpec& spec, Store& store) {
+  std::unique_ptr<Trial> trial;
+  std::string setup_error;
+  try {
+    trial = std::make_unique<Trial>(*spec.scenario, spec.config);
+  } catch (const std::exception& e) {
+    setup_error = e.what();
+  }
+  auto recorder = store.make_recorder();
+  if (trial) {
+    assert(trial->info().trial_id == spec.trial_id);
+    return trial->run(recorder.get());
+  }
+  // no Trial to ask: the inputs alone identify the failed trial
+  TrialInfo info;
+  info.trial_id = spec.trial_id;
+  info.scenario_name = spec.scenario->name;
+  info.scenario_hash = spec.scenario->content_hash;
+  info.scenario_content = spec.scenario->content;
+  info.planner = spec.config.planner.name;
+  info.slam = spec.config.slam.backend;
+  info.robots = spec.config.robots;
+  info.seed = spec.config.seed;
+  info.config_json = config_to_json(spec.config).dump();
+  info.code_version = EXPLORA_VERSION;
+  recorder->begin(info);
+  TrialResult result;
+  result.status = "failed";
+  result.termination = "error";
+  result.reason = "setup: " + setup_error;
+  recorder->finish(result);
+  return result;
+}
+
+CampaignRunResult run_campaign(const std::vector<TrialSpec>& specs, const CampaignRunOptions& options) {
+  const auto started = std::chrono::steady_clock::now();
+  CampaignRunResult out;
+  CampaignProgress& p = out.progress;
+  p.total = static_cast<int>(specs.size());
+
+  std::vector<const TrialSpec*> todo;
+  {
+    // creates the store (schema) once, before the workers race to open it
+    auto store = Store::open(options.db_path, OpenMode::kReadWrite);
+    for (const TrialSpec& s : specs) {
+      if (store->has_completed_trial(s.trial_id)) ++p.already_done;
+      else todo.push_back(&s);
+    }
+  }
+
+  int jobs = options.jobs > 0 ? options.jobs : static_cast<int>(std::thread::hardware_concurrency());
+  jobs = std::clamp(jobs, 1, std::max(1, static_cast<int>(todo.size())));
+
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::size_t next = 0;
+  int started_trials = 0;
+  int workers_left = todo.empty() ? 0 : jobs;
+
+  auto take = [&]() -> const TrialSpec* {
+    std::lock_guard lock(mutex);
+    if (next >= todo.size()) return nullptr;
+    if (options.stop && options.stop->load()) return nullptr;
+    if (options.max_trials >= 0 && started_trials >= options.max_trials) return nullptr;
+    ++started_trials;
+    ++p.running;
+    return todo[next++];
+  };
+  auto error = [&](const std::string& message) {
+    std::lock_guard lock(mutex);
+    out.error_messages.push_back(message);
+  };
+
+  auto worker = [&] {
+    std::unique_ptr<Store> store;
+    try {
+      store = Store::open(options.db_path, OpenMode::kReadWrite);
+    } catch (const std::exception& e) {
+      error(std::string("opening the store: ") + e.what());
+    }
+    while (store) {
+      const TrialSpec* spec = take();
+      if (!spec) break;
+      std::string status;
+      std::string problem;
+      try {
+        // another process on the same file may have recorded it since the run began
+        status = store->has_completed_trial(spec->trial_id) ? "already" : record_trial_spec(*spec, *store).status;
+      } catch (const std::exception& e) {
+        problem = spec->trial_id + ": " + e.what();
+      }
+      {
+        std::lock_guard lock(mutex);
+        --p.running;
+        if (!problem.empty()) {
+          ++p.errors;
+          out.error_messages.push_back(problem);
+        } else if (status == "already") {
+          ++p.already_done;
+        } else if (status == "finished") {
+          ++p.finished;
+        } else {
+          ++p.failed;
+        }
+      }
+      changed.notify_all();
+    }
+    std::lock_guard lock(mutex);
+    --workers_left;
+    changed.notify_all();
+  };
+
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(); };
+  std::vector<std::thread> threads;
+  for (int i = 0; i < workers_left; ++i) threads.emplace_back(worker);
+  {
+    std::unique_lock lock(mutex);
+    while (workers_left > 0) {
+      changed.wait_for(lock, options.progress_period, [&] { return workers_left == 0; });
+      if (workers_left > 0 && options.on_progress) {
+        p.elapsed_s = elapsed();
+        const CampaignProgress snapshot = p;
+        lock.unlock();
+        options.on_progress(snapshot);
+        lock.lock();
+      }
+    }
+  }
+  for (auto& t : threads) t.join();
+  p.elapsed_s = elapsed();
+  if (options.on_progress) options.on_progress(p);
+  return out;
+}
+
+}  // namespace explora

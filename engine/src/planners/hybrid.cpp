@@ -1,0 +1,475 @@
+// Hybrid coordinated integrated exploration (reference 2.7, MRXT tec0). Every planning period a
+// robot builds an exploration tree: the root is a gateway node at its cell; a gateway node is
+// expanded (best first by accumulated cost) over its expected safe zone less the cells already
+// processed, keeping the part connected to the node; its children are the gateway clusters of
+// that part and, as leaves, its frontier clusters (well localised) or its precise-pose clusters
+// (badly localised). A leaf is worth iPoints / cost^2 (unknown, or precise, cells visible within
+// utility_radius); a gateway the best of its children over (teammates in its zone + 1); each root
+// child is multiplied by d^2 to every teammate in the root's zone. The best root child sets the
+// state: a gateway -> PLANNED (go to goal + avoid obstacles), a frontier leaf -> EXPLORE (avoid
+// obstacles, avoid robots, go to frontier, go to unexplored), a precise leaf -> ACT_LOC (avoid
+// obstacles + go to precise poses). The reactive sources are only the cells of the robot's own
+// safe zone. END after stop_after_zero_plans plans in a row with root value 0.
+//
+// Beyond the reference (each recorded as an event): a local minimum in EXPLORE or ACT_LOC turns
+// to PLANNED toward the chosen leaf, and one in PLANNED replans at once; a badly localised robot
+// whose tree finds no precise pose worth going to plans as a well-localised one (it must not end
+// the team's exploration for want of precise poses).
+#include <algorithm>
+#include <cmath>
+#include <queue>
+
+#include "explora/config.h"
+#include "explora/planner.h"
+#include "explora/planners/hybrid.h"
+#include "planners/behaviours.h"
+#include "planners/builtin.h"
+#include "planners/hysteresis.h"
+#include "planners/safe_zone.h"
+#include "planners/visible_utility.h"
+
+namespace explora {
+
+void HybridConfig::validate(Validator& check) const {
+  const std::pair<const char*, const BehaviourGain*> gains[] = {
+      {"avoid_obstacles", &avoid_obstacles}, {"go_to_frontier", &go_to_frontier},
+      {"go_to_unexplored", &go_to_unexplored}, {"avoid_robots", &avoid_robots},
+      {"go_to_precise", &go_to_precise}, {"go_to_goal", &go_to_goal}};
+  for (const auto& [name, gain] : gains) {
+    auto sub = check.nested(name);
+    gain->validate(sub);
+  }
+  check.gt("esz_radius", esz_radius, 0.0);
+  check.ge("esz_dilation_cells", esz_dilation_cells, 0);
+  check.gt("tree_radius", tree_radius, 0.0);
+  check.ge("tree_dilation_cells", tree_dilation_cells, 0);
+  check.ge("min_frontier_length", min_frontier_length, 1);
+  check.ge("min_gateway_length", min_gateway_length, 1);
+  check.gt("utility_radius", utility_radius, 0.0);
+  check.ge("planning_period", planning_period, 1);
+  check.ge("stop_after_zero_plans", stop_after_zero_plans, 1);
+  check.ge("max_tree_expansions", max_tree_expansions, 1);
+  check.gt("threshold_low", threshold_low, 0.0);
+  check.require(threshold_high >= threshold_low, "threshold_high", Validator::str(threshold_high),
+                "must be >= threshold_low (" + Validator::str(threshold_low) + ")");
+  check.ge("precise_clear_cells", precise_clear_cells, 1);
+  check.ge("stall_time", stall_time, 0.0);
+  check.ge("return_timeout", return_timeout, 0.0);
+}
+
+namespace {
+
+enum class State { kExplore, kPlanned, kActLoc };
+enum class NodeType { kGateway, kFrontier, kPrecise };
+
+const char* state_name(State s) {
+  switch (s) {
+    case State::kExplore: return "explore";
+    case State::kPlanned: return "planned";
+    case State::kActLoc: return "act-loc";
+  }
+  return "?";
+}
+const char* node_name(NodeType t) {
+  switch (t) {
+    case NodeType::kGateway: return "gateway";
+    case NodeType::kFrontier: return "frontier";
+    case NodeType::kPrecise: return "precise";
+  }
+  return "?";
+}
+
+// free, with an unknown and no occupied cell in the 3x3 neighbourhood (reference 1.6)
+bool is_frontier(const OccupancyGrid& grid, int c) {
+  const GridGeometry& g = grid.geometry();
+  const std::uint8_t* st = grid.states().data();
+  if (st[c] != static_cast<std::uint8_t>(CellState::kFree)) return false;
+  const int x = g.cell_x(c), y = g.cell_y(c);
+  bool unknown = false;
+  for (int ny = y - 1; ny <= y + 1; ++ny)
+    for (int nx = x - 1; nx <= x + 1; ++nx) {
+      if (!g.in_bounds(nx, ny)) continue;
+      const std::uint8_t s = st[g.index(nx, ny)];
+      if (s == static_cast<std::uint8_t>(CellState::kOccupied)) return false;
+      unknown = unknown || s == static_cast<std::uint8_t>(CellState::kUnknown);
+    }
+  return unknown;
+}
+
+class HybridPlanner final : public Planner {
+ public:
+  explicit HybridPlanner(const TrialConfig& config) : config_(config) {
+    const HybridConfig& hc = config_.planner.hybrid;
+    for (int r = 0; r < config.robots; ++r)
+      robots_.push_back(RobotState{State::kExplore, -1, -1000000, 0, true, {hc.threshold_low, hc.threshold_high}, {}, {}, {}, 0.0, false});
+  }
+
+  bool finished() const override { return finished_; }
+
+  void plan(const TeamView& view, Comms& comms, std::vector<RobotDirective>& directives,
+            std::vector<Event>& events) override {
+    const int n = static_cast<int>(robots_.size());
+    for (int r = 0; r < n && !finished_; ++r)
+      for (const Message& m : comms.inbox(r))
+        if (m.type == "END") finished_ = true;
+    const HybridConfig& hc = config_.planner.hybrid;
+    const OccupancyGrid& grid = *view.grid;
+    const GridGeometry& g = grid.geometry();
+    for (int r = 0; r < n && !finished_; ++r) {
+      RobotState& s = robots_[r];
+      const Pose2& pose = view.estimate->poses[r];
+      const int cell = robot_cell(g, pose);
+      if (s.precise.mask().empty()) s.precise.reset(g);
+      const double disp = pose_dispersion(view.estimate->pose_covariances[r]);
+      s.precise.update(cell, disp, hc.threshold_low, hc.threshold_high, hc.precise_clear_cells);
+      if (s.localisation.update(disp)) {
+        const bool badly = s.localisation.badly_localised();
+        events.push_back({view.step, r, "LOCALISATION",
+                          {{"badly_localised", badly}, {"dispersion", disp},
+                           {"threshold", badly ? hc.threshold_high : hc.threshold_low}}});
+        s.replan = true;
+        s.badly_since = view.time;
+        s.gave_up_return = false;
+      }
+      if (hc.return_timeout > 0.0 && s.localisation.badly_localised() && !s.gave_up_return &&
+          view.time - s.badly_since >= hc.return_timeout) {
+        events.push_back({view.step, r, "RETURN_GIVEN_UP", {{"dispersion", disp}, {"after_s", view.time - s.badly_since}}});
+        s.gave_up_return = true;
+        s.replan = true;
+      }
+      if (s.stall.stalled(pose, view.time, hc.stall_time)) {
+        events.push_back({view.step, r, "STALLED", {{"state", state_name(s.state)}}});
+        if (s.target >= 0) s.dropped.push_back(s.target);
+        s.replan = true;
+      }
+      if (s.replan || view.step - s.planned_step >= hc.planning_period) {
+        if (!build_and_choose(view, r, cell, events)) {
+          comms.send({r, -1, "END", {}, view.step});
+          events.push_back({view.step, r, "END", {{"reason", "root value 0 on consecutive plans"}}});
+          finished_ = true;
+          break;
+        }
+      }
+      act(view, r, pose, cell, directives[r], events);
+    }
+    if (finished_)
+      for (auto& d : directives) d = RobotDirective{};
+  }
+
+ private:
+  struct RobotState {
+    State state;
+    int target;        // cell of the chosen root child
+    int planned_step;  // step of the last tree
+    int zero_plans;    // consecutive plans with root value 0
+    bool replan;
+    LocalisationHysteresis localisation;
+    PrecisePoseMap precise;
+    StallWatch stall;
+    std::vector<int> dropped;  // targets it stalled on: not chosen again
+    double badly_since;        // s, when it last became badly localised
+    bool gave_up_return;       // return_timeout passed: explores although badly localised
+  };
+  struct Node {
+    NodeType type;
+    int cell;
+    int parent;
+    double cost;  // cells, accumulated Euclidean distance from the root
+    int size;     // cells of its cluster
+    double value = 0.0;
+    int points = 0;          // leaves: iPoints
+    int robots_in_zone = 0;  // gateways
+    bool expanded = false;
+  };
+
+  static int robot_cell(const GridGeometry& g, const Pose2& pose) {
+    return g.index(std::clamp(g.world_to_cell_x(pose.x), 0, g.width - 1),
+                   std::clamp(g.world_to_cell_y(pose.y), 0, g.height - 1));
+  }
+
+  void set_state(const TeamView& view, int r, State to, const char* reason, std::vector<Event>& events) {
+    RobotState& s = robots_[r];
+    if (s.state == to) return;
+    events.push_back({view.step, r, "MODE", {{"from", state_name(s.state)}, {"to", state_name(to)}, {"reason", reason}}});
+    s.state = to;
+  }
+
+  // builds the tree over the robot's map; false when the team's exploration should end
+  bool build_and_choose(const TeamView& view, int r, int cell, std::vector<Event>& events) {
+    RobotState& s = robots_[r];
+    s.replan = false;
+    s.planned_step = view.step;
+    bool badly = s.localisation.badly_localised() && !s.gave_up_return;
+    build_tree(view, r, cell, badly);
+    std::size_t best = choose_root_child(r);
+    if (badly && (best == 0 || nodes_[best].value <= 0.0)) {
+      events.push_back({view.step, r, "TREE_FALLBACK", {{"reason", "no precise pose worth returning to"}}});
+      badly = false;
+      build_tree(view, r, cell, badly);
+      best = choose_root_child(r);
+    }
+    const double root_value = nodes_[0].value;
+    nlohmann::json children = nlohmann::json::array();
+    int gateways = 0, frontiers = 0, precise = 0, expanded = 0;
+    const GridGeometry& g = view.grid->geometry();
+    for (std::size_t k = 0; k < nodes_.size(); ++k) {
+      const Node& nd = nodes_[k];
+      gateways += nd.type == NodeType::kGateway && k > 0;
+      frontiers += nd.type == NodeType::kFrontier;
+      precise += nd.type == NodeType::kPrecise;
+      expanded += nd.expanded;
+      if (nd.parent == 0 && children.size() < 12) {
+        const Eigen::Vector2d p = g.cell_center(nd.cell);
+        children.push_back({{"type", node_name(nd.type)}, {"at", {p.x(), p.y()}}, {"cost", nd.cost},
+                            {"value", nd.value}, {"size", nd.size}});
+      }
+    }
+    nlohmann::json tree = {{"nodes", nodes_.size()}, {"gateways", gateways}, {"frontier_leaves", frontiers},
+                           {"precise_leaves", precise}, {"expanded", expanded}, {"root_value", root_value},
+                           {"root_robots", nodes_[0].robots_in_zone}, {"badly_localised", badly},
+                           {"root_children", std::move(children)}};
+    if (best == 0 || !(root_value > 0.0)) {
+      ++s.zero_plans;
+      events.push_back({view.step, r, "PLAN",
+                        {{"goal", nullptr}, {"score", 0.0}, {"terms", {{"zero_plans", s.zero_plans}}}, {"tree", std::move(tree)}}});
+      if (s.zero_plans >= config_.planner.hybrid.stop_after_zero_plans) return false;
+      s.target = -1;
+      set_state(view, r, State::kExplore, "root value 0", events);
+      return true;
+    }
+    s.zero_plans = 0;
+    const Node& b = nodes_[best];
+    s.target = b.cell;
+    const Eigen::Vector2d gp = g.cell_center(b.cell);
+    events.push_back({view.step, r, "PLAN",
+                      {{"goal", {gp.x(), gp.y()}},
+                       {"score", b.value},
+                       {"terms", {{"type", node_name(b.type)}, {"cost", b.cost}, {"points", b.points}, {"size", b.size},
+                                  {"robots_in_zone", b.robots_in_zone}}},
+                       {"tree", std::move(tree)}}});
+    const State to = b.type == NodeType::kGateway ? State::kPlanned
+                     : b.type == NodeType::kFrontier ? State::kExplore
+                                                     : State::kActLoc;
+    set_state(view, r, to, "plan", events);
+    return true;
+  }
+
+  void build_tree(const TeamView& view, int r, int cell, bool badly) {
+    const HybridConfig& hc = config_.planner.hybrid;
+    const OccupancyGrid& grid = *view.grid;
+    const GridGeometry& g = grid.geometry();
+    const double res = g.resolution;
+    geometry_ = g;
+    const int tree_r = static_cast<int>(std::lround(hc.tree_radius / res));
+    nodes_.clear();
+    nodes_.push_back({NodeType::kGateway, cell, -1, 0.0, 1});
+    if (processed_.size() != static_cast<std::size_t>(g.size())) processed_.assign(static_cast<std::size_t>(g.size()), 0);
+    ++processed_gen_;
+    if (processed_gen_ == 0) {
+      std::fill(processed_.begin(), processed_.end(), 0);
+      processed_gen_ = 1;
+    }
+    const std::uint32_t done = processed_gen_;
+    using Item = std::pair<double, int>;  // (cost, node): ties by creation order
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+    open.push({0.0, 0});
+    int expansions = 0;
+    const PrecisePoseMap& pp = robots_[r].precise;
+    while (!open.empty() && expansions < hc.max_tree_expansions) {
+      const int k = open.top().second;
+      open.pop();
+      ++expansions;
+      nodes_[static_cast<std::size_t>(k)].expanded = true;
+      const int node_cell = nodes_[static_cast<std::size_t>(k)].cell;
+      zone_.compute(grid, node_cell, tree_r, hc.tree_dilation_cells);
+      // teammates in the zone discount this gateway
+      int robots_in = 0;
+      for (int o = 0; o < static_cast<int>(robots_.size()); ++o)
+        if (o != r && zone_.contains(robot_cell(g, view.estimate->poses[o]))) ++robots_in;
+      nodes_[static_cast<std::size_t>(k)].robots_in_zone = robots_in;
+      // the filter: zone cells not yet processed, connected (4-neighbours) to the node
+      filter_.clear();
+      ++filter_gen_;
+      if (filter_gen_ == 0 || in_filter_.size() != processed_.size()) {
+        in_filter_.assign(processed_.size(), 0);
+        filter_gen_ = 1;
+      }
+      filter_.push_back(node_cell);
+      in_filter_[static_cast<std::size_t>(node_cell)] = filter_gen_;
+      for (std::size_t head = 0; head < filter_.size(); ++head) {
+        const int c = filter_[head];
+        const int x = g.cell_x(c), y = g.cell_y(c);
+        const int nb[4][2] = {{x + 1, y}, {x - 1, y}, {x, y + 1}, {x, y - 1}};
+        for (const auto& q : nb) {
+          if (!g.in_bounds(q[0], q[1])) continue;
+          const int nc = g.index(q[0], q[1]);
+          if (in_filter_[static_cast<std::size_t>(nc)] == filter_gen_ || processed_[static_cast<std::size_t>(nc)] == done ||
+              !zone_.contains(nc))
+            continue;
+          in_filter_[static_cast<std::size_t>(nc)] = filter_gen_;
+          filter_.push_back(nc);
+        }
+      }
+      const double parent_cost = nodes_[static_cast<std::size_t>(k)].cost;
+      const int px = g.cell_x(node_cell), py = g.cell_y(node_cell);
+      auto add_children = [&](const std::vector<int>& cells, int min_size, NodeType type) {
+        for (const CellCluster& c : cluster_cells(g, cells, min_size, cluster_scratch_, cluster_gen_)) {
+          const double d = std::hypot(g.cell_x(c.representative) - px, g.cell_y(c.representative) - py);
+          nodes_.push_back({type, c.representative, k, parent_cost + d, static_cast<int>(c.cells.size())});
+          if (type == NodeType::kGateway) open.push({nodes_.back().cost, static_cast<int>(nodes_.size()) - 1});
+        }
+      };
+      // gateway clusters in the filter (the node's own cell is no gateway of its own zone)
+      gateway_cells_.clear();
+      zone_.gateways(grid, gateway_cells_);
+      std::erase_if(gateway_cells_, [&](int c) { return in_filter_[static_cast<std::size_t>(c)] != filter_gen_ || c == node_cell; });
+      add_children(gateway_cells_, hc.min_gateway_length, NodeType::kGateway);
+      leaf_cells_.clear();
+      for (int c : filter_)
+        if (badly ? pp.precise(c) : is_frontier(grid, c)) leaf_cells_.push_back(c);
+      add_children(leaf_cells_, badly ? 1 : hc.min_frontier_length, badly ? NodeType::kPrecise : NodeType::kFrontier);
+      for (int c : filter_) processed_[static_cast<std::size_t>(c)] = done;
+    }
+
+    // values, children before parents (a child is created after its parent)
+    const int util_r = static_cast<int>(std::lround(hc.utility_radius / res));
+    std::vector<double> best_child(nodes_.size(), 0.0);
+    for (std::size_t k = nodes_.size(); k-- > 0;) {
+      Node& nd = nodes_[k];
+      if (nd.type == NodeType::kGateway) {
+        nd.value = best_child[k] / (nd.robots_in_zone + 1.0);
+      } else {
+        if (badly) {
+          int count = 0;
+          region_.for_each_visible(grid, nd.cell, util_r, [&](int c) { count += pp.precise(c); });
+          nd.points = count;
+        } else {
+          nd.points = region_.count_unknown(grid, nd.cell, util_r);
+        }
+        const double cost = std::max(nd.cost, 1.0);
+        nd.value = nd.points / (cost * cost);
+      }
+      if (nd.parent >= 0 && nd.parent != 0)
+        best_child[static_cast<std::size_t>(nd.parent)] = std::max(best_child[static_cast<std::size_t>(nd.parent)], nd.value);
+    }
+    // coordination at the root: each root child times d^2 (cells^2) to every teammate in the root's zone
+    zone_.compute(grid, cell, tree_r, hc.tree_dilation_cells);
+    double root_best = 0.0;
+    for (std::size_t k = 1; k < nodes_.size(); ++k) {
+      Node& nd = nodes_[k];
+      if (nd.parent != 0) continue;
+      for (int o = 0; o < static_cast<int>(robots_.size()); ++o) {
+        if (o == r) continue;
+        const int oc = robot_cell(g, view.estimate->poses[o]);
+        if (!zone_.contains(oc)) continue;
+        const double dx = g.cell_x(oc) - g.cell_x(nd.cell), dy = g.cell_y(oc) - g.cell_y(nd.cell);
+        nd.value *= dx * dx + dy * dy;
+      }
+      root_best = std::max(root_best, nd.value);
+    }
+    nodes_[0].value = root_best / (nodes_[0].robots_in_zone + 1.0);
+  }
+
+  // the root child of highest value (first on ties), 0 when none; targets the robot stalled on
+  // (within the goal tolerance + 1 cells) are skipped
+  std::size_t choose_root_child(int r) const {
+    const GridGeometry& g = geometry_;
+    const double radius = config_.controller.goal_tolerance_cells + 1.0;
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < nodes_.size(); ++k) {
+      if (nodes_[k].parent != 0 || (best != 0 && nodes_[k].value <= nodes_[best].value)) continue;
+      bool dropped = false;
+      for (int c : robots_[r].dropped)
+        dropped = dropped || std::hypot(g.cell_x(c) - g.cell_x(nodes_[k].cell), g.cell_y(c) - g.cell_y(nodes_[k].cell)) <= radius;
+      if (!dropped) best = k;
+    }
+    return best;
+  }
+
+  void act(const TeamView& view, int r, const Pose2& pose, int cell, RobotDirective& d, std::vector<Event>& events) {
+    const HybridConfig& hc = config_.planner.hybrid;
+    const ControllerConfig& cc = config_.controller;
+    const OccupancyGrid& grid = *view.grid;
+    const GridGeometry& g = grid.geometry();
+    RobotState& s = robots_[r];
+    d = RobotDirective{};
+    d.mode = RobotDirective::Mode::kVelocity;
+    if (s.target >= 0) {
+      d.goal = g.cell_center(s.target);
+      d.has_goal = true;
+    }
+    if (s.state == State::kPlanned && s.target >= 0 &&
+        (g.cell_center(s.target) - pose.position()).norm() <= cc.goal_tolerance_cells * g.resolution) {
+      s.replan = true;  // the gateway is reached: a new tree next step
+      d.behaviour = state_name(s.state);
+      return;
+    }
+    field_.reset(g, pose, cc.window_cells);
+    obstacles_.clear();
+    occupied_near_window(grid, field_.center_x(), field_.center_y(), field_.half(), hc.avoid_obstacles.sigma, obstacles_);
+    field_.add(obstacles_, hc.avoid_obstacles, false);
+    if (s.state == State::kPlanned && s.target >= 0) {
+      field_.add(std::vector<Eigen::Vector2d>{g.cell_center(s.target)}, hc.go_to_goal, true);
+    } else {
+      // sources: only the cells of the robot's own expected safe zone
+      esz_.compute(grid, cell, static_cast<int>(std::lround(hc.esz_radius / g.resolution)), hc.esz_dilation_cells);
+      if (s.state == State::kActLoc) {
+        sources_.clear();
+        for (int c : esz_.cells())
+          if (s.precise.precise(c)) sources_.push_back(c);
+        field_.add(sources_, hc.go_to_precise, true);
+      } else {
+        sources_.clear();
+        unknown_.clear();
+        for (int c : esz_.cells()) {
+          if (grid.state(c) == CellState::kUnknown) unknown_.push_back(c);
+          else if (is_frontier(grid, c)) sources_.push_back(c);
+        }
+        field_.add(sources_, hc.go_to_frontier, true);
+        field_.add(unknown_, hc.go_to_unexplored, true);
+        points_.clear();
+        for (int o = 0; o < static_cast<int>(robots_.size()); ++o)
+          if (o != r && esz_.contains(robot_cell(g, view.estimate->poses[o])))
+            points_.push_back(view.estimate->poses[o].position());
+        field_.add(points_, hc.avoid_robots, false);
+      }
+    }
+    const Steering steering = field_.steer(cc.local_minimum_cells2);
+    const Eigen::Vector2d toward = s.target >= 0 ? Eigen::Vector2d(g.cell_center(s.target) - pose.position())
+                                                 : Eigen::Vector2d::Zero();
+    if (steering.local_minimum) {
+      if (s.state == State::kPlanned || s.target < 0) {
+        s.replan = true;
+      } else {
+        set_state(view, r, State::kPlanned, "local minimum", events);
+      }
+    }
+    d.velocity = command_for(steering, pose, toward, cc, config_.robot.v_max, config_.robot.w_max);
+    d.behaviour = state_name(s.state);
+  }
+
+  TrialConfig config_;
+  bool finished_ = false;
+  std::vector<RobotState> robots_;
+  std::vector<Node> nodes_;
+  GridGeometry geometry_;
+  SafeZone zone_, esz_;
+  VisibleRegion region_;
+  std::vector<std::uint32_t> processed_, in_filter_, cluster_scratch_;
+  std::uint32_t processed_gen_ = 0, filter_gen_ = 0, cluster_gen_ = 0;
+  std::vector<int> filter_, gateway_cells_, leaf_cells_;
+  BehaviourField field_;
+  std::vector<int> obstacles_, sources_, unknown_;
+  std::vector<Eigen::Vector2d> points_;
+};
+
+}  // namespace
+
+PlannerRegistration hybrid_registration() {
+  return {"hybrid",
+          "reactive layer in the visible safe zone, exploration tree over gateways, frontiers and precise poses, "
+          "localisation hysteresis; reference 2.7",
+          [](const TrialConfig& config) { return std::make_unique<HybridPlanner>(config); }};
+}
+
+}  // namespace explora

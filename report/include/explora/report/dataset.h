@@ -1,0 +1,63 @@
+// The recorded trials a report is about, read once (read-only) from one or many stores: each
+// trial's stored metrics plus what the report derives from its steps (time to 90% / 99%
+// explored, the explored-fraction curve, the overlap between robots).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace explora::report {
+
+/// Explored-fraction thresholds whose first crossing time is reported.
+inline constexpr double kExploredThresholds[2] = {0.90, 0.99};
+
+struct TrialRow {
+  std::string source;  // the database it was read from
+  std::string trial_id, scenario, slam, planner;
+  int robots = 0;
+  std::uint64_t seed = 0;
+  std::string status;       // finished | failed (running trials are not loaded)
+  std::string termination;  // done | step_cap | stuck | error
+  std::string reason;
+  int steps = 0;
+  // metrics_json values; NaN where the key is missing or null (absent, never zero)
+  double exploration_time_s = 0, explored_fraction = 0, occupancy_accuracy = 0, path_length_m = 0;
+  double collisions = 0, map_error_rms_m = 0, map_error_mean_m = 0, map_error_mrxt = 0, ate_rms_m = 0;
+  double landmarks_mapped = 0, nees_mean = 0, nees_in_bounds_fraction = 0;
+  // from team_steps: first simulated time with explored_fraction >= 0.90 / 0.99; NaN if never
+  double time_to_90_s = 0, time_to_99_s = 0;
+  // from the robots' true trajectories (see overlap_fraction()); NaN with one robot
+  double overlap_fraction = 0;
+  // (time s, explored fraction) of every team step, thinned to at most kCurvePoints points
+  std::vector<std::pair<double, double>> explored_curve;
+
+  bool completed() const { return status == "finished" && termination == "done"; }
+};
+
+inline constexpr int kCurvePoints = 200;
+
+struct Dataset {
+  std::vector<std::string> sources;  // databases, as given
+  std::vector<TrialRow> trials;      // finished and failed trials, in source then trial-id order
+  int running_skipped = 0;           // trials still 'running' (incomplete), left out
+  int duplicates_skipped = 0;        // trial ids already read from an earlier database
+};
+
+struct LoadOptions {
+  bool overlap = true;  // read robot_steps to compute the overlap between robots
+};
+
+/// Reads every finished or failed trial of the databases. A trial id seen in an earlier database
+/// is skipped: equal ids mean equal inputs, hence equal results. Throws InputError naming the file
+/// when one is not a readable explora store.
+Dataset load_dataset(const std::vector<std::string>& databases, const LoadOptions& options = {});
+
+/// The overlap between robots of one trial: of the team's true path length, the fraction
+/// travelled within `radius` (the laser range) of a point another robot had already been at, at
+/// an earlier step. 0: the robots never re-covered each other's ground; NaN with one robot or
+/// no motion. paths[r][k] is robot r's true position at the k-th recorded step.
+double overlap_fraction(const std::vector<std::vector<std::pair<double, double>>>& paths, double radius);
+
+}  // namespace explora::report

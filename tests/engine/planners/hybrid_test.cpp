@@ -1,0 +1,182 @@
+// The hybrid strategy (reference 2.7): the safe zone and its gateways, the gateway chosen at a
+// door, the return to precise poses above the high threshold and back to exploring below the
+// low one; whole trials.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "explora/config.h"
+#include "explora/planner.h"
+#include "explora/robot.h"
+#include "explora/trial.h"
+#include "planners/safe_zone.h"
+
+namespace explora {
+namespace {
+
+// known free inside [0, w) x [0, h) m with a wall ring; cells with x >= unknown_x unknown
+OccupancyGrid walled_grid(double w, double h, double unknown_x) {
+  GridGeometry g;
+  g.resolution = 0.1;
+  g.width = static_cast<int>(std::lround(w / 0.1));
+  g.height = static_cast<int>(std::lround(h / 0.1));
+  OccupancyGrid grid(g, GridConfig{});
+  for (int y = 0; y < g.height; ++y)
+    for (int x = 0; x < g.width; ++x) {
+      const bool ring = x == 0 || y == 0 || x == g.width - 1 || y == g.height - 1;
+      grid.set_state(g.index(x, y), g.cell_center(x, y).x() >= unknown_x ? CellState::kUnknown
+                                    : ring                                ? CellState::kOccupied
+                                                                          : CellState::kFree);
+    }
+  return grid;
+}
+
+void wall(OccupancyGrid& grid, double x0, double y0, double x1, double y1) {
+  const GridGeometry& g = grid.geometry();
+  for (int y = g.world_to_cell_y(y0); y <= g.world_to_cell_y(y1); ++y)
+    for (int x = g.world_to_cell_x(x0); x <= g.world_to_cell_x(x1); ++x) grid.set_state(g.index(x, y), CellState::kOccupied);
+}
+
+// room A (x < 4 m) and room B joined by a 1 m door at y 1.5-2.5 m; unknown beyond x = 15 m
+OccupancyGrid two_rooms() {
+  OccupancyGrid grid = walled_grid(16, 4, 15.0);
+  wall(grid, 3.95, 0.0, 4.05, 1.5);
+  wall(grid, 3.95, 2.5, 4.05, 4.0);
+  return grid;
+}
+
+struct Drive {
+  TrialConfig config;
+  std::unique_ptr<Planner> planner;
+  TeamEstimate estimate;
+  Comms comms{CommsConfig{}, 1, Rng(1)};
+  std::vector<RobotDirective> directives{1};
+  std::vector<ControlOutput> control{1};
+  std::vector<Event> events;
+  int k = 0;
+
+  explicit Drive(Pose2 start) {
+    config.planner.name = "hybrid";
+    planner = make_planner(config);
+    estimate.poses = {start};
+    estimate.pose_covariances = {Eigen::Matrix3d::Zero()};
+  }
+  void step(const OccupancyGrid& grid) {
+    TeamView view;
+    view.step = ++k;
+    view.time = k * config.simulation.dt;
+    view.config = &config;
+    view.grid = &grid;
+    view.estimate = &estimate;
+    view.last_control = &control;
+    comms.deliver(estimate.poses);
+    events.clear();
+    planner->plan(view, comms, directives, events);
+    comms.take_sent();
+    const VelocityCommand v = directives[0].velocity;
+    estimate.poses[0] = unicycle_step(estimate.poses[0], v.v, v.w, config.simulation.dt);
+  }
+  const Event* find(const std::string& type) const {
+    for (const Event& e : events)
+      if (e.type == type) return &e;
+    return nullptr;
+  }
+};
+
+TEST(SafeZone, StopsAtDilatedObstaclesNotAtUnknownCells) {
+  OccupancyGrid grid = walled_grid(8, 8, 6.0);
+  wall(grid, 3.0, 2.0, 3.05, 6.0);  // a wall 1 m east of the centre
+  const GridGeometry& g = grid.geometry();
+  SafeZone zone;
+  zone.compute(grid, g.index(20, 40), 50, 2);
+  EXPECT_TRUE(zone.contains(g.index(27, 40)));   // 3 cells before the wall
+  EXPECT_FALSE(zone.contains(g.index(28, 40)));  // within the dilation
+  EXPECT_FALSE(zone.contains(g.index(35, 40)));  // behind the wall
+  EXPECT_TRUE(zone.contains(g.index(20, 5)));    // around it, within the radius
+  SafeZone open;
+  open.compute(grid, g.index(45, 10), 30, 0);
+  EXPECT_TRUE(open.contains(g.index(70, 10)));  // unknown cells do not block
+  EXPECT_FALSE(open.contains(g.index(76, 10)));  // beyond the radius
+}
+
+TEST(Hybrid, FindsTheGatewayAtADoor) {
+  const OccupancyGrid grid = two_rooms();
+  Drive drive({1.5, 2.0, 0.0});
+  drive.step(grid);
+  const Event* plan = drive.find("PLAN");
+  ASSERT_NE(plan, nullptr);
+  EXPECT_EQ(plan->data["terms"]["type"], "gateway") << plan->data.dump();
+  const double gx = plan->data["goal"][0].get<double>(), gy = plan->data["goal"][1].get<double>();
+  EXPECT_GT(gx, 4.0) << "the gateway opens room B, beyond the door";
+  // the straight line to it crosses x = 4 m inside the door
+  const double t = (4.0 - 1.5) / (gx - 1.5), y_at_door = 2.0 + t * (gy - 2.0);
+  EXPECT_GT(y_at_door, 1.5);
+  EXPECT_LT(y_at_door, 2.5);
+  EXPECT_EQ(drive.directives[0].behaviour, "planned");
+  // driving: it goes through the door into room B without touching a wall
+  for (int i = 0; i < 200 && drive.estimate.poses[0].x < 5.0; ++i) {
+    drive.step(grid);
+    const Pose2& p = drive.estimate.poses[0];
+    ASSERT_NE(grid.state(grid.geometry().index_at(p.x, p.y)), CellState::kOccupied);
+  }
+  EXPECT_GE(drive.estimate.poses[0].x, 5.0);
+}
+
+TEST(Hybrid, ReturnsToPrecisePosesAboveTheHighThresholdUntilBelowTheLow) {
+  const OccupancyGrid grid = walled_grid(12, 4, 10.0);
+  Drive drive({1.0, 2.0, 0.0});
+  for (int i = 0; i < 40; ++i) drive.step(grid);  // well localised: precise poses along the way
+  EXPECT_EQ(drive.directives[0].behaviour, "explore");
+  const double x_before = drive.estimate.poses[0].x;
+  ASSERT_GT(x_before, 3.0);
+  // dispersion 9 pi sigma^2: 0.28 m^2 > 0.06
+  drive.estimate.pose_covariances[0] = Eigen::Vector3d(0.01, 0.01, 0.001).asDiagonal();
+  drive.step(grid);
+  const Event* loc = drive.find("LOCALISATION");
+  ASSERT_NE(loc, nullptr);
+  EXPECT_TRUE(loc->data["badly_localised"].get<bool>());
+  const Event* plan = drive.find("PLAN");
+  ASSERT_NE(plan, nullptr);
+  EXPECT_EQ(plan->data["terms"]["type"], "precise") << plan->data.dump();
+  EXPECT_LT(plan->data["goal"][0].get<double>(), x_before);
+  EXPECT_EQ(drive.directives[0].behaviour, "act-loc");
+  // between the thresholds (0.04 m^2): still returning, and it heads back west
+  const double sigma2 = 0.04 / (9 * kPi);
+  drive.estimate.pose_covariances[0] = Eigen::Vector3d(sigma2, sigma2, 0.001).asDiagonal();
+  for (int i = 0; i < 30; ++i) {
+    drive.step(grid);
+    EXPECT_EQ(drive.find("LOCALISATION"), nullptr);
+    EXPECT_NE(drive.directives[0].behaviour, "explore");
+  }
+  EXPECT_LT(drive.estimate.poses[0].x, x_before);
+  // below the low threshold: exploring again, toward the frontier
+  drive.estimate.pose_covariances[0] = Eigen::Vector3d(1e-5, 1e-5, 1e-5).asDiagonal();  // 0.0028 m^2
+  drive.step(grid);
+  loc = drive.find("LOCALISATION");
+  ASSERT_NE(loc, nullptr);
+  EXPECT_FALSE(loc->data["badly_localised"].get<bool>());
+  plan = drive.find("PLAN");
+  ASSERT_NE(plan, nullptr);
+  EXPECT_NE(plan->data["terms"]["type"], "precise");
+  EXPECT_NE(drive.directives[0].behaviour, "act-loc");
+}
+
+TEST(Hybrid, FinishesSmall) {
+  const Scenario scenario = load_scenario("small");
+  for (const char* slam : {"none", "ekf"})
+    for (int robots : {1, 3}) {
+      TrialConfig c;
+      c.planner.name = "hybrid";
+      c.slam.backend = slam;
+      c.robots = robots;
+      c.recording.robot_steps = false;
+      const TrialResult r = run_trial(scenario, c);
+      EXPECT_EQ(r.termination, "done") << slam << " " << robots << ": " << r.reason;
+      EXPECT_GE(r.metrics.explored_fraction, 0.9) << slam << " " << robots;
+      std::printf("hybrid small slam=%s robots=%d: %.1f s, explored %.3f\n", slam, robots,
+                  r.metrics.exploration_time_s, r.metrics.explored_fraction);
+    }
+}
+
+}  // namespace
+}  // namespace explora

@@ -1,0 +1,100 @@
+// The integrated strategy (reference 2.6): an uncertain robot prefers the destination with
+// mapped landmarks in range, a well-localised one the cheaper destination; whole trials.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "explora/config.h"
+#include "explora/planner.h"
+#include "explora/trial.h"
+
+namespace explora {
+namespace {
+
+// 12 m x 6 m, known free except two unknown strips (x < 1 m and x >= 11 m): two frontiers
+OccupancyGrid two_frontier_grid() {
+  GridGeometry g;
+  g.resolution = 0.1;
+  g.width = 120;
+  g.height = 60;
+  OccupancyGrid grid(g, GridConfig{});
+  for (int y = 0; y < g.height; ++y)
+    for (int x = 0; x < g.width; ++x)
+      grid.set_state(g.index(x, y), x < 10 || x >= 110 ? CellState::kUnknown : CellState::kFree);
+  return grid;
+}
+
+// the x of the goal the planner chooses for a robot at (6.4, 3) with the given pose covariance
+double chosen_goal_x(const Eigen::Matrix3d& covariance, nlohmann::json* terms = nullptr) {
+  const OccupancyGrid grid = two_frontier_grid();
+  TrialConfig c;
+  c.planner.name = "integrated";
+  auto planner = make_planner(c);
+  TeamEstimate est;
+  est.poses = {{6.4, 3.0, 0.0}};
+  est.pose_covariances = {covariance};
+  // well-mapped landmarks near the west frontier only (more than 5 m from the east one)
+  int id = 0;
+  for (const Eigen::Vector2d& p : {Eigen::Vector2d(1.5, 0.5), Eigen::Vector2d(1.5, 5.5), Eigen::Vector2d(3.0, 0.5),
+                                  Eigen::Vector2d(3.0, 5.5)}) {
+    LandmarkEstimate l;
+    l.id = id++;
+    l.position = {p.x(), p.y(), 1.0};
+    l.covariance = Eigen::Matrix3d::Identity() * 1e-4;
+    est.landmarks.push_back(l);
+  }
+  std::vector<ControlOutput> control(1);
+  TeamView view;
+  view.step = 1;
+  view.time = 0.5;
+  view.config = &c;
+  view.grid = &grid;
+  view.estimate = &est;
+  view.last_control = &control;
+  Comms comms(CommsConfig{}, 1, Rng(1));
+  std::vector<RobotDirective> directives(1);
+  std::vector<Event> events;
+  planner->plan(view, comms, directives, events);
+  for (const Event& e : events)
+    if (e.type == "PLAN") {
+      if (terms) *terms = e.data["terms"];
+      return e.data["goal"][0].get<double>();
+    }
+  ADD_FAILURE() << "no plan";
+  return 0.0;
+}
+
+TEST(Integrated, WhenUncertainPrefersMappedLandmarksInRange) {
+  nlohmann::json certain_terms, uncertain_terms;
+  // well localised: the localisation term is ~0 and the nearer east frontier wins
+  const double certain = chosen_goal_x(Eigen::Vector3d(1e-8, 1e-8, 1e-8).asDiagonal(), &certain_terms);
+  EXPECT_GT(certain, 10.0) << certain_terms.dump();
+  EXPECT_LT(certain_terms["loc"].get<double>(), 0.01);
+  // uncertain: the landmarks would localise it far better than now, at the west frontier
+  const double uncertain = chosen_goal_x(Eigen::Vector3d(0.05, 0.05, 0.01).asDiagonal(), &uncertain_terms);
+  EXPECT_LT(uncertain, 2.0) << uncertain_terms.dump();
+  EXPECT_EQ(uncertain_terms["landmarks_in_range"].get<int>(), 4);
+  EXPECT_GT(uncertain_terms["loc"].get<double>(), 0.9);
+  // slam none (zero covariance): no localisation term at all, the same choice as well localised
+  EXPECT_GT(chosen_goal_x(Eigen::Matrix3d::Zero()), 10.0);
+}
+
+TEST(Integrated, FinishesSmall) {
+  const Scenario scenario = load_scenario("small");
+  for (const char* slam : {"none", "ekf"})
+    for (int robots : {1, 3}) {
+      TrialConfig c;
+      c.planner.name = "integrated";
+      c.slam.backend = slam;
+      c.robots = robots;
+      c.recording.robot_steps = false;
+      const TrialResult r = run_trial(scenario, c);
+      EXPECT_EQ(r.termination, "done") << slam << " " << robots << ": " << r.reason;
+      EXPECT_GE(r.metrics.explored_fraction, 0.9) << slam << " " << robots;
+      std::printf("integrated small slam=%s robots=%d: %.1f s, explored %.3f\n", slam, robots,
+                  r.metrics.exploration_time_s, r.metrics.explored_fraction);
+    }
+}
+
+}  // namespace
+}  // namespace explora

@@ -1,0 +1,141 @@
+// The reactive behaviour-based strategy (reference 2.3): escape from a U-shaped trap through the
+// planned path to the nearest frontier, the optional return to precise poses, and whole trials.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "explora/config.h"
+#include "explora/planner.h"
+#include "explora/robot.h"
+#include "explora/trial.h"
+
+namespace explora {
+namespace {
+
+// a hand-made known world: free inside [0, w) x [0, h) m with a wall ring, cells with x >= unknown_x unknown
+OccupancyGrid walled_grid(double w, double h, double unknown_x) {
+  GridGeometry g;
+  g.resolution = 0.1;
+  g.width = static_cast<int>(std::lround(w / 0.1));
+  g.height = static_cast<int>(std::lround(h / 0.1));
+  OccupancyGrid grid(g, GridConfig{});
+  for (int y = 0; y < g.height; ++y)
+    for (int x = 0; x < g.width; ++x) {
+      const Eigen::Vector2d c = g.cell_center(x, y);
+      const bool ring = x == 0 || y == 0 || x == g.width - 1 || y == g.height - 1;
+      grid.set_state(g.index(x, y), c.x() >= unknown_x ? CellState::kUnknown
+                                    : ring             ? CellState::kOccupied
+                                                       : CellState::kFree);
+    }
+  return grid;
+}
+
+void wall(OccupancyGrid& grid, double x0, double y0, double x1, double y1) {
+  const GridGeometry& g = grid.geometry();
+  for (int y = g.world_to_cell_y(y0); y <= g.world_to_cell_y(y1); ++y)
+    for (int x = g.world_to_cell_x(x0); x <= g.world_to_cell_x(x1); ++x) grid.set_state(g.index(x, y), CellState::kOccupied);
+}
+
+struct Drive {
+  TrialConfig config;
+  std::unique_ptr<Planner> planner;
+  TeamEstimate estimate;
+  Comms comms{CommsConfig{}, 1, Rng(1)};
+  std::vector<RobotDirective> directives;
+  std::vector<ControlOutput> control;
+  std::vector<Event> events;
+
+  Drive(const TrialConfig& c, Pose2 start) : config(c), planner(make_planner(c)), directives(1), control(1) {
+    estimate.poses = {start};
+    estimate.pose_covariances = {Eigen::Matrix3d::Zero()};
+  }
+  // one step: plan on the grid, then move the estimate exactly as commanded
+  void step(const OccupancyGrid& grid, int k) {
+    TeamView view;
+    view.step = k;
+    view.time = k * config.simulation.dt;
+    view.config = &config;
+    view.grid = &grid;
+    view.estimate = &estimate;
+    view.last_control = &control;
+    comms.deliver(estimate.poses);
+    planner->plan(view, comms, directives, events);
+    comms.take_sent();
+    ASSERT_EQ(directives[0].mode, RobotDirective::Mode::kVelocity);
+    const VelocityCommand v = directives[0].velocity;
+    estimate.poses[0] = unicycle_step(estimate.poses[0], v.v, v.w, config.simulation.dt);
+  }
+};
+
+TEST(Reactive, EscapesAUShapedTrapThroughItsPlanner) {
+  // a U open to the west around the robot; the only frontier lies east, behind its closed end
+  OccupancyGrid grid = walled_grid(10, 6, 9.0);
+  wall(grid, 3.5, 1.95, 6.0, 2.05);  // south arm
+  wall(grid, 3.5, 3.95, 6.0, 4.05);  // north arm
+  wall(grid, 5.95, 1.95, 6.05, 4.05);  // closed end
+  TrialConfig c;
+  c.planner.name = "reactive";
+  Drive drive(c, {4.8, 3.0, 0.0});
+  const GridGeometry& g = grid.geometry();
+  bool trapped_inside = false, escaped = false;
+  for (int k = 1; k <= 600 && !escaped; ++k) {
+    drive.step(grid, k);
+    const Pose2& p = drive.estimate.poses[0];
+    ASSERT_NE(grid.state(g.index_at(p.x, p.y)), CellState::kOccupied) << "step " << k;
+    escaped = p.x > 6.5;
+  }
+  for (const Event& e : drive.events)
+    if (e.type == "MODE" && e.data["to"] == "escape" && e.data["reason"] == "local minimum") {
+      trapped_inside = true;
+      break;
+    }
+  EXPECT_TRUE(trapped_inside) << "the potentials alone should have stalled inside the U";
+  EXPECT_TRUE(escaped) << "robot at " << drive.estimate.poses[0].x << ", " << drive.estimate.poses[0].y;
+  bool planned = false;
+  for (const Event& e : drive.events) planned = planned || e.type == "PLAN";
+  EXPECT_TRUE(planned);
+  EXPECT_FALSE(drive.planner->finished());
+}
+
+TEST(Reactive, ReturnsToPrecisePosesOnlyWhenIntegrated) {
+  OccupancyGrid grid = walled_grid(10, 4, 9.0);
+  for (bool integrate : {false, true}) {
+    TrialConfig c;
+    c.planner.name = "reactive";
+    c.planner.reactive.integrate_slam = integrate;
+    Drive drive(c, {2.0, 2.0, 0.0});
+    for (int k = 1; k <= 20; ++k) drive.step(grid, k);  // well localised: precise poses behind it
+    drive.estimate.pose_covariances[0] = Eigen::Vector3d(0.01, 0.01, 0.001).asDiagonal();  // 0.28 m^2
+    drive.step(grid, 21);
+    EXPECT_EQ(drive.directives[0].behaviour, integrate ? "return" : "explore");
+    if (integrate) {
+      // it heads back west, toward where it was well localised
+      const double heading = drive.estimate.poses[0].theta;
+      for (int k = 22; k <= 40; ++k) drive.step(grid, k);
+      EXPECT_LT(std::cos(drive.estimate.poses[0].theta), std::cos(heading));
+      drive.estimate.pose_covariances[0] = Eigen::Matrix3d::Zero();
+      drive.step(grid, 41);
+      EXPECT_EQ(drive.directives[0].behaviour, "explore");
+    }
+  }
+}
+
+TEST(Reactive, FinishesSmall) {
+  const Scenario scenario = load_scenario("small");
+  for (const char* slam : {"none", "ekf"})
+    for (int robots : {1, 3}) {
+      TrialConfig c;
+      c.planner.name = "reactive";
+      c.slam.backend = slam;
+      c.robots = robots;
+      c.recording.robot_steps = false;
+      const TrialResult r = run_trial(scenario, c);
+      EXPECT_EQ(r.termination, "done") << slam << " " << robots << ": " << r.reason;
+      EXPECT_GE(r.metrics.explored_fraction, 0.9) << slam << " " << robots;
+      std::printf("reactive small slam=%s robots=%d: %.1f s, explored %.3f\n", slam, robots,
+                  r.metrics.exploration_time_s, r.metrics.explored_fraction);
+    }
+}
+
+}  // namespace
+}  // namespace explora

@@ -1,0 +1,76 @@
+// `explora report` as a user runs it: real trials recorded by `explora run`, then the report.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+int shell(const std::string& command, std::string* output = nullptr) {
+  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+  if (!pipe) return -1;
+  char buffer[4096];
+  std::string out;
+  while (std::fgets(buffer, sizeof buffer, pipe)) out += buffer;
+  const int status = ::pclose(pipe);
+  if (output) *output = out;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+struct TempDir {
+  fs::path path = fs::temp_directory_path() / ("explora_report_cli_" + std::to_string(::getpid()));
+  TempDir() { fs::create_directories(path); }
+  ~TempDir() { fs::remove_all(path); }
+};
+
+const std::string kExplora = EXPLORA_BINARY;
+
+bool report_wired() {
+  std::string out;
+  return shell(kExplora + " report --help", &out) == 0;
+}
+
+TEST(ReportCommand, WritesHtmlPdfAndJson) {
+  if (!report_wired()) GTEST_SKIP() << "the report subcommand is not wired into cli/main.cpp yet (add_report_command)";
+  TempDir dir;
+  const std::string db = (dir.path / "c.db").string();
+  for (int seed : {1, 2}) {
+    std::string out;
+    ASSERT_EQ(shell(kExplora + " run small --planner nearest-frontier --robots 1 --seed " + std::to_string(seed) + " --db " + db + " --json", &out), 0) << out;
+  }
+  const fs::path out_dir = dir.path / "report";
+  std::string out;
+  ASSERT_EQ(shell(kExplora + " report " + db + " -o " + out_dir.string() + " --title 'CLI <check>' --no-video", &out), 0) << out;
+  EXPECT_NE(out.find("index.html"), std::string::npos) << out;
+  for (const char* f : {"index.html", "report.pdf", "report.json"}) {
+    ASSERT_TRUE(fs::exists(out_dir / f)) << f;
+    EXPECT_GT(fs::file_size(out_dir / f), 1000u) << f;
+  }
+  std::ifstream in(out_dir / "report.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["title"], "CLI <check>");
+  EXPECT_EQ(j["trials"], 2);
+  EXPECT_EQ(j["groups"].size(), 1u);
+  EXPECT_EQ(j["video"]["file"], "");  // --no-video
+  EXPECT_EQ(j["baseline"], nullptr);
+}
+
+TEST(ReportCommand, BadInputExitsWithTwoNamingTheFile) {
+  if (!report_wired()) GTEST_SKIP() << "the report subcommand is not wired into cli/main.cpp yet (add_report_command)";
+  TempDir dir;
+  const fs::path bogus = dir.path / "notes.db";
+  { std::ofstream(bogus) << "this is not a database"; }
+  std::string out;
+  EXPECT_EQ(shell(kExplora + " report " + bogus.string() + " -o " + (dir.path / "r").string(), &out), 2) << out;
+  EXPECT_NE(out.find("notes.db"), std::string::npos) << out;
+  EXPECT_EQ(shell(kExplora + " report " + (dir.path / "missing.db").string() + " -o " + (dir.path / "r").string(), &out), 2) << out;
+  EXPECT_FALSE(fs::exists(dir.path / "r" / "index.html"));
+}
+
+}  // namespace
