@@ -4,6 +4,7 @@
 #include "explora/error.h"
 #include "registry.h"
 #include "slam/ekf_slam.h"
+#include "slam/fastslam.h"
 #include "slam/ground_truth.h"
 
 namespace explora {
@@ -16,6 +17,7 @@ detail::Registry<SlamRegistration>& registry() {
     auto* reg = new detail::Registry<SlamRegistration>();
     reg->add(ground_truth_registration());
     reg->add(ekf_registration());
+    reg->add(pf_registration());
     return reg;
   }();
   return *r;
@@ -39,6 +41,8 @@ void SlamConfig::validate(Validator& check) const {
   check.one_of("backend", backend, registry().names());
   auto e = check.nested("ekf");
   ekf.validate(e);
+  auto p = check.nested("pf");
+  pf.validate(p);
 }
 
 void register_slam_backend(SlamRegistration registration) { registry().add(std::move(registration)); }

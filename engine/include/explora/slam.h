@@ -40,13 +40,39 @@ struct EkfConfig {
   void validate(Validator& check) const;
 };
 
+/// The particle-filter back end `pf` (FastSLAM 1.0 or 2.0, reference 4.3). Its random stream
+/// is StreamKind::kSlam of the trial seed.
+struct PfConfig {
+  int particles = 100;                    // count, for the whole team; typically 100
+  std::string proposal = "fastslam2";     // fastslam1 (odometry) | fastslam2 (measurement-informed); typically fastslam2
+  double resample_threshold = 0.5;        // 1, resample when ESS < this * particles; typically 0.5
+  std::string association = "ml";         // known (true ids) | ml (maximum likelihood in a gate); typically ml
+  double gate_quantile = 0.99;            // chi-square quantile of the matching gate; typically 0.99
+  double new_landmark_quantile = 0.9999;  // chi-square quantile beyond which an observation is a new landmark; typically 0.9999
+  std::string estimate = "mean";          // mean (weighted cloud) | best (highest cumulative likelihood); typically mean
+
+  template <class V> void visit(V& v) {
+    v.field("particles", particles, "count", "particles for the whole team");
+    v.field("proposal", proposal, "", "fastslam1 (odometry proposal) or fastslam2 (measurement-informed)");
+    v.field("resample_threshold", resample_threshold, "1", "resample when the effective sample size < this * particles");
+    v.field("association", association, "", "data association per particle: known or ml");
+    v.field("gate_quantile", gate_quantile, "1", "chi-square quantile of the matching gate");
+    v.field("new_landmark_quantile", new_landmark_quantile, "1",
+            "chi-square quantile beyond which an unmatched observation starts a landmark");
+    v.field("estimate", estimate, "", "team estimate: mean (weighted cloud) or best particle");
+  }
+  void validate(Validator& check) const;
+};
+
 struct SlamConfig {
   std::string backend = "none";  // none (ground-truth pose) | ekf | pf, as registered
   EkfConfig ekf;
+  PfConfig pf;
 
   template <class V> void visit(V& v) {
     v.field("backend", backend, "", "SLAM back end (explora list)");
     v.section("ekf", ekf);
+    v.section("pf", pf);
   }
   void validate(Validator& check) const;
 };
