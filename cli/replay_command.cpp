@@ -1,4 +1,4 @@
-// explora replay mrclam DIR [--slam ekf] [--association known|nn] [--duration S] [--set key=value]...
+// explora replay mrclam DIR [--slam ekf|pf] [--association known|nn] [--duration S] [--set key=value]...
 //                           [--db FILE] [--json]
 #include <fmt/format.h>
 
@@ -17,7 +17,7 @@ namespace {
 struct ReplayOptions {
   std::string format;
   std::string dir;
-  std::string slam = "ekf";
+  std::string slam;  // empty: the replay default (or --set backend=...)
   std::string association;
   double duration = -1.0;
   std::vector<std::string> sets;
@@ -45,7 +45,7 @@ void print_summary(const TrialInfo& info, const nlohmann::ordered_json& m, const
                            m.value("landmarks_seen", 0), m.value("landmark_duplicates", 0));
   std::cout << fmt::format("  map error    rms {} m, mean {} m, max {} m\n", number(m, "map_error_rms_m"),
                            number(m, "map_error_mean_m"), number(m, "map_error_max_m"));
-  std::cout << fmt::format("  {:<6} {:>12} {:>16} {:>10}\n", "robot", "ATE ekf [m]", "ATE dead r. [m]", "NEES");
+  std::cout << fmt::format("  {:<6} {:>12} {:>16} {:>10}\n", "robot", "ATE " + info.slam + " [m]", "ATE dead r. [m]", "NEES");
   for (int r = 0; r < info.robots; ++r)
     std::cout << fmt::format("  {:<6} {:>12} {:>16} {:>10}\n", r + 1, number(m, "ate_rms_per_robot_m", r),
                              number(m, "dead_reckoning_ate_rms_per_robot_m", r), number(m, "nees_mean_per_robot", r));
@@ -58,11 +58,10 @@ void print_summary(const TrialInfo& info, const nlohmann::ordered_json& m, const
 int run(const ReplayOptions& o) {
   if (o.format != "mrclam")
     throw InputError({"command line", 0, 0}, "format", o.format, "must be mrclam (the UTIAS MRCLAM dataset)");
-  if (o.slam != "ekf")
-    throw InputError({"command line", 0, 0}, "--slam", o.slam,
-                     o.slam == "pf" ? "a particle-filter replay does not exist yet; use --slam ekf"
-                                    : "must be ekf (the only back end with a replay)");
+  if (!o.slam.empty() && o.slam != "ekf" && o.slam != "pf")
+    throw InputError({"command line", 0, 0}, "--slam", o.slam, "must be ekf or pf (the back ends with a replay)");
   ReplayConfig config;
+  if (!o.slam.empty()) config.backend = o.slam;
   if (!o.association.empty()) config.association = o.association;
   if (o.duration >= 0.0) config.duration = o.duration;
   for (const auto& s : o.sets) apply_replay_override(config, s);
@@ -108,7 +107,7 @@ Action add_replay_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("replay", "run a SLAM back end on a recorded dataset and record it as a trial");
   cmd->add_option("format", o->format, "dataset format: mrclam (UTIAS multi-robot dataset)")->required();
   cmd->add_option("dir", o->dir, "dataset directory (RobotN_*.dat, .xz accepted)")->required();
-  cmd->add_option("--slam", o->slam, "SLAM back end: ekf")->capture_default_str();
+  cmd->add_option("--slam", o->slam, "SLAM back end: ekf (default) or pf");
   cmd->add_option("--association", o->association, "data association: known (barcodes, default) or nn");
   cmd->add_option("--duration", o->duration, "seconds replayed from the start (0 = all)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--set", o->sets, "override one replay field: key=value (docs/replay.md; repeatable)");

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <map>
+#include <memory>
 #include <set>
 
 #include "explora/config.h"
@@ -18,6 +19,7 @@
 #include "explora/scenario.h"
 #include "slam/data_association.h"
 #include "slam/joint_ekf.h"
+#include "slam/particle_filter.h"
 #include "slam/measurement_model.h"
 
 namespace explora {
@@ -42,6 +44,12 @@ struct OverrideSetter {
     field = v;
   }
   void set(std::string& field) { field = value; }
+  void set(int& field) {
+    double v = 0.0;
+    set(v);
+    if (v != std::floor(v) || std::abs(v) > 1e9) throw InputError({"--set", 0, 0}, key, value, "must be an integer");
+    field = static_cast<int>(v);
+  }
   template <class T> void field(const char* name, T& member, const char*, const char*) {
     if (key != name) return;
     set(member);
@@ -76,7 +84,14 @@ struct RobotRun {
 }  // namespace
 
 void ReplayConfig::validate(Validator& check) const {
+  check.one_of("backend", backend, {"ekf", "pf"});
   check.one_of("association", association, {"known", "nn"});
+  check.ge("particles", particles, 1);
+  check.one_of("proposal", proposal, {"fastslam1", "fastslam2"});
+  check.require(resample_threshold >= 0.0 && resample_threshold <= 1.0, "resample_threshold",
+                Validator::str(resample_threshold), "must be in [0, 1]");
+  check.one_of("estimate", estimate, {"mean", "best"});
+  check.ge("seed", seed, 0);
   check.require(gate_quantile > 0.0 && gate_quantile < 1.0, "gate_quantile", Validator::str(gate_quantile), "must be in (0, 1)");
   check.require(new_landmark_quantile > 0.0 && new_landmark_quantile < 1.0, "new_landmark_quantile",
                 Validator::str(new_landmark_quantile), "must be in (0, 1)");
@@ -166,12 +181,19 @@ namespace {
 TrialConfig stored_config(const MrclamDataset& data, const ReplayConfig& config) {
   TrialConfig c;
   c.robots = static_cast<int>(data.robots.size());
-  c.seed = 0;
+  c.seed = config.backend == "pf" ? static_cast<std::uint64_t>(config.seed) : 0;
   c.simulation.dt = config.record_period;
-  c.slam.backend = "ekf";
+  c.slam.backend = config.backend;
   c.slam.ekf.association = config.association;
   c.slam.ekf.gate_quantile = config.gate_quantile;
   c.slam.ekf.new_landmark_quantile = config.new_landmark_quantile;
+  c.slam.pf.particles = config.particles;
+  c.slam.pf.proposal = config.proposal;
+  c.slam.pf.resample_threshold = config.resample_threshold;
+  c.slam.pf.association = config.association == "nn" ? "ml" : "known";
+  c.slam.pf.gate_quantile = config.gate_quantile;
+  c.slam.pf.new_landmark_quantile = config.new_landmark_quantile;
+  c.slam.pf.estimate = config.estimate;
   c.planner.name = "replay";
   c.recording.grid_every = 0;
   return c;
@@ -187,6 +209,157 @@ nlohmann::ordered_json replay_event_data(const MrclamDataset& data, const Replay
 
 }  // namespace
 
+namespace {
+
+// what the replay needs of a back end: both filters on the range-bearing model
+class ReplayFilter {
+ public:
+  virtual ~ReplayFilter() = default;
+  virtual void predict_velocity(int r, double v, double w, double dt, const Eigen::Matrix2d& q) = 0;
+  /// With known association, leaves out the sightings whose NIS against their landmark exceeds
+  /// `gate` (the dataset has range outliers of -0.5 m and more, 3-5 standard deviations);
+  /// returns how many.
+  virtual int drop_outliers(int r, std::vector<RangeBearingObservation>& batch, double gate) = 0;
+  virtual SlamStepStats update(int r, const std::vector<RangeBearingObservation>& batch) = 0;
+  virtual int landmarks() const = 0;
+  virtual Pose2 pose(int r) const = 0;
+  virtual Eigen::Matrix3d pose_covariance(int r) const = 0;
+  virtual void landmark_estimates(std::vector<LandmarkEstimate>& out) const = 0;
+  virtual std::string health_problem() const = 0;
+};
+
+class EkfReplay final : public ReplayFilter {
+ public:
+  EkfReplay(const ReplayConfig& config, const std::vector<Pose2>& starts) : ekf_(options(config)) {
+    ekf_.initialize(starts);
+  }
+  void predict_velocity(int r, double v, double w, double dt, const Eigen::Matrix2d& q) override {
+    ekf_.predict_velocity(r, v, w, dt, q);
+  }
+  int drop_outliers(int r, std::vector<RangeBearingObservation>& batch, double gate) override {
+    if (ekf_.options().association != Association::kKnown) return 0;
+    const auto match = ekf_.associate(r, batch).match;
+    std::vector<RangeBearingObservation> kept;
+    const Eigen::Vector3d xr(ekf_.pose(r).x, ekf_.pose(r).y, ekf_.pose(r).theta);
+    const auto p = ekf_.covariance();
+    const int n = ekf_.robots();
+    int outliers = 0;
+    for (std::size_t i = 0; i < batch.size(); ++i) {
+      if (match[i] >= 0) {
+        const int l = 3 * n + 2 * match[i];
+        const auto pred = RangeBearingModel::predict(xr, ekf_.landmark(match[i]));
+        Eigen::Matrix<double, 2, 5> h;
+        h << pred.h_r, pred.h_m;
+        Eigen::Matrix<double, 5, 5> pj;
+        pj << p.block<3, 3>(3 * r, 3 * r), p.block<3, 2>(3 * r, l), p.block<2, 3>(l, 3 * r), p.block<2, 2>(l, l);
+        const Eigen::Matrix2d s = h * pj * h.transpose() + batch[i].covariance;
+        const Eigen::Vector2d nu = RangeBearingModel::innovation({batch[i].range, batch[i].bearing}, pred.h);
+        if (nu.dot(s.ldlt().solve(nu)) > gate) {
+          ++outliers;
+          continue;
+        }
+      }
+      kept.push_back(batch[i]);
+    }
+    batch.swap(kept);
+    return outliers;
+  }
+  SlamStepStats update(int r, const std::vector<RangeBearingObservation>& batch) override {
+    const EkfUpdateStats s = ekf_.update(r, batch);
+    return {s.matched, s.new_landmarks, s.rejected, s.nis, s.nis_dof};
+  }
+  int landmarks() const override { return ekf_.landmarks(); }
+  Pose2 pose(int r) const override { return ekf_.pose(r); }
+  Eigen::Matrix3d pose_covariance(int r) const override { return ekf_.pose_covariance(r); }
+  void landmark_estimates(std::vector<LandmarkEstimate>& out) const override {
+    out.clear();
+    for (int i = 0; i < ekf_.landmarks(); ++i)
+      out.push_back({i, ekf_.landmark_true_id(i), RangeBearingModel::to_point(ekf_.landmark(i)),
+                     RangeBearingModel::to_point_covariance(ekf_.landmark_covariance(i))});
+  }
+  std::string health_problem() const override { return ekf_.health_problem(); }
+
+ private:
+  static JointEkfOptions options(const ReplayConfig& config) {
+    JointEkfOptions o;
+    o.association = config.association == "nn" ? Association::kNearestNeighbour : Association::kKnown;
+    o.gate_quantile = config.gate_quantile;
+    o.new_landmark_quantile = config.new_landmark_quantile;
+    o.max_landmarks = 1000;
+    return o;
+  }
+  JointEkf<RangeBearingModel> ekf_;
+};
+
+class PfReplay final : public ReplayFilter {
+ public:
+  PfReplay(const ReplayConfig& config, const std::vector<Pose2>& starts)
+      : pf_(options(config), Rng::stream(static_cast<std::uint64_t>(config.seed), StreamKind::kSlam, 0).next_u64()) {
+    pf_.initialize(starts);
+  }
+  void predict_velocity(int r, double v, double w, double dt, const Eigen::Matrix2d& q) override {
+    pf_.predict_velocity(r, v, w, dt, q);
+  }
+  int drop_outliers(int r, std::vector<RangeBearingObservation>& batch, double gate) override {
+    if (pf_.options().association != PfAssociation::kKnown) return 0;
+    // against the cloud's pose and landmark moments (their cross-covariance left out)
+    const Pose2 x = pf_.pose(r);
+    const Eigen::Vector3d xr(x.x, x.y, x.theta);
+    const Eigen::Matrix3d pr = pf_.pose_covariance(r);
+    std::vector<RangeBearingObservation> kept;
+    int outliers = 0;
+    Eigen::Vector2d m;
+    Eigen::Matrix2d pm;
+    for (const RangeBearingObservation& o : batch) {
+      const int j = pf_.known_index(o.landmark_id);
+      if (j >= 0) {
+        pf_.landmark(j, m, pm);
+        const auto pred = RangeBearingModel::predict(xr, m);
+        const Eigen::Matrix2d s = pred.h_r * pr * pred.h_r.transpose() + pred.h_m * pm * pred.h_m.transpose() + o.covariance;
+        const Eigen::Vector2d nu = RangeBearingModel::innovation({o.range, o.bearing}, pred.h);
+        if (nu.dot(s.ldlt().solve(nu)) > gate) {
+          ++outliers;
+          continue;
+        }
+      }
+      kept.push_back(o);
+    }
+    batch.swap(kept);
+    return outliers;
+  }
+  SlamStepStats update(int r, const std::vector<RangeBearingObservation>& batch) override {
+    const SlamStepStats s = pf_.update(r, batch);
+    pf_.resample_if_needed();
+    return s;
+  }
+  int landmarks() const override { return pf_.landmarks(); }
+  Pose2 pose(int r) const override { return pf_.pose(r); }
+  Eigen::Matrix3d pose_covariance(int r) const override { return pf_.pose_covariance(r); }
+  void landmark_estimates(std::vector<LandmarkEstimate>& out) const override { pf_.landmark_estimates(out); }
+  std::string health_problem() const override { return pf_.health_problem(); }
+
+ private:
+  static FastSlamOptions options(const ReplayConfig& config) {
+    FastSlamOptions o;
+    o.particles = config.particles;
+    o.proposal = config.proposal == "fastslam1" ? PfProposal::kFastSlam1 : PfProposal::kFastSlam2;
+    o.resample_threshold = config.resample_threshold;
+    o.association = config.association == "nn" ? PfAssociation::kMaximumLikelihood : PfAssociation::kKnown;
+    o.gate_quantile = config.gate_quantile;
+    o.new_landmark_quantile = config.new_landmark_quantile;
+    o.estimate = config.estimate == "best" ? PfEstimate::kBest : PfEstimate::kMean;
+    return o;
+  }
+  FastSlam<RangeBearingModel> pf_;
+};
+
+std::unique_ptr<ReplayFilter> make_replay_filter(const ReplayConfig& config, const std::vector<Pose2>& starts) {
+  if (config.backend == "pf") return std::make_unique<PfReplay>(config, starts);
+  return std::make_unique<EkfReplay>(config, starts);
+}
+
+}  // namespace
+
 TrialInfo mrclam_trial_info(const MrclamDataset& data, const ReplayConfig& config) {
   validate_replay_config(config);
   const double t0 = mrclam_start_time(data);
@@ -196,9 +369,9 @@ TrialInfo mrclam_trial_info(const MrclamDataset& data, const ReplayConfig& confi
   info.scenario_hash = scenario.content_hash;
   info.scenario_content = scenario.content;
   info.planner = "replay";
-  info.slam = "ekf";
+  info.slam = config.backend;
   info.robots = static_cast<int>(data.robots.size());
-  info.seed = 0;
+  info.seed = config.backend == "pf" ? static_cast<std::uint64_t>(config.seed) : 0;
   info.config_json = config_to_json(stored_config(data, config)).dump();
   info.code_version = EXPLORA_VERSION;
   info.start_poses = scenario.starts;
@@ -226,13 +399,7 @@ ReplayResult replay_mrclam(const MrclamDataset& data, const ReplayConfig& config
   for (const auto& l : data.landmarks)
     truth.push_back({l.subject - kMrclamFirstLandmarkSubject, {l.position.x(), l.position.y(), 0.0}});
 
-  JointEkfOptions options;
-  options.association = config.association == "nn" ? Association::kNearestNeighbour : Association::kKnown;
-  options.gate_quantile = config.gate_quantile;
-  options.new_landmark_quantile = config.new_landmark_quantile;
-  options.max_landmarks = 1000;
-  JointEkf<RangeBearingModel> ekf(options);
-  ekf.initialize(out.info.start_poses);
+  std::unique_ptr<ReplayFilter> filter = make_replay_filter(config, out.info.start_poses);
 
   std::vector<RobotRun> runs(n);
   for (int r = 0; r < n; ++r) {
@@ -255,7 +422,7 @@ ReplayResult replay_mrclam(const MrclamDataset& data, const ReplayConfig& config
     const double sv = config.v_stddev + config.v_stddev_per_v * std::abs(run.v);
     const double sw = config.w_stddev + config.w_stddev_per_w * std::abs(run.w);
     Eigen::Matrix2d q = Eigen::Vector2d(sv * sv / dt, sw * sw / dt).asDiagonal();
-    ekf.predict_velocity(r, run.v, run.w, dt, q);
+    filter->predict_velocity(r, run.v, run.w, dt, q);
     run.dead_reckoning = unicycle_step(run.dead_reckoning, run.v, run.w, dt);
     run.time = t;
   };
@@ -274,7 +441,7 @@ ReplayResult replay_mrclam(const MrclamDataset& data, const ReplayConfig& config
     rec.team.step = step;
     rec.team.time = t - t0;
     rec.team.explored_fraction = kNoValue;
-    rec.team.landmarks_mapped = ekf.landmarks();
+    rec.team.landmarks_mapped = filter->landmarks();
     rec.team.slam = step_stats;
     for (int r = 0; r < n; ++r) {
       RobotRun& run = runs[r];
@@ -282,8 +449,8 @@ ReplayResult replay_mrclam(const MrclamDataset& data, const ReplayConfig& config
       RobotStepRecord rr;
       // past the end of a robot's ground truth its last pose is held (robot 1 of dataset 6)
       rr.true_pose = interpolate_pose(gt, t);
-      rr.estimated_pose = ekf.pose(r);
-      rr.pose_covariance = ekf.pose_covariance(r);
+      rr.estimated_pose = filter->pose(r);
+      rr.pose_covariance = filter->pose_covariance(r);
       rr.command = {run.v, run.w};
       rr.observations = run.observations_this_step;
       rr.behaviour = "replay";
@@ -372,34 +539,8 @@ ReplayResult replay_mrclam(const MrclamDataset& data, const ReplayConfig& config
       }
       runs[r].sightings += static_cast<int>(batch.size());
       runs[r].observations_this_step += static_cast<int>(batch.size());
-      int outliers = 0;
-      if (options.association == Association::kKnown && std::isfinite(outlier_gate)) {
-        // a sighting far outside its innovation covariance is left out (the dataset has range
-        // outliers of -0.5 m and more, 3-5 standard deviations)
-        const auto match = ekf.associate(r, batch).match;
-        std::vector<RangeBearingObservation> kept;
-        const Eigen::Vector3d xr(ekf.pose(r).x, ekf.pose(r).y, ekf.pose(r).theta);
-        const auto p = ekf.covariance();
-        for (std::size_t i = 0; i < batch.size(); ++i) {
-          if (match[i] >= 0) {
-            const int l = 3 * n + 2 * match[i];
-            const auto pred = RangeBearingModel::predict(xr, ekf.landmark(match[i]));
-            Eigen::Matrix<double, 2, 5> h;
-            h << pred.h_r, pred.h_m;
-            Eigen::Matrix<double, 5, 5> pj;
-            pj << p.block<3, 3>(3 * r, 3 * r), p.block<3, 2>(3 * r, l), p.block<2, 3>(l, 3 * r), p.block<2, 2>(l, l);
-            const Eigen::Matrix2d s = h * pj * h.transpose() + batch[i].covariance;
-            const Eigen::Vector2d nu = RangeBearingModel::innovation({batch[i].range, batch[i].bearing}, pred.h);
-            if (nu.dot(s.ldlt().solve(nu)) > outlier_gate) {
-              ++outliers;
-              continue;
-            }
-          }
-          kept.push_back(batch[i]);
-        }
-        batch.swap(kept);
-      }
-      const EkfUpdateStats s = ekf.update(r, batch);
+      const int outliers = std::isfinite(outlier_gate) ? filter->drop_outliers(r, batch, outlier_gate) : 0;
+      const SlamStepStats s = filter->update(r, batch);
       runs[r].sightings_used += s.matched + s.new_landmarks;
       step_stats.matched += s.matched;
       step_stats.new_landmarks += s.new_landmarks;
@@ -408,8 +549,8 @@ ReplayResult replay_mrclam(const MrclamDataset& data, const ReplayConfig& config
       step_stats.nis_dof += s.nis_dof;
       nis_sum += s.nis;
       nis_dof += s.nis_dof;
-      if (const std::string problem = ekf.health_problem(); !problem.empty())
-        throw TrialFailure(step, "ekf: " + problem);
+      if (const std::string problem = filter->health_problem(); !problem.empty())
+        throw TrialFailure(step, config.backend + ": " + problem);
     }
     while (next_record <= t_end + 1e-9) {
       record(next_record);
@@ -423,9 +564,7 @@ ReplayResult replay_mrclam(const MrclamDataset& data, const ReplayConfig& config
 
   // the final map and the trial's figures
   std::vector<LandmarkEstimate> landmarks;
-  for (int i = 0; i < ekf.landmarks(); ++i)
-    landmarks.push_back({i, ekf.landmark_true_id(i), RangeBearingModel::to_point(ekf.landmark(i)),
-                         RangeBearingModel::to_point_covariance(ekf.landmark_covariance(i))});
+  filter->landmark_estimates(landmarks);
   const MapError map = landmark_map_error(landmarks, truth);
   m.exploration_time_s = out.duration;
   m.steps = step;

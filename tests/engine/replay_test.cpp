@@ -126,6 +126,36 @@ TEST_F(SyntheticReplay, RecoversANoiseFreeTeam) {
   EXPECT_LT(m.nees_mean, 0.5);
 }
 
+// the particle filter on the same exact data: every particle's pose and map stay at the truth
+// to within the filter's own sampling noise (the motion noise it draws from, about 0.02 m/s
+// over each 0.5 s between sightings)
+TEST_F(SyntheticReplay, ParticleFilterRecoversANoiseFreeTeam) {
+  const MrclamDataset data = load_mrclam((*dir_ / "data").string());
+  for (const std::string association : {"known", "nn"}) {
+    ReplayConfig config;
+    config.backend = "pf";
+    config.association = association;
+    config.particles = 50;
+    const ReplayResult out = replay_mrclam(data, config);
+    const TrialMetrics& m = out.result.metrics;
+    ASSERT_EQ(out.result.status, "finished") << out.result.reason;
+    EXPECT_EQ(out.info.slam, "pf");
+    EXPECT_EQ(m.steps, 121);
+    EXPECT_EQ(m.landmarks_mapped, m.landmarks_seen) << association;
+    EXPECT_EQ(m.landmark_duplicates, 0) << association;
+    EXPECT_LT(m.map_error_max_m, 0.1) << association;
+    for (const auto& r : out.robots) {
+      EXPECT_LT(r.ate_rms_m, 0.05) << association;
+      EXPECT_EQ(r.sightings_used, r.sightings) << association;
+    }
+    // the same seed, the same trial; another seed, another trial
+    EXPECT_EQ(replay_mrclam(data, config).result.metrics.ate_rms_m, m.ate_rms_m);
+    ReplayConfig other = config;
+    other.seed = 2;
+    EXPECT_NE(mrclam_trial_info(data, other).trial_id, out.info.trial_id);
+  }
+}
+
 TEST_F(SyntheticReplay, DurationCutsTheReplay) {
   const MrclamDataset data = load_mrclam((*dir_ / "data").string());
   ReplayConfig config;
@@ -221,9 +251,12 @@ TEST_F(SyntheticReplay, CommandRecordsPrintsAndReadsBack) {
   ASSERT_EQ(run_explora("replay mrclam \"" + data + "\" --db \"" + db + "\"", out), 0) << out;
   EXPECT_NE(out.find("ATE dead r."), std::string::npos) << out;
   EXPECT_NE(out.find("team"), std::string::npos) << out;
-  // no particle-filter replay yet; bad input exits 2
-  EXPECT_EQ(run_explora("replay mrclam \"" + data + "\" --slam pf --db \"" + db + "\"", out), 2);
-  EXPECT_NE(out.find("particle-filter replay does not exist yet"), std::string::npos) << out;
+  // the particle filter replays too, as its own trial; bad input exits 2
+  ASSERT_EQ(run_explora("replay mrclam \"" + data + "\" --slam pf --duration 10 --set particles=20 --json --db \"" + db + "\"", out),
+            0) << out;
+  EXPECT_EQ(nlohmann::json::parse(out).at("slam"), "pf");
+  EXPECT_EQ(nlohmann::json::parse(out).at("already_recorded"), false);
+  EXPECT_EQ(run_explora("replay mrclam \"" + data + "\" --slam ukf --db \"" + db + "\"", out), 2);
   EXPECT_EQ(run_explora("replay mrclam \"" + (*dir_ / "nowhere").string() + "\" --db \"" + db + "\"", out), 2);
   EXPECT_EQ(run_explora("replay mrclam \"" + data + "\" --set bearing_stddev=-1 --db \"" + db + "\"", out), 2);
 }
@@ -262,6 +295,30 @@ TEST(ReplayDataset6, JointEkfFarBetterThanDeadReckoning) {
   EXPECT_GT(m.nees_mean, 1.0);
   EXPECT_LT(m.nees_mean, 6.0);
   EXPECT_GT(m.nees_in_bounds_fraction, 0.8);
+}
+
+// The real dataset 6 with the particle filter (100 particles for the team, FastSLAM 2.0, known
+// ids, the same noise settings as the EKF). Measured figures: docs/replay.md.
+TEST(ReplayDataset6, ParticleFilterFarBetterThanDeadReckoning) {
+  const fs::path dir = fs::path(EXPLORA_SOURCE_DIR) / ".." / "shared" / "data" / "mrclam_dataset6";
+  if (!fs::exists(dir / "Barcodes.dat")) GTEST_SKIP() << "MRCLAM dataset 6 not found at " << dir.string();
+  const MrclamDataset data = load_mrclam(dir.string());
+  ReplayConfig config;
+  config.backend = "pf";
+  const ReplayResult out = replay_mrclam(data, config);
+  const TrialMetrics& m = out.result.metrics;
+  ASSERT_EQ(out.result.status, "finished") << out.result.reason;
+  EXPECT_EQ(m.landmarks_mapped, 15);
+  EXPECT_EQ(m.landmark_duplicates, 0);
+  EXPECT_LT(m.map_error_rms_m, 0.4);  // the goal for the EKF
+  ASSERT_EQ(out.robots.size(), 5u);
+  for (int r = 0; r < 5; ++r) {
+    const ReplayRobotSummary& s = out.robots[r];
+    EXPECT_LT(s.ate_rms_m, 0.5) << "robot " << r + 1;
+    EXPECT_LT(s.ate_rms_m, 0.3 * s.dead_reckoning_ate_rms_m) << "robot " << r + 1;
+  }
+  EXPECT_LT(m.ate_rms_m, 0.4);
+  EXPECT_GT(m.nees_mean, 0.5);
 }
 
 }  // namespace

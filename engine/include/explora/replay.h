@@ -1,5 +1,5 @@
 // Running a SLAM back end on recorded data (the UTIAS MRCLAM dataset) instead of the simulator:
-// one joint EKF over the team (range-bearing landmarks), started at the ground-truth start poses
+// one joint EKF or one FastSLAM particle filter over the team (range-bearing landmarks), started at the ground-truth start poses
 // with zero covariance, predicted from the odometry and updated from the sightings, with dead
 // reckoning alongside. The replay is recorded as a trial like any other (scenario
 // "mrclam-dataset6", planner "replay"), so render and report read it the same way.
@@ -20,7 +20,8 @@ namespace explora {
 /// sigma^2 * (1 s / dt), so the result does not depend on the odometry rate. Defaults come from
 /// dataset 6 against its ground truth (docs/replay.md).
 struct ReplayConfig {
-  std::string association = "known";  // known (barcodes) | nn (nearest neighbour); typically known
+  std::string backend = "ekf";         // ekf (joint EKF) | pf (FastSLAM particle filter); typically ekf
+  std::string association = "known";  // known (barcodes) | nn (nearest neighbour; maximum likelihood for pf); typically known
   double gate_quantile = 0.99;           // nn: chi-square quantile of the matching gate; typically 0.99
   double new_landmark_quantile = 0.9999; // nn: quantile beyond which a sighting starts a landmark; typically 0.9999
   double outlier_quantile = 0.999;    // sightings with NIS above this chi2(2) quantile are left out (1 = keep all); typically 0.999
@@ -33,8 +34,14 @@ struct ReplayConfig {
   double bearing_stddev = 0.015;      // rad; typically 0.015
   double record_period = 0.5;         // s between recorded steps; typically 0.5
   double duration = 0.0;              // s replayed from the start (0 = all of it); typically 0
+  int particles = 100;                // pf: count, for the whole team; typically 100
+  std::string proposal = "fastslam2"; // pf: fastslam1 | fastslam2; typically fastslam2
+  double resample_threshold = 0.5;    // pf: resample when ESS < this * particles; typically 0.5
+  std::string estimate = "mean";      // pf: mean | best; typically mean
+  int seed = 1;                       // pf: root of the filter's random stream; typically 1
 
   template <class V> void visit(V& v) {
+    v.field("backend", backend, "", "SLAM back end: ekf or pf");
     v.field("association", association, "", "data association: known (barcodes) or nn");
     v.field("gate_quantile", gate_quantile, "1", "nn: chi-square quantile of the matching gate");
     v.field("new_landmark_quantile", new_landmark_quantile, "1", "nn: quantile beyond which a sighting starts a landmark");
@@ -48,6 +55,11 @@ struct ReplayConfig {
     v.field("bearing_stddev", bearing_stddev, "rad", "bearing noise");
     v.field("record_period", record_period, "s", "time between recorded steps");
     v.field("duration", duration, "s", "time replayed from the start (0 = all)");
+    v.field("particles", particles, "count", "pf: particles for the whole team");
+    v.field("proposal", proposal, "", "pf: fastslam1 or fastslam2");
+    v.field("resample_threshold", resample_threshold, "1", "pf: resample when ESS < this * particles");
+    v.field("estimate", estimate, "", "pf: team estimate, mean or best particle");
+    v.field("seed", seed, "", "pf: root seed of the filter's random stream");
   }
   void validate(Validator& check) const;
 };

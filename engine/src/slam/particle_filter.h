@@ -108,6 +108,8 @@ template <class Model> class FastSlam {
   const std::vector<double>& weights() const { return weights_; }
   double effective_sample_size() const { return explora::effective_sample_size(weights_); }
   int resamplings() const { return resamplings_; }
+  /// The parent of each particle in the last resampling.
+  const std::vector<int>& last_parents() const { return parents_; }
   /// The particle with the highest cumulative log likelihood along its ancestry.
   int best_particle() const;
   /// Particle p's pose of robot r (the pending mean until the next draw).
@@ -130,6 +132,11 @@ template <class Model> class FastSlam {
   /// Landmark i of the estimate in the model's own coordinates (mean, covariance).
   void landmark(int i, LandmarkVector& mean, LandmarkCovariance& covariance) const;
   int landmarks() const;
+  /// With known association: the index of the landmark of this true id in every map, or -1.
+  int known_index(int true_id) const {
+    const auto it = by_true_id_.find(true_id);
+    return it == by_true_id_.end() ? -1 : it->second;
+  }
 
   /// Empty while the filter is healthy, else what went wrong.
   std::string health_problem() const { return problem_; }
