@@ -249,11 +249,11 @@ int FastSlam<Model>::match_ml(const Map& m, const Eigen::Vector3d& x, const Eige
                               double& min_d2) const {
   min_d2 = std::numeric_limits<double>::infinity();
   if (m.size() == 0) return -1;
-  // first-order world-frame spread of the observed point; candidates more than twice the larger
-  // gate's distance away (in that metric) are skipped without the exact distance
+  // first-order world-frame spread of the observed point; candidates more than sqrt(2) times the
+  // larger gate's distance away (in that metric) are skipped without the exact distance
   const auto inv = Model::inverse(x, z_[i]);
   const double spread = (inv.j_r * sx * inv.j_r.transpose()).trace() + (inv.j_z * r_[i] * inv.j_z.transpose()).trace();
-  const double bound = 4.0 * std::max(gate_, new_gate_);
+  const double bound = 2.0 * std::max(gate_, new_gate_);
   int best = -1;
   double best_cost = std::numeric_limits<double>::infinity();
   for (int b = 0; b < m.blocks(); ++b) {
