@@ -146,7 +146,12 @@ TEST_F(SyntheticReplay, ParticleFilterRecoversANoiseFreeTeam) {
     EXPECT_LT(m.map_error_max_m, 0.1) << association;
     for (const auto& r : out.robots) {
       EXPECT_LT(r.ate_rms_m, 0.05) << association;
-      EXPECT_EQ(r.sightings_used, r.sightings) << association;
+      // known ids use every sighting; maximum likelihood leaves out the rare one that falls
+      // between the matching and the new-landmark gates of the best particle
+      if (association == "known")
+        EXPECT_EQ(r.sightings_used, r.sightings);
+      else
+        EXPECT_GE(r.sightings_used, 0.99 * r.sightings);
     }
     // the same seed, the same trial; another seed, another trial
     EXPECT_EQ(replay_mrclam(data, config).result.metrics.ate_rms_m, m.ate_rms_m);
