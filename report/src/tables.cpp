@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "explora/report/format.h"
@@ -147,11 +148,29 @@ Table failed_table(const Report& report) {
 }
 
 std::vector<Finding> findings(const Report& report) {
+  // the clear differences in full; the others, which are most of them with few seeds, as one
+  // count per section (the pairwise-tests table lists every comparison)
   std::vector<Finding> out;
-  for (int pass = 0; pass < 2; ++pass)
-    for (const Comparison& c : report.comparisons)
-      if (c.significant == (pass == 0))
-        out.push_back({fmt::format("{}, SLAM {}", c.a.scenario, c.a.slam), c.sentence, c.significant});
+  std::vector<std::pair<std::string, int>> unclear;  // section, count, in first-seen order
+  for (const Comparison& c : report.comparisons) {
+    const std::string section = fmt::format("{}, SLAM {}", c.a.scenario, c.a.slam);
+    if (c.significant) {
+      out.push_back({section, c.sentence, true});
+      continue;
+    }
+    auto it = std::find_if(unclear.begin(), unclear.end(), [&](const auto& u) { return u.first == section; });
+    if (it == unclear.end()) unclear.emplace_back(section, 1);
+    else ++it->second;
+  }
+  for (const auto& [section, count] : unclear)
+    out.push_back({section,
+                   fmt::format("{} other comparison{} show{} no clear difference (Holm-corrected p >= 0.05; see the "
+                               "pairwise tests)",
+                               count, count == 1 ? "" : "s", count == 1 ? "s" : ""),
+                   false});
+  std::stable_sort(out.begin(), out.end(), [&](const Finding& a, const Finding& b) {
+    return a.section < b.section;
+  });
   return out;
 }
 
