@@ -7,7 +7,7 @@ target_include_directories(explora_engine PUBLIC
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(explora_engine
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE explora_options yaml-cpp SQLite::SQLite3 fmt::fmt ZLIB::ZLIB)
+  PRIVATE explora_options yaml-cpp SQLite::SQLite3 fmt::fmt ZLIB::ZLIB PNG::PNG)
 target_compile_definitions(explora_engine PRIVATE
   EXPLORA_VERSION="${PROJECT_VERSION}"
   EXPLORA_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")

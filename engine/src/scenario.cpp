@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
@@ -18,6 +19,7 @@
 
 #include "explora/error.h"
 #include "explora/rng.h"
+#include "map_world.h"
 
 #ifndef EXPLORA_SCENARIO_DIR
 #define EXPLORA_SCENARIO_DIR "scenarios"
@@ -205,7 +207,7 @@ std::vector<Landmark> generate_landmarks(const Scenario& s, const GenerateOption
   return landmarks;
 }
 
-void parse_landmarks(const Parser& parser, const YAML::Node& node, Scenario& s) {
+void parse_landmarks(const Parser& parser, const YAML::Node& node, Scenario& s, const OccupancyMap* map) {
   parser.check_mapping(node, "landmarks", {"points", "generate"});
   const YAML::Node points = node["points"];
   const YAML::Node generate = node["generate"];
@@ -240,12 +242,30 @@ void parse_landmarks(const Parser& parser, const YAML::Node& node, Scenario& s) 
   }
   double expected = 0.0;
   for (const Segment& segment : s.all_segments()) expected += (segment.b - segment.a).norm() / options.spacing + 1.0;
-  if (expected > kMaxLandmarks) {
-    const YAML::Node at = generate["spacing"] ? generate["spacing"] : generate;
+  // a map's boundary holds at most one landmark per spacing x spacing square of the map
+  if (map) expected += map_extent(*map).width() * map_extent(*map).height() / (options.spacing * options.spacing);
+  const YAML::Node at = generate["spacing"] ? generate["spacing"] : generate;
+  if (expected > kMaxLandmarks && !map) {
     parser.fail(at, "landmarks.generate.spacing",
                 fmt::format("would generate more than {} landmarks", static_cast<int>(kMaxLandmarks)));
   }
-  s.landmarks = generate_landmarks(s, options);
+  if (map) {
+    s.landmarks = map_boundary_landmarks(*map, options.spacing, options.height, options.jitter, options.seed, 0);
+    if (s.landmarks.size() > kMaxLandmarks) {
+      parser.fail(at, "landmarks.generate.spacing",
+                  fmt::format("would generate more than {} landmarks", static_cast<int>(kMaxLandmarks)));
+    }
+  }
+  if (!s.walls.empty() || !s.polygons.empty()) {
+    // drawn walls and polygons get theirs too, numbered after the map's (a different seed
+    // keeps the two streams apart)
+    GenerateOptions drawn = options;
+    if (map) drawn.seed = options.seed + 1;
+    for (Landmark l : generate_landmarks(s, drawn)) {
+      l.id = static_cast<int>(s.landmarks.size());
+      s.landmarks.push_back(l);
+    }
+  }
 }
 
 void parse_robots(const Parser& parser, const YAML::Node& node, Scenario& s) {
@@ -271,6 +291,9 @@ void parse_robots(const Parser& parser, const YAML::Node& node, Scenario& s) {
       const Eigen::Vector2d p = pose.position();
       if (!s.bounds.contains(p.x(), p.y())) parser.fail(starts[i], path, "start poses must lie within bounds");
       if (inside_any_polygon(s, p)) parser.fail(starts[i], path, "start poses must not lie inside a solid polygon");
+      if (s.map && !s.map->is_free(s.map->geometry.world_to_cell_x(p.x()), s.map->geometry.world_to_cell_y(p.y()))) {
+        parser.fail(starts[i], path, "start poses must lie in free space of the map");
+      }
       for (const Segment& segment : segments) {
         if (point_segment_distance(p, segment) < kMinStartClearance) {
           parser.fail(starts[i], path, "start poses must be at least 0.3 m from every wall");
@@ -314,12 +337,29 @@ void parse_robots(const Parser& parser, const YAML::Node& node, Scenario& s) {
   s.placement = g;
 }
 
-Scenario parse_tree(const Parser& parser, const YAML::Node& root, Scenario s) {
+// the marker a loaded map scenario's stored text carries, so that the text alone (as a trial
+// stores it) still finds a relative map: "# explora map base: DIR"
+constexpr const char* kMapBaseMarker = "# explora map base: ";
+
+OccupancyMap load_map(const Parser& parser, const YAML::Node& node, const std::string& base_dir) {
+  const std::string name = parser.text(node, "map");
+  if (name.empty()) parser.fail(node, "map", "must name a map.yaml file");
+  std::filesystem::path path(name);
+  if (path.is_relative() && !base_dir.empty()) path = std::filesystem::path(base_dir) / path;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    parser.fail(node, "map", fmt::format("cannot read the map file '{}'", path.lexically_normal().string()));
+  }
+  return load_ros_map(path.lexically_normal().string());
+}
+
+Scenario parse_tree(const Parser& parser, const YAML::Node& root, Scenario s, const std::string& base_dir) {
   if (!root.IsMap()) parser.fail(root, "", "a scenario must be a YAML mapping");
   parser.check_mapping(root, "", {"name", "bounds", "walls", "polygons", "landmarks", "robots", "defaults", "map"});
   const YAML::Mark top = root.Mark();
 
-  if (const YAML::Node map = root["map"]) parser.fail(map, "map", "map: worlds from ROS maps are not supported yet");
+  std::optional<OccupancyMap> map;
+  if (const YAML::Node node = root["map"]) map = load_map(parser, node, base_dir);
 
   const YAML::Node name = root["name"];
   if (!name) parser.fail_at(top, "name", "", "is required");
@@ -327,14 +367,31 @@ Scenario parse_tree(const Parser& parser, const YAML::Node& root, Scenario s) {
   if (s.name.empty()) parser.fail(name, "name", "must not be empty");
 
   const YAML::Node bounds = root["bounds"];
-  if (!bounds) parser.fail_at(top, "bounds", "", "is required");
-  const auto b = parser.numbers(bounds, "bounds", 4, "[xmin, ymin, xmax, ymax]");
-  if (!(b[2] > b[0]) || !(b[3] > b[1])) parser.fail(bounds, "bounds", "xmax must exceed xmin and ymax must exceed ymin");
-  // keeps every length and area below overflow, so no later check can be fooled by inf or NaN
-  for (double v : b) {
-    if (std::abs(v) > kMaxCoordinate) parser.fail(bounds, "bounds", "bounds must lie within +-1e6 m");
+  if (!bounds && !map) parser.fail_at(top, "bounds", "", "is required");
+  if (bounds) {
+    const auto b = parser.numbers(bounds, "bounds", 4, "[xmin, ymin, xmax, ymax]");
+    if (!(b[2] > b[0]) || !(b[3] > b[1])) parser.fail(bounds, "bounds", "xmax must exceed xmin and ymax must exceed ymin");
+    // keeps every length and area below overflow, so no later check can be fooled by inf or NaN
+    for (double v : b) {
+      if (std::abs(v) > kMaxCoordinate) parser.fail(bounds, "bounds", "bounds must lie within +-1e6 m");
+    }
+    s.bounds = {b[0], b[1], b[2], b[3]};
   }
-  s.bounds = {b[0], b[1], b[2], b[3]};
+  if (map) {
+    // with a map, bounds crop it (snapped outward to whole cells); without, the map gives them
+    if (bounds) {
+      *map = crop_map(*map, s.bounds);
+      if (map->geometry.width == 0 || map->geometry.height == 0) parser.fail(bounds, "bounds", "must overlap the map");
+    }
+    const Bounds extent = map_extent(*map);
+    for (double v : {extent.xmin, extent.ymin, extent.xmax, extent.ymax}) {
+      if (std::abs(v) > kMaxCoordinate) parser.fail(root["map"], "map", "the map must lie within +-1e6 m");
+    }
+    s.bounds = extent;
+    if (std::none_of(map->cells.begin(), map->cells.end(), [](std::int8_t v) { return v == kMapFree; })) {
+      parser.fail(bounds ? bounds : root["map"], bounds ? "bounds" : "map", "the map (within bounds) has no free cell");
+    }
+  }
 
   if (const YAML::Node walls = root["walls"]) {
     parser.list(walls, "walls");
@@ -376,9 +433,16 @@ Scenario parse_tree(const Parser& parser, const YAML::Node& root, Scenario s) {
     }
   }
 
-  if (s.walls.empty() && s.polygons.empty()) parser.fail_at(top, "", "", "a scenario needs at least one wall or polygon");
+  if (s.walls.empty() && s.polygons.empty() && !map) {
+    parser.fail_at(top, "", "", "a scenario needs at least one wall or polygon (or a map)");
+  }
 
-  if (const YAML::Node landmarks = root["landmarks"]) parse_landmarks(parser, landmarks, s);
+  if (const YAML::Node landmarks = root["landmarks"]) parse_landmarks(parser, landmarks, s, map ? &*map : nullptr);
+  if (map) {
+    const std::vector<Segment> map_walls = map_boundary_walls(*map);
+    s.walls.insert(s.walls.end(), map_walls.begin(), map_walls.end());
+    s.map = std::make_shared<const OccupancyMap>(std::move(*map));
+  }
 
   const YAML::Node robots = root["robots"];
   if (!robots) parser.fail_at(top, "robots", "", "is required");
@@ -420,8 +484,31 @@ Scenario parse_scenario(const std::string& text, const std::string& path_for_err
   s.source_path = path_for_errors;
   s.content = text;
   s.content_hash = fmt::format("{:016x}", fnv1a64(text.data(), text.size()));
+  // where a relative map path points: the file's directory, else the one recorded in the text
+  std::string base_dir;
+  std::string own_text = text;  // the text without the recorded directory
+  std::error_code ec;
+  if (const std::size_t at = text.rfind(kMapBaseMarker); at != std::string::npos && (at == 0 || text[at - 1] == '\n')) {
+    const std::size_t start = at + std::strlen(kMapBaseMarker);
+    const std::size_t end = text.find('\n', start);
+    base_dir = text.substr(start, end == std::string::npos ? std::string::npos : end - start);
+    own_text = text.substr(0, at);
+  }
+  if (std::filesystem::is_regular_file(path_for_errors, ec)) {
+    base_dir = std::filesystem::absolute(std::filesystem::path(path_for_errors), ec).parent_path().string();
+  }
+  if (base_dir.empty()) base_dir = std::filesystem::current_path(ec).string();
   try {
-    return parse_tree(parser, YAML::Load(text), std::move(s));
+    Scenario out = parse_tree(parser, YAML::Load(text), std::move(s), base_dir);
+    if (out.map) {
+      // the world depends on the map's bytes too; its location on disk must not matter
+      const std::uint64_t h = fnv1a64(own_text.data(), own_text.size());
+      out.content_hash = fmt::format("{:016x}", fnv1a64(out.map->digest.data(), out.map->digest.size(), h));
+      if (!base_dir.empty()) {
+        out.content = own_text + (own_text.empty() || own_text.back() == '\n' ? "" : "\n") + kMapBaseMarker + base_dir + "\n";
+      }
+    }
+    return out;
   } catch (const YAML::ParserException& e) {
     throw InputError(parser.where(e.mark), "YAML syntax: " + e.msg);
   } catch (const YAML::Exception& e) {

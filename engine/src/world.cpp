@@ -165,6 +165,18 @@ World::World(const Scenario& scenario, double resolution, double margin)
       for (int ix = x0; ix <= x1; ++ix)
         if (point_in_polygon(g.cell_center(ix, iy), poly)) occupied_[g.index(ix, iy)] = 1;
   }
+  // a map world: every cell whose centre lies on a non-free map cell is solid, so the reachable
+  // space and the truth grid follow the map rather than only its boundary lines
+  if (const OccupancyMap* map = scenario.map.get()) {
+    const GridGeometry& mg = map->geometry;
+    for (int iy = 0; iy < g.height; ++iy) {
+      for (int ix = 0; ix < g.width; ++ix) {
+        const Eigen::Vector2d c = g.cell_center(ix, iy);
+        const int mx = mg.world_to_cell_x(c.x()), my = mg.world_to_cell_y(c.y());
+        if (mg.in_bounds(mx, my) && map->at(mx, my) != kMapFree) occupied_[g.index(ix, iy)] = 1;
+      }
+    }
+  }
 }
 
 // Amanatides-Woo over buckets along a + s (b - a), s in [0, 1]. visit(bucket, s_exit) returns true

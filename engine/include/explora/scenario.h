@@ -4,11 +4,13 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "explora/geometry.h"
+#include "explora/ros_map.h"
 
 namespace YAML { class Node; }
 
@@ -42,12 +44,17 @@ struct Scenario {
   std::optional<GroupedPlacement> placement;             // random grouped placement instead
   // raw YAML text of the `defaults:` map (robot/sensor settings), applied under the configuration
   std::string defaults_yaml;
+  // the ROS map the world comes from (`map:`), cropped to bounds; null for drawn worlds. Its
+  // boundary walls are in `walls` (after the drawn ones) and the World stamps its non-free cells.
+  std::shared_ptr<const OccupancyMap> map;
 
   /// Every wall segment: the free-standing ones plus the edges of each polygon.
   std::vector<Segment> all_segments() const;
 };
 
-/// Parses and validates a scenario. `path_for_errors` names the source in messages.
+/// Parses and validates a scenario. `path_for_errors` names the source in messages; a relative
+/// `map:` path resolves against its directory when it names a file, else against the directory
+/// recorded in the text by an earlier load (docs/maps.md), else against the working directory.
 /// Throws InputError naming file, line, column, key, value and rule on any problem.
 Scenario parse_scenario(const std::string& text, const std::string& path_for_errors);
 

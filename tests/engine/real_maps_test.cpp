@@ -1,0 +1,43 @@
+// The bundled map scenarios (scenarios/maps/) over the real maps in ../shared/data: a 3-robot
+// nearest-frontier trial on each explores at least 90 % of the reachable free space within the
+// step cap. Skipped, saying why, where the data folder is absent.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+
+#include "explora/config.h"
+#include "explora/scenario.h"
+#include "explora/trial.h"
+
+namespace fs = std::filesystem;
+using namespace explora;
+
+namespace {
+
+void explore(const char* scenario_name, const char* data_dir) {
+  const fs::path data = fs::path(EXPLORA_SOURCE_DIR) / ".." / "shared" / "data" / data_dir;
+  if (!fs::is_directory(data)) GTEST_SKIP() << "real map folder not found at " << data.string();
+  const Scenario s = load_scenario((fs::path(EXPLORA_SOURCE_DIR) / "scenarios" / "maps" / scenario_name).string());
+  ASSERT_TRUE(s.map);
+  TrialConfig c;
+  apply_scenario_defaults(c, s);
+  c.robots = 3;
+  c.planner.name = "nearest-frontier";
+  c.slam.backend = "none";
+  c.seed = 1;
+  const auto t0 = std::chrono::steady_clock::now();
+  const TrialResult r = run_trial(s, c);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("%s: %s (%s), %d steps, explored %.3f, %.1f s wall\n", scenario_name, r.status.c_str(),
+              r.termination.c_str(), r.metrics.steps, r.metrics.explored_fraction, wall);
+  EXPECT_EQ(r.status, "finished") << r.reason;
+  EXPECT_GE(r.metrics.explored_fraction, 0.90) << r.termination << ": " << r.reason;
+  EXPECT_LE(r.metrics.steps, c.simulation.max_steps);
+}
+
+}  // namespace
+
+TEST(RealMaps, WillowGarageIsExplored) { explore("willow_garage.yaml", "willow_garage"); }
+TEST(RealMaps, StataBasementIsExplored) { explore("mit_stata_basement.yaml", "mit_stata_basement"); }
+TEST(RealMaps, Building31IsExplored) { explore("mit_building_31.yaml", "mit_building_31"); }
