@@ -19,5 +19,6 @@ Action add_report_command(CLI::App& app);
 Action add_campaign_command(CLI::App& app);
 Action add_db_command(CLI::App& app);
 Action add_replay_command(CLI::App& app);
+Action add_export_command(CLI::App& app);
 
 }  // namespace explora::cli

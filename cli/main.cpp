@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
       {"scenario", add_scenario_command(app)}, {"list", add_list_command(app)},
       {"summary", add_summary_command(app)}, {"render", add_render_command(app)},
       {"report", add_report_command(app)},   {"db", add_db_command(app)},
-      {"replay", add_replay_command(app)},
+      {"replay", add_replay_command(app)},   {"export", add_export_command(app)},
   };
   try {
     app.parse(argc, argv);
