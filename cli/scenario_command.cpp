@@ -1,10 +1,14 @@
 // explora scenario check FILE [--robots N]
+// explora scenario import FILE.map -o FILE.yaml
 #include <fmt/format.h>
 
+#include <fstream>
 #include <iostream>
 
 #include "commands.h"
 #include "explora/config.h"
+#include "explora/error.h"
+#include "explora/map_import.h"
 #include "explora/rng.h"
 #include "explora/scenario.h"
 #include "explora/world.h"
@@ -15,6 +19,8 @@ Action add_scenario_command(CLI::App& app) {
   struct Options {
     std::string file;
     int robots = 0;
+    std::string map_file;
+    std::string output;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("scenario", "work with scenario files");
@@ -22,7 +28,21 @@ Action add_scenario_command(CLI::App& app) {
   CLI::App* check = cmd->add_subcommand("check", "validate a scenario file and print what it holds");
   check->add_option("file", o->file, "scenario file or bundled name")->required();
   check->add_option("--robots", o->robots, "also place this many robots (default: every fixed start)");
-  return [o] {
+  CLI::App* import = cmd->add_subcommand("import", "convert the original tool's .map file to a scenario YAML file");
+  import->add_option("file", o->map_file, ".map file")->required();
+  import->add_option("-o,--output", o->output, "scenario file to write")->required();
+  return [o, import] {
+    if (import->parsed()) {
+      const MapImport m = import_map_file(o->map_file);
+      // check that the result is a valid scenario before writing it
+      parse_scenario(m.yaml, o->output);
+      for (const std::string& w : m.warnings) std::cerr << "warning: " << w << "\n";
+      std::ofstream out(o->output, std::ios::binary);
+      out << m.yaml;
+      if (!out) throw InputError({o->output, 0, 0}, "cannot write file");
+      std::cout << o->output << "\n";
+      return 0;
+    }
     const Scenario s = load_scenario(o->file);
     TrialConfig config;
     apply_scenario_defaults(config, s);

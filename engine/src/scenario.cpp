@@ -18,6 +18,7 @@
 #include <type_traits>
 
 #include "explora/error.h"
+#include "explora/map_import.h"
 #include "explora/rng.h"
 #include "map_world.h"
 
@@ -533,6 +534,10 @@ std::vector<std::string> bundled_scenario_names() {
 }
 
 Scenario load_scenario(const std::string& path_or_name) {
+  if (std::filesystem::path(path_or_name).extension() == ".map") {
+    // the original tool's format, converted on the fly (explora scenario import writes it out)
+    return parse_scenario(import_map_file(path_or_name).yaml, path_or_name);
+  }
   const bool bare = path_or_name.find('/') == std::string::npos && !std::filesystem::path(path_or_name).has_extension();
   const std::string path = bare ? (std::filesystem::path(bundled_scenario_dir()) / (path_or_name + ".yaml")).string()
                                 : path_or_name;
