@@ -41,6 +41,27 @@ add_subdirectory(render)
 add_subdirectory(report)
 add_subdirectory(cli)
 
+# cmake --install: headers, libraries, the CLI and a package config for find_package(explora)
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set_target_properties(explora_engine PROPERTIES EXPORT_NAME engine)
+set_target_properties(explora_render PROPERTIES EXPORT_NAME render)
+set_target_properties(explora_report PROPERTIES EXPORT_NAME report)
+set_target_properties(explora_options PROPERTIES EXPORT_NAME options)
+install(TARGETS explora_engine explora_render explora_report explora_options EXPORT explora-targets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS explora RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY engine/include/ render/include/ report/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(EXPLORA_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/explora)
+install(EXPORT explora-targets NAMESPACE explora:: DESTINATION ${EXPLORA_CMAKE_DIR})
+configure_package_config_file(cmake/explora-config.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/explora-config.cmake
+  INSTALL_DESTINATION ${EXPLORA_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/explora-config-version.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/explora-config.cmake ${CMAKE_CURRENT_BINARY_DIR}/explora-config-version.cmake
+  DESTINATION ${EXPLORA_CMAKE_DIR})
+
 if(EXPLORA_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

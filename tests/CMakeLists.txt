@@ -8,6 +8,7 @@ function(explora_add_test source)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
   target_compile_definitions(${name} PRIVATE
     EXPLORA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    EXPLORA_BUILD_DIR="${PROJECT_BINARY_DIR}"
     EXPLORA_BINARY="$<TARGET_FILE:explora>")
   add_dependencies(${name} explora)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -1,0 +1,10 @@
+# Programs built on an installed explora: cmake -S examples -B build-examples -DCMAKE_PREFIX_PATH=PREFIX
+cmake_minimum_required(VERSION 3.25)
+project(explora_examples LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+find_package(explora REQUIRED)
+add_executable(run_trial run_trial.cpp)
+target_link_libraries(run_trial PRIVATE explora::engine)
+add_executable(custom_strategy custom_strategy.cpp)
+target_link_libraries(custom_strategy PRIVATE explora::engine)
