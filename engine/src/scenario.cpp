@@ -442,6 +442,7 @@ Scenario parse_tree(const Parser& parser, const YAML::Node& root, Scenario s, co
   if (map) {
     const std::vector<Segment> map_walls = map_boundary_walls(*map);
     s.walls.insert(s.walls.end(), map_walls.begin(), map_walls.end());
+    s.map_wall_count = map_walls.size();
     s.map = std::make_shared<const OccupancyMap>(std::move(*map));
   }
 

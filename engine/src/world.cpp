@@ -122,7 +122,11 @@ World::World(const Scenario& scenario, double resolution, double margin)
     if (g.in_bounds(ix, iy)) occupied_[g.index(ix, iy)] = 1;
   };
   constexpr double kInf = std::numeric_limits<double>::infinity();
-  for (const Segment& s : segments_) {
+  // the map's walls (the last map_wall_count of scenario.walls) are rasterised from the map below
+  const std::size_t map_begin = scenario.walls.size() - scenario.map_wall_count;
+  for (std::size_t si = 0; si < segments_.size(); ++si) {
+    if (si >= map_begin && si < scenario.walls.size()) continue;
+    const Segment& s = segments_[si];
     const double ax = (s.a.x() - g.origin_x) / g.resolution, ay = (s.a.y() - g.origin_y) / g.resolution;
     const double dx = (s.b.x() - g.origin_x) / g.resolution - ax, dy = (s.b.y() - g.origin_y) / g.resolution - ay;
     int ix = static_cast<int>(std::floor(ax)), iy = static_cast<int>(std::floor(ay));
@@ -165,15 +169,22 @@ World::World(const Scenario& scenario, double resolution, double margin)
       for (int ix = x0; ix <= x1; ++ix)
         if (point_in_polygon(g.cell_center(ix, iy), poly)) occupied_[g.index(ix, iy)] = 1;
   }
-  // a map world: every cell whose centre lies on a non-free map cell is solid, so the reachable
-  // space and the truth grid follow the map rather than only its boundary lines
+  // a map world: a cell is solid where any map cell under it is not free, so the reachable space
+  // and the truth grid follow the map whatever the two resolutions (the map's own boundary walls
+  // lie on cell faces and are not rasterised above, or they would eat a row of free cells)
   if (const OccupancyMap* map = scenario.map.get()) {
     const GridGeometry& mg = map->geometry;
+    constexpr double kInset = 1e-7;  // m; cells that only share an edge do not overlap
     for (int iy = 0; iy < g.height; ++iy) {
+      const double y0 = g.origin_y + iy * g.resolution + kInset, y1 = y0 + g.resolution - 2 * kInset;
+      const int my0 = std::max(0, mg.world_to_cell_y(y0)), my1 = std::min(mg.height - 1, mg.world_to_cell_y(y1));
       for (int ix = 0; ix < g.width; ++ix) {
-        const Eigen::Vector2d c = g.cell_center(ix, iy);
-        const int mx = mg.world_to_cell_x(c.x()), my = mg.world_to_cell_y(c.y());
-        if (mg.in_bounds(mx, my) && map->at(mx, my) != kMapFree) occupied_[g.index(ix, iy)] = 1;
+        const double x0 = g.origin_x + ix * g.resolution + kInset, x1 = x0 + g.resolution - 2 * kInset;
+        const int mx0 = std::max(0, mg.world_to_cell_x(x0)), mx1 = std::min(mg.width - 1, mg.world_to_cell_x(x1));
+        bool solid = false;
+        for (int my = my0; my <= my1 && !solid; ++my)
+          for (int mx = mx0; mx <= mx1 && !solid; ++mx) solid = map->at(mx, my) != kMapFree;
+        if (solid) occupied_[g.index(ix, iy)] = 1;
       }
     }
   }

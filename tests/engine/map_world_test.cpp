@@ -88,7 +88,7 @@ TEST(MapWorld, CropKeepsTheOverlappingCells) {
   const OccupancyMap m = room_map(20, 10);
   const OccupancyMap c = crop_map(m, {2.25, -0.95, 2.95, 0.0});
   EXPECT_EQ(c.geometry.width, 8);   // cells 2..9 overlap x 2.25..2.95
-  EXPECT_EQ(c.geometry.height, 1);  // cell row 0 only, y -1.0..-0.9
+  EXPECT_EQ(c.geometry.height, 10);  // rows 0..9 span y -1.0..0.0
   EXPECT_NEAR(c.geometry.origin_x, 2.2, 1e-12);
   EXPECT_NEAR(c.geometry.origin_y, -1.0, 1e-12);
   EXPECT_EQ(c.at(0, 0), kMapOccupied);
@@ -178,7 +178,7 @@ TEST_F(MapScenarioTest, StoredTextReparsesAnywhereWithTheSameHash) {
   EXPECT_EQ(again.landmarks.size(), s.landmarks.size());
   // the same text next to another image is another world, hence another hash
   OccupancyMap other = map_;
-  other.cells[other.geometry.index(10, 10)] = kMapOccupied;
+  other.cells[other.geometry.index(12, 33)] = kMapOccupied;
   save_ros_map((dir_ / "maps" / "room.yaml").string(), other.geometry, other.cells);
   EXPECT_NE(load_scenario((dir_ / "room.yaml").string()).content_hash, s.content_hash);
 }

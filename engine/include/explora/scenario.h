@@ -47,6 +47,7 @@ struct Scenario {
   // the ROS map the world comes from (`map:`), cropped to bounds; null for drawn worlds. Its
   // boundary walls are in `walls` (after the drawn ones) and the World stamps its non-free cells.
   std::shared_ptr<const OccupancyMap> map;
+  std::size_t map_wall_count = 0;  // the last this many `walls` are the map's boundary walls
 
   /// Every wall segment: the free-standing ones plus the edges of each polygon.
   std::vector<Segment> all_segments() const;
