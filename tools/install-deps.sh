@@ -5,7 +5,7 @@ set -euo pipefail
 build_packages=(cmake g++ make pkg-config libeigen3-dev libyaml-cpp-dev libsqlite3-dev sqlite3
   libcairo2-dev libosmesa6-dev libcli11-dev nlohmann-json3-dev libfmt-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev fonts-dejavu-core libegl-dev libgl1-mesa-dev
-  xz-utils)
+  xz-utils libpng-dev)
 # the renderer pipes frames to the ffmpeg program (ffprobe checks the videos in the tests)
 video_packages=(ffmpeg)
 # a single-node Slurm for the campaign integration test (tools/slurm/local-slurm.sh), ~8 MB

@@ -177,7 +177,10 @@ MapImport import_map_text(const std::string& text, const std::string& path) {
     y += "landmarks:\n  points:\n";
     for (const Entry& f : feats) {
       std::string d;
-      for (int k = 0; k < descriptor; ++k) d += (k ? " " : "") + num(f.numbers[3 + k]);
+      for (int k = 0; k < descriptor; ++k) {
+        if (k) d += ' ';
+        d += num(f.numbers[3 + k]);
+      }
       y += fmt::format("    - [{}, {}, {}]  # {}{}\n", num(f.numbers[0]), num(f.numbers[1]), num(f.numbers[2]), f.key,
                        descriptor > 0 ? " descriptor " + d : "");
     }

@@ -23,6 +23,8 @@ void PlannerConfig::validate(Validator& check) const {
   check.one_of("name", name, registry().names());
   check.gt("replanning_period", replanning_period, 0.0);
   check.ge("cluster_min_size", cluster_min_size, 1);
+  check.ge("no_progress_time", no_progress_time, 0.0);
+  check.gt("no_progress_distance", no_progress_distance, 0.0);
   auto pc = check.nested("path_cost");
   path_cost.validate(pc);
   auto cu = check.nested("cost_utility");

@@ -444,8 +444,8 @@ TEST(Scenario, EveryRuleIsReportedWithItsLocation) {
       {"robots missing", kHead, 1, 1, "robots", "", "is required"},
       {"defaults not a mapping", std::string(kMinimal) + "defaults: [1]\n", 8, 11, "defaults", "[1]",
        "must be a mapping"},
-      {"ros map", std::string(kMinimal) + "map: building.yaml\n", 8, 6, "map", "building.yaml",
-       "map: worlds from ROS maps are not supported yet"},
+      {"ros map file missing", std::string(kMinimal) + "map: building.yaml\n", 8, 6, "map", "building.yaml",
+       "cannot read the map file"},
   };
   for (const BadCase& c : cases) {
     SCOPED_TRACE(c.what);

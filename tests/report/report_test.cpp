@@ -260,7 +260,10 @@ TEST_F(ReportTest, ComparisonsUseTheGroupMeansAndHolm) {
       EXPECT_LE(c["mean_a"].get<double>(), c["mean_b"].get<double>());
     }
     const std::string sentence = c["sentence"];
-    EXPECT_NE(html.find(sentence.substr(0, sentence.find(':'))), std::string::npos) << sentence;
+    // clear differences are stated in full; the others are counted (and listed in the tests table)
+    if (c["significant"].get<bool>()) {
+      EXPECT_NE(html.find(sentence.substr(0, sentence.find(':'))), std::string::npos) << sentence;
+    }
     EXPECT_TRUE(std::regex_search(sentence, std::regex(R"(with \d robots?: [0-9.]+ s vs [0-9.]+ s, p [=<] [0-9.]+$)"))) << sentence;
   }
   // one ranking row per strategy, positions starting at 1
@@ -376,7 +379,17 @@ TEST_F(ReportTest, PdfHasTheExpectedPagesAndText) {
         << "page " << i + 1 << " lacks its title " << titles[i];
   EXPECT_NE(strip_spaces(pages[0]).find(strip_spaces("Nightly <campaign> & \"friends\"")), std::string::npos);
   const std::string all = strip_spaces(text);
-  for (const auto& c : json_["comparisons"]) EXPECT_NE(all.find(strip_spaces(c["sentence"].get<std::string>())), std::string::npos) << c["sentence"];
+  int unclear = 0;
+  for (const auto& c : json_["comparisons"]) {
+    if (!c["significant"].get<bool>()) {
+      ++unclear;
+      continue;
+    }
+    EXPECT_NE(all.find(strip_spaces(c["sentence"].get<std::string>())), std::string::npos) << c["sentence"];
+  }
+  if (unclear > 0) {  // one scenario and back end in this fixture
+    EXPECT_NE(all.find(strip_spaces(std::to_string(unclear) + " other comparison")), std::string::npos) << unclear;
+  }
   for (const auto& g : json_["groups"]) EXPECT_NE(all.find(g["planner"].get<std::string>()), std::string::npos);
   EXPECT_NE(all.find("f000000000000001"), std::string::npos);  // the failed trial is listed
 }

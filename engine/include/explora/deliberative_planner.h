@@ -62,13 +62,15 @@ class DeliberativePlanner : public Planner {
     double planned_at = -1e18;
     int goal_cell = -1;
     std::vector<int> path;
+    Eigen::Vector2d progress_anchor = Eigen::Vector2d::Zero();  // estimated position when last progressing
+    double progress_since = 0.0;                                // s
   };
   bool needs_replan(int robot, const TeamView& view) const;
 
   TrialConfig config_;
   bool finished_ = false;
   std::vector<RobotPlan> robots_;
-  std::vector<int> blacklist_;  // goal cells already reached
+  std::vector<int> blacklist_;  // goal cells already reached, or given up for want of progress
   std::vector<std::uint8_t> mask_;
   CostMap cost_map_;
 };

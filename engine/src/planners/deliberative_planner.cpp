@@ -44,6 +44,23 @@ void DeliberativePlanner::plan(const TeamView& view, Comms& comms, std::vector<R
   for (int r = 0; r < n; ++r)
     if (view.last_control && (*view.last_control)[r].goal_reached && robots_[r].goal_cell >= 0)
       blacklist_.push_back(robots_[r].goal_cell);
+  // a robot that stays in one place while it has a goal gives that goal up for good
+  const PlannerConfig& pc = config_.planner;
+  for (int r = 0; r < n; ++r) {
+    RobotPlan& p = robots_[r];
+    const Eigen::Vector2d here = view.estimate->poses[r].position();
+    if (!p.has_plan || (here - p.progress_anchor).norm() >= pc.no_progress_distance) {
+      p.progress_anchor = here;
+      p.progress_since = view.time;
+    } else if (pc.no_progress_time > 0.0 && view.time - p.progress_since >= pc.no_progress_time && p.goal_cell >= 0) {
+      const Eigen::Vector2d g = geo.cell_center(p.goal_cell);
+      events.push_back({view.step, r, "NO_PROGRESS", {{"goal", {g.x(), g.y()}}, {"after_s", view.time - p.progress_since}}});
+      blacklist_.push_back(p.goal_cell);
+      p.has_plan = false;
+      p.progress_anchor = here;
+      p.progress_since = view.time;
+    }
+  }
 
   std::vector<int> replanning;
   for (int r = 0; r < n; ++r)
