@@ -1,0 +1,73 @@
+// The bumper (trial.cpp, controller.bump_backoff_*): a robot driven into a wall reverses after
+// the blocked motion, so a square footprint pressed against a wall is never pinned there.
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "explora/config.h"
+#include "explora/planner.h"
+#include "explora/scenario.h"
+#include "explora/trial.h"
+
+namespace explora {
+namespace {
+
+// drives straight ahead, whatever it sees
+class ForwardPlanner : public Planner {
+ public:
+  void plan(const TeamView&, Comms&, std::vector<RobotDirective>& directives, std::vector<Event>&) override {
+    for (RobotDirective& d : directives) {
+      d.mode = RobotDirective::Mode::kVelocity;
+      d.velocity = {0.3, 0.0};
+    }
+  }
+  bool finished() const override { return false; }
+};
+
+// a 0.5 m square robot at x = 5 facing a wall at x = 5.6: at 0.15 m a step it reaches x = 5.3
+// (0.05 m from the wall) and its next step is blocked
+constexpr const char* kWallAhead = R"(name: wall-ahead
+bounds: [0, 0, 10, 10]
+walls:
+  - [0, 0, 10, 0]
+  - [10, 0, 10, 10]
+  - [10, 10, 0, 10]
+  - [0, 10, 0, 0]
+  - [5.6, 1, 5.6, 9]
+robots:
+  starts:
+    - [5, 5, 0]
+)";
+
+// smallest x the robot reaches over 40 steps after its first bump
+double smallest_x_after_bump(double backoff_time) {
+  register_planner({"test-forward", "always straight ahead (test)",
+                    [](const TrialConfig&) { return std::make_unique<ForwardPlanner>(); }});
+  const Scenario scenario = parse_scenario(kWallAhead, "<wall-ahead>");
+  TrialConfig c;
+  c.planner.name = "test-forward";
+  c.controller.bump_backoff_time = backoff_time;
+  c.recording.robot_steps = false;
+  Trial trial(scenario, c);
+  double smallest = 1e9;
+  bool bumped = false;
+  for (int k = 0; k < 40; ++k) {
+    trial.step();
+    bumped = bumped || trial.result().metrics.collisions > 0;
+    if (bumped) smallest = std::min(smallest, trial.true_poses()[0].x);
+  }
+  EXPECT_TRUE(bumped);
+  return smallest;
+}
+
+TEST(Bumper, ARobotDrivenIntoAWallBacksOff) {
+  // 1 s at 0.1 m/s: 0.1 m back from where the bump left it (x = 5.3)
+  EXPECT_LT(smallest_x_after_bump(1.0), 5.25);
+}
+
+TEST(Bumper, WithoutItTheRobotStaysPressedAgainstTheWall) {
+  EXPECT_GE(smallest_x_after_bump(0.0), 5.29);
+}
+
+}  // namespace
+}  // namespace explora
