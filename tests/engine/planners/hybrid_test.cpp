@@ -9,6 +9,8 @@
 #include "explora/planner.h"
 #include "explora/robot.h"
 #include "explora/trial.h"
+
+#include "crafted_world.h"
 #include "planners/safe_zone.h"
 
 namespace explora {
@@ -162,20 +164,8 @@ TEST(Hybrid, ReturnsToPrecisePosesAboveTheHighThresholdUntilBelowTheLow) {
 }
 
 TEST(Hybrid, FinishesSmall) {
-  const Scenario scenario = load_scenario("small");
   for (const char* slam : {"none", "ekf"})
-    for (int robots : {1, 3}) {
-      TrialConfig c;
-      c.planner.name = "hybrid";
-      c.slam.backend = slam;
-      c.robots = robots;
-      c.recording.robot_steps = false;
-      const TrialResult r = run_trial(scenario, c);
-      EXPECT_EQ(r.termination, "done") << slam << " " << robots << ": " << r.reason;
-      EXPECT_GE(r.metrics.explored_fraction, 0.9) << slam << " " << robots;
-      std::printf("hybrid small slam=%s robots=%d: %.1f s, explored %.3f\n", slam, robots,
-                  r.metrics.exploration_time_s, r.metrics.explored_fraction);
-    }
+    for (int robots : {1, 3}) testing::expect_explores_small("hybrid", robots, slam);
 }
 
 }  // namespace
