@@ -1,15 +1,18 @@
 # The two commands of the README. Each installs what is missing, configures and builds.
 BUILD ?= build
+SANITIZE_BUILD ?= build-sanitize
 JOBS ?= $(shell nproc)
 DEMO_DIR ?= out/demo
+FUZZ_SECONDS ?= 20
 
-.PHONY: demo test build deps clean bench
+.PHONY: demo test check check-sanitize build build-sanitize fuzz deps clean bench
 
 deps:
 	@tools/install-deps.sh
 
+# Ninja keeps both cores busy across targets (make's recursion idles one at target boundaries)
 $(BUILD)/CMakeCache.txt: | deps
-	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo
+	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
 
 build: deps $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS)
@@ -18,12 +21,33 @@ build: deps $(BUILD)/CMakeCache.txt
 demo: build
 	@tools/demo.sh $(BUILD)/cli/explora $(DEMO_DIR)
 
-# build and run the whole test suite
-test: build
+# the whole gate (.ci/run): the test suite; the same suite built with ASan + UBSan (clang); then
+# every fuzz target for FUZZ_SECONDS (docs/reliability.md)
+test: check check-sanitize fuzz
+
+# the test suite of the normal (optimised) build only
+check: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+# -O1 keeps ASan fast enough; line tables are all its reports need
+$(SANITIZE_BUILD)/CMakeCache.txt: | deps
+	cmake -S . -B $(SANITIZE_BUILD) -G Ninja -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Debug \
+	  "-DCMAKE_C_FLAGS_DEBUG=-O1 -gline-tables-only" "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -gline-tables-only" \
+	  -DEXPLORA_SANITIZE=ON -DEXPLORA_FUZZ=ON -DEXPLORA_BUILD_BENCH=OFF
+
+build-sanitize: deps $(SANITIZE_BUILD)/CMakeCache.txt
+	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
+
+# any sanitizer report aborts its test; leaks are reported too (LeakSanitizer)
+check-sanitize: build-sanitize
+	cd $(SANITIZE_BUILD) && ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:check_initialization_order=1 \
+	  UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS)
+
+fuzz: build-sanitize
+	tools/fuzz.sh $(SANITIZE_BUILD) $(FUZZ_SECONDS)
 
 bench: build
 	$(BUILD)/bench/trial_bench
 
 clean:
-	rm -rf $(BUILD) out
+	rm -rf $(BUILD) $(SANITIZE_BUILD) out

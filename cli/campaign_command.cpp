@@ -26,6 +26,7 @@ struct CampaignOptions {
   std::string file;
   std::string db;
   int jobs = 0;
+  ResourceLimits limits;
   std::string shard;
   int tasks = 0;
   int cpus_per_task = 1;
@@ -132,6 +133,7 @@ int run(const CampaignOptions& o) {
   CampaignRunOptions run;
   run.db_path = o.db;
   run.jobs = o.jobs;
+  run.limits = o.limits;
   run.stop = &g_stop;
   run.on_progress = [&](const CampaignProgress& p) { display.update(p, false); };
   const CampaignRunResult result = run_campaign(specs, run);
@@ -215,6 +217,9 @@ Action add_campaign_command(CLI::App& app) {
   run_cmd->add_option("file", o->file, "campaign YAML (docs/campaigns.md)")->required();
   run_cmd->add_option("--db", o->db, "SQLite database to record into")->required();
   run_cmd->add_option("--jobs", o->jobs, "worker threads (default: all cores)")->check(CLI::Range(1, 1024));
+  run_cmd->add_option("--memory-budget", o->limits.memory_budget_mb,
+                      "MiB each trial may use; a larger one is recorded as failed before it starts")
+      ->capture_default_str();
   run_cmd->add_option("--shard", o->shard,
                       "run only slice i of N (0-based: spec index mod N == i); default from "
                       "SLURM_ARRAY_TASK_ID/SLURM_ARRAY_TASK_COUNT");

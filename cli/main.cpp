@@ -5,6 +5,7 @@
 
 #include "commands.h"
 #include "explora/error.h"
+#include "explora/trial.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"explora: multi-robot exploration and SLAM simulator"};
@@ -29,6 +30,10 @@ int main(int argc, char** argv) {
   } catch (const explora::InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;
+  } catch (const explora::RecorderError& e) {
+    // the inputs were fine; the database could not take the trial (a full disk, say)
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 3;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;

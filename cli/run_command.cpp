@@ -28,6 +28,7 @@ struct RunOptions {
   std::vector<std::string> sets;
   std::string db = "explora.db";
   bool json = false;
+  ResourceLimits limits;
 };
 
 std::string read_file(const std::string& path) {
@@ -70,7 +71,7 @@ int run(const RunOptions& o) {
   validate_config(config, provenance);
 
   auto store = Store::open(o.db, OpenMode::kReadWrite);
-  Trial trial(scenario, config);
+  Trial trial(scenario, config, o.limits);
   const TrialInfo& info = trial.info();
   TrialResult result;
   bool from_store = false;
@@ -130,6 +131,8 @@ Action add_run_command(CLI::App& app) {
   cmd->add_option("--config", o->config_file, "trial configuration YAML");
   cmd->add_option("--set", o->sets, "override one field: key.path=value (repeatable)");
   cmd->add_option("--db", o->db, "SQLite database to record into")->capture_default_str();
+  cmd->add_option("--memory-budget", o->limits.memory_budget_mb, "MiB the trial may use; a larger one is refused before it starts")
+      ->capture_default_str();
   cmd->add_flag("--json", o->json, "print one JSON object instead of the summary");
   return [o] { return run(*o); };
 }

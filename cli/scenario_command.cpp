@@ -9,6 +9,7 @@
 #include "explora/config.h"
 #include "explora/error.h"
 #include "explora/map_import.h"
+#include "explora/memory_budget.h"
 #include "explora/rng.h"
 #include "explora/scenario.h"
 #include "explora/world.h"
@@ -47,6 +48,7 @@ Action add_scenario_command(CLI::App& app) {
     TrialConfig config;
     apply_scenario_defaults(config, s);
     validate_config(config);
+    check_memory_budget(s, config, ResourceLimits{});  // before the World allocates its raster
     const World world(s, config.grid.resolution, config.grid.margin);
     const int robots = o->robots > 0 ? o->robots : std::max<int>(1, static_cast<int>(s.starts.size()));
     Rng rng = Rng::stream(config.seed, StreamKind::kPlacement, 0);
@@ -61,6 +63,9 @@ Action add_scenario_command(CLI::App& app) {
                              s.placement ? ", grouped random placement" : "");
     std::cout << fmt::format("  reachable   {:.1f} m^2 of free space from {} start(s)\n",
                              reachable * config.grid.resolution * config.grid.resolution, robots);
+    const MemoryEstimate memory = estimate_trial_memory(s, config);
+    std::cout << fmt::format("  memory      about {:.0f} MiB a trial at the scenario defaults ({})\n", memory.total_bytes() / (1024.0 * 1024.0),
+                             memory.describe(config.grid.resolution));
     return 0;
   };
 }

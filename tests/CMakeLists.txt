@@ -9,7 +9,10 @@ function(explora_add_test source)
   target_compile_definitions(${name} PRIVATE
     EXPLORA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     EXPLORA_BUILD_DIR="${PROJECT_BINARY_DIR}"
-    EXPLORA_BINARY="$<TARGET_FILE:explora>")
+    EXPLORA_BINARY="$<TARGET_FILE:explora>"
+    # for the builds a test starts itself (the install test): the same compiler and sanitizers
+    EXPLORA_CXX_COMPILER="${CMAKE_CXX_COMPILER}"
+    EXPLORA_SANITIZER_FLAGS="${EXPLORA_SANITIZER_FLAGS}")
   add_dependencies(${name} explora)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()

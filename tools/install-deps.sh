@@ -2,10 +2,13 @@
 # Installs the Debian packages explora needs that are missing (checked with dpkg), through
 # apt-get, via sudo where not root. Usage: tools/install-deps.sh
 set -euo pipefail
-build_packages=(cmake g++ make pkg-config libeigen3-dev libyaml-cpp-dev libsqlite3-dev sqlite3
+build_packages=(cmake ninja-build g++ make pkg-config libeigen3-dev libyaml-cpp-dev libsqlite3-dev sqlite3
   libcairo2-dev libosmesa6-dev libcli11-dev nlohmann-json3-dev libfmt-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev fonts-dejavu-core libegl-dev libgl1-mesa-dev
   xz-utils libpng-dev)
+# the sanitizer build and the fuzz targets: clang with its runtimes (ASan, UBSan, libFuzzer) and
+# llvm-symbolizer for readable reports
+sanitizer_packages=(clang libclang-rt-14-dev llvm)
 # the renderer pipes frames to the ffmpeg program (ffprobe checks the videos in the tests)
 video_packages=(ffmpeg)
 # a single-node Slurm for the campaign integration test (tools/slurm/local-slurm.sh), ~8 MB
@@ -13,7 +16,7 @@ slurm_packages=(slurmctld slurmd slurm-client munge)
 # the report tests open the HTML in headless Chromium and read the PDF with pdftotext
 report_packages=(chromium poppler-utils)
 missing=()
-for p in "${build_packages[@]}" "${video_packages[@]}" "${slurm_packages[@]}" "${report_packages[@]}"; do
+for p in "${build_packages[@]}" "${sanitizer_packages[@]}" "${video_packages[@]}" "${slurm_packages[@]}" "${report_packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 if [ ${#missing[@]} -eq 0 ]; then exit 0; fi

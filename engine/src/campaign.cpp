@@ -229,7 +229,33 @@ Campaign load_campaign(const std::string& path) {
   return parse_campaign(text, path, fs::path(path).parent_path().string());
 }
 
+namespace {
+
+// an absent list counts as the base configuration's single value
+double at_least_one(std::size_t n) { return static_cast<double>(std::max<std::size_t>(n, 1)); }
+
+double sweep_combinations(const Campaign& c) {
+  double combinations = 1;
+  for (const SweepAxis& axis : c.sweep) combinations *= static_cast<double>(axis.values.size());
+  return combinations;
+}
+
+}  // namespace
+
+double planned_trial_count(const Campaign& c) {
+  return static_cast<double>(c.scenarios.size()) * at_least_one(c.planners.size()) * at_least_one(c.slam.size()) *
+         at_least_one(c.robots.size()) * at_least_one(c.seeds.size()) * sweep_combinations(c);
+}
+
 std::vector<TrialSpec> expand_campaign(const Campaign& c) {
+  if (const double planned = planned_trial_count(c); planned > kMaxCampaignTrials)
+    throw InputError({c.source_path, 0, 0}, "campaign", c.name,
+                     fmt::format("expands into {:.0f} trials ({} scenarios x {:.0f} planners x {:.0f} slam x {:.0f} team "
+                                 "sizes x {:.0f} seeds x {:.0f} sweep combinations), more than the {:.0f} one campaign "
+                                 "may hold; split it into several",
+                                 planned, c.scenarios.size(), at_least_one(c.planners.size()), at_least_one(c.slam.size()),
+                                 at_least_one(c.robots.size()), at_least_one(c.seeds.size()), sweep_combinations(c),
+                                 kMaxCampaignTrials));
   std::string config_text;
   if (c.config) config_text = read_text(c.config->value, c.config->where, "config");
 

@@ -16,11 +16,11 @@
 
 namespace explora {
 
-TrialResult record_trial_spec(const TrialSpec& spec, Store& store) {
+TrialResult record_trial_spec(const TrialSpec& spec, Store& store, const ResourceLimits& limits) {
   std::unique_ptr<Trial> trial;
   std::string setup_error;
   try {
-    trial = std::make_unique<Trial>(*spec.scenario, spec.config);
+    trial = std::make_unique<Trial>(*spec.scenario, spec.config, limits);
   } catch (const std::exception& e) {
     setup_error = e.what();
   }
@@ -103,7 +103,7 @@ CampaignRunResult run_campaign(const std::vector<TrialSpec>& specs, const Campai
       std::string problem;
       try {
         // another process on the same file may have recorded it since the run began
-        status = store->has_completed_trial(spec->trial_id) ? "already" : record_trial_spec(*spec, *store).status;
+        status = store->has_completed_trial(spec->trial_id) ? "already" : record_trial_spec(*spec, *store, options.limits).status;
       } catch (const std::exception& e) {
         problem = spec->trial_id + ": " + e.what();
       }

@@ -6,10 +6,12 @@
 #include <cassert>
 #include <cctype>
 #include <chrono>
+#include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <ctime>
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include "explora/error.h"
 #include "explora/rng.h"
@@ -261,7 +263,7 @@ Eigen::Matrix3d get_upper(const sqlite::Statement& s, int first) {
 // writes one trial; rows wait in memory and go to the file in short batched transactions
 class StoreRecorder final : public TrialRecorder {
  public:
-  StoreRecorder(sqlite::Database& db, bool& active) : db_(db), active_(active) {
+  StoreRecorder(sqlite::Database& db, std::string path, bool& active) : db_(db), path_(std::move(path)), active_(active) {
     assert(!active_ && "one recorder at a time per Store");
     active_ = true;
     steps_.reserve(kFlushSteps);
@@ -271,6 +273,75 @@ class StoreRecorder final : public TrialRecorder {
   void begin(const TrialInfo& info) override {
     assert(!begun_);
     trial_id_ = info.trial_id;
+    guarded("begin", [&] { write_begin(info); });
+    begun_ = true;
+  }
+
+  void record_step(const StepRecord& record) override {
+    assert(begun_ && !finished_);
+    steps_.push_back(record);
+    if (steps_.size() >= kFlushSteps) guarded("write steps", [&] { flush(); });
+  }
+
+  void record_grid(int step, const GridGeometry& geometry, const std::vector<std::uint8_t>& states) override {
+    assert(begun_ && !finished_);
+    assert(states.size() == static_cast<std::size_t>(geometry.size()));
+    grids_.push_back({step, geometry, compress_states(states)});
+    grid_bytes_ += grids_.back().data.size();
+    if (grid_bytes_ >= kFlushGridBytes) guarded("write a grid", [&] { flush(); });
+  }
+
+  void record_landmarks(const std::vector<LandmarkEstimate>& landmarks) override {
+    assert(begun_ && !finished_);
+    landmarks_ = landmarks;  // the final map: a later call replaces an earlier one
+    has_landmarks_ = true;
+  }
+
+  void finish(const TrialResult& result) override {
+    assert(begun_ && !finished_);
+    assert(result.status == "finished" || result.status == "failed");
+    guarded("finish", [&] { write_finish(result); });
+    finished_ = true;
+  }
+
+ private:
+  struct GridRow {
+    int step;
+    GridGeometry geometry;
+    std::string data;  // zlib
+  };
+
+  // A write that fails (a full disk, a read-only file, a lock held too long) leaves no half
+  // trial: what this recorder had committed of it is deleted, and RecorderError says so. Should
+  // the delete fail as well, the trial stays 'running', which every reader leaves out and the
+  // next run replaces.
+  template <class Write> void guarded(const char* what, Write&& write) {
+    try {
+      write();
+    } catch (const std::runtime_error& e) {
+      if (dynamic_cast<const RecorderError*>(&e)) throw;
+      std::string cleanup = "its rows were removed";
+      try {
+        discard();
+      } catch (const std::exception& second) {
+        cleanup = fmt::format("it stays 'running' (removing it failed too: {})", second.what());
+      }
+      throw RecorderError(fmt::format("store {}: cannot {} trial {}: {}; {}, rerun to record it", path_, what,
+                                      trial_id_, e.what(), cleanup));
+    }
+  }
+
+  void discard() {
+    sqlite::Transaction txn(db_);
+    for (const char* table : kTrialTables) {
+      sqlite::Statement& del = db_.cached(fmt::format("DELETE FROM {} WHERE trial_id = ?1", table));
+      del.bind(1, trial_id_);
+      del.run();
+    }
+    txn.commit();
+  }
+
+  void write_begin(const TrialInfo& info) {
     sqlite::Transaction txn(db_);
     {
       sqlite::Statement& status = db_.cached("SELECT status FROM trials WHERE trial_id = ?1");
@@ -279,7 +350,7 @@ class StoreRecorder final : public TrialRecorder {
         const std::string existing = status.column_text(0);
         status.reset();
         if (existing != "running")
-          throw std::runtime_error(fmt::format("store: trial {} is already stored as {}", trial_id_, existing));
+          throw RecorderError(fmt::format("store: trial {} is already stored as {}", trial_id_, existing));
         // left by a killed process: replace it whole
         for (const char* table : kTrialTables) {
           sqlite::Statement& del = db_.cached(fmt::format("DELETE FROM {} WHERE trial_id = ?1", table));
@@ -310,32 +381,9 @@ class StoreRecorder final : public TrialRecorder {
       start.run();
     }
     txn.commit();
-    begun_ = true;
   }
 
-  void record_step(const StepRecord& record) override {
-    assert(begun_ && !finished_);
-    steps_.push_back(record);
-    if (steps_.size() >= kFlushSteps) flush();
-  }
-
-  void record_grid(int step, const GridGeometry& geometry, const std::vector<std::uint8_t>& states) override {
-    assert(begun_ && !finished_);
-    assert(states.size() == static_cast<std::size_t>(geometry.size()));
-    grids_.push_back({step, geometry, compress_states(states)});
-    grid_bytes_ += grids_.back().data.size();
-    if (grid_bytes_ >= kFlushGridBytes) flush();
-  }
-
-  void record_landmarks(const std::vector<LandmarkEstimate>& landmarks) override {
-    assert(begun_ && !finished_);
-    landmarks_ = landmarks;  // the final map: a later call replaces an earlier one
-    has_landmarks_ = true;
-  }
-
-  void finish(const TrialResult& result) override {
-    assert(begun_ && !finished_);
-    assert(result.status == "finished" || result.status == "failed");
+  void write_finish(const TrialResult& result) {
     sqlite::Transaction txn(db_);
     write_buffered();
     if (has_landmarks_) {
@@ -366,15 +414,7 @@ class StoreRecorder final : public TrialRecorder {
     update.bind(7, utc_now());
     update.run();
     txn.commit();
-    finished_ = true;
   }
-
- private:
-  struct GridRow {
-    int step;
-    GridGeometry geometry;
-    std::string data;  // zlib
-  };
 
   void flush() {
     sqlite::Transaction txn(db_);
@@ -459,6 +499,7 @@ class StoreRecorder final : public TrialRecorder {
   }
 
   sqlite::Database& db_;
+  std::string path_;
   bool& active_;
   std::string trial_id_;
   bool begun_ = false;
@@ -473,6 +514,22 @@ class StoreRecorder final : public TrialRecorder {
 };
 
 }  // namespace
+
+// What the file system says against writing a store (a read-only mount, file modes), or empty:
+// SQLite reports these only as "unable to open" or, later, "readonly database".
+std::string unwritable_reason(const std::string& path) {
+  const std::filesystem::path file(path);
+  const std::filesystem::path dir = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
+  if (::access(path.c_str(), F_OK) == 0 && ::access(path.c_str(), W_OK) != 0) return std::strerror(errno);
+  if (::access(dir.c_str(), W_OK) != 0) return std::strerror(errno);
+  return {};
+}
+
+InputError read_only_store(const SourceLocation& where, const std::string& reason) {
+  return InputError(where, fmt::format("is read-only ({}: the file, its directory or its file system cannot be "
+                                       "written); record into another --db, or make it writable",
+                                       reason));
+}
 
 struct Store::Impl {
   std::string path;
@@ -491,6 +548,8 @@ std::unique_ptr<Store> Store::open(const std::string& path, OpenMode mode) {
   try {
     impl->db = std::make_unique<sqlite::Database>(path, flags);
   } catch (const sqlite::Error& e) {
+    if (writable)
+      if (const std::string reason = unwritable_reason(path); !reason.empty()) throw read_only_store(where, reason);
     throw InputError(where, fmt::format("cannot open the store: {}", e.what()));
   }
   impl->db->busy_timeout(kBusyTimeoutMs);
@@ -501,7 +560,10 @@ std::unique_ptr<Store> Store::open(const std::string& path, OpenMode mode) {
   } catch (const sqlite::Error& e) {
     const int primary = e.code() & 0xff;
     if (primary == SQLITE_NOTADB) throw InputError(where, "is not a SQLite database (so not an explora store)");
-    if (writable) throw InputError(where, fmt::format("cannot read the store: {}", e.what()));
+    if (writable) {
+      if (const std::string reason = unwritable_reason(path); !reason.empty()) throw read_only_store(where, reason);
+      throw InputError(where, fmt::format("cannot read the store: {}", e.what()));
+    }
     // a read-only WAL file whose -shm cannot be created (read-only directory, say): open it as
     // immutable, which skips locking and the WAL (a checkpointed store loses nothing)
     try {
@@ -544,6 +606,12 @@ std::unique_ptr<Store> Store::open(const std::string& path, OpenMode mode) {
     throw InputError(where, fmt::format("has an unknown schema version {}; this build reads schema {}",
                                         p.user_version, kStoreSchemaVersion));
 
+  // SQLite opens a file it may not write read-only without a word; recording would then fail
+  // at the first trial, so say it now
+  if (writable && sqlite3_db_readonly(impl->db->handle(), "main") == 1) {
+    const std::string reason = unwritable_reason(path);
+    throw read_only_store(where, reason.empty() ? "SQLite opened it read-only" : reason);
+  }
   impl->db->exec("PRAGMA foreign_keys = ON");
   if (writable) impl->db->exec("PRAGMA synchronous = NORMAL");
   return std::unique_ptr<Store>(new Store(std::move(impl)));
@@ -557,7 +625,7 @@ const std::string& Store::path() const { return impl_->path; }
 
 std::unique_ptr<TrialRecorder> Store::make_recorder() {
   assert(impl_->mode == OpenMode::kReadWrite && "recording needs a store opened read-write");
-  return std::make_unique<StoreRecorder>(*impl_->db, impl_->recorder_active);
+  return std::make_unique<StoreRecorder>(*impl_->db, impl_->path, impl_->recorder_active);
 }
 
 bool Store::has_completed_trial(const std::string& trial_id) const {

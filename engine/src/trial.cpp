@@ -13,6 +13,8 @@
 #include "explora/laser.h"
 #include "explora/rng.h"
 #include "explora/stereo_camera.h"
+#include "bumper.h"
+#include "slam/covariance_check.h"
 #include "slam/data_association.h"
 
 #ifndef EXPLORA_VERSION
@@ -56,9 +58,7 @@ struct Trial::State {
   std::vector<RobotDirective> directives;
   std::vector<ControlOutput> control;
   std::vector<bool> collided;
-  // bumper: steps of reversing left after a blocked motion. A square robot touching a wall can
-  // neither drive on nor turn in place (its corners sweep into the wall), whatever it is told.
-  std::vector<int> backoff_steps;
+  std::vector<Bumper> bumpers;
   LaserScan scan;
   SlamStepInput slam_input;
   StepRecord record;
@@ -96,8 +96,9 @@ struct Trial::State {
         comms(c.comms, c.robots, Rng::stream(c.seed, StreamKind::kComms, 0)) {}
 };
 
-Trial::Trial(const Scenario& scenario, const TrialConfig& config) {
+Trial::Trial(const Scenario& scenario, const TrialConfig& config, const ResourceLimits& limits) {
   validate_config(config);
+  check_memory_budget(scenario, config, limits);
   state_ = std::make_unique<State>(scenario, config);
   State& s = *state_;
   const int n = config.robots;
@@ -112,7 +113,8 @@ Trial::Trial(const Scenario& scenario, const TrialConfig& config) {
   s.directives.assign(n, RobotDirective{});
   s.control.assign(n, ControlOutput{});
   s.collided.assign(n, false);
-  s.backoff_steps.assign(n, 0);
+  s.bumpers.assign(n, Bumper(config.controller.bump_backoff_time, config.controller.bump_backoff_speed,
+                              config.simulation.dt));
   s.anchor_pose = s.true_poses;
   s.anchor_time.assign(n, 0.0);
   s.ate_sum_sq.assign(n, 0.0);
@@ -169,19 +171,14 @@ bool Trial::step(TrialRecorder* recorder) {
   rec.events.clear();
   rec.robots.resize(n);
 
-  // 1. true motion with the commands of the previous step; a blocked motion keeps the old pose
+  // 1. true motion with the commands of the previous step, as far as the walls allow
   for (int r = 0; r < n; ++r) {
     const Pose2 before = s.true_poses[r];
     const VelocityCommand cmd = s.control[r].command;
-    Pose2 after = unicycle_step(before, cmd.v, cmd.w, dt);
-    s.collided[r] = false;
-    if (s.world.footprint_collides(after, s.footprint)) {
-      s.collided[r] = true;
-      ++s.result.metrics.collisions;
-      if (cmd.v >= 0.0) s.backoff_steps[r] = static_cast<int>(std::ceil(c.controller.bump_backoff_time / dt));
-      Pose2 turned{before.x, before.y, after.theta};  // turning in place may still be possible
-      after = s.world.footprint_collides(turned, s.footprint) ? before : turned;
-    }
+    bool blocked = false;
+    const Pose2 after = s.bumpers[r].move(s.world, s.footprint, before, cmd, blocked);
+    s.collided[r] = blocked;
+    s.result.metrics.collisions += blocked;
     s.true_poses[r] = after;
     s.result.metrics.path_length_m[r] += std::hypot(after.x - before.x, after.y - before.y);
     // 2. odometry of that motion
@@ -194,9 +191,13 @@ bool Trial::step(TrialRecorder* recorder) {
   s.slam_input.oracle_poses = &s.true_poses;
   s.slam->step(s.slam_input);
   const TeamEstimate& est = s.slam->estimate();
-  for (int r = 0; r < n; ++r)
+  for (int r = 0; r < n; ++r) {
     if (!finite_pose(est.poses[r]))
       throw TrialFailure(s.step, "estimated pose of robot " + std::to_string(r) + " is not finite");
+    // whatever the back end (a registered one included), what it exports must be a covariance
+    if (const std::string problem = covariance_problem(est.pose_covariances[r]); !problem.empty())
+      throw TrialFailure(s.step, s.slam->name() + ": pose covariance of robot " + std::to_string(r) + " " + problem);
+  }
 
   // 4. laser scans from the true poses, integrated at the estimated poses
   for (int r = 0; r < n; ++r) {
@@ -235,10 +236,7 @@ bool Trial::step(TrialRecorder* recorder) {
       out = follow_path(s.grid, est.poses[r], d.path, c.controller, c.robot.v_max, c.robot.w_max);
     else if (d.mode == RobotDirective::Mode::kVelocity)
       out.command = d.velocity;
-    if (s.backoff_steps[r] > 0) {
-      --s.backoff_steps[r];
-      out.command = {-c.controller.bump_backoff_speed, 0.0};
-    }
+    out.command = s.bumpers[r].command(out.command);
     s.control[r] = out;
   }
 
@@ -364,6 +362,8 @@ TrialResult Trial::run(TrialRecorder* recorder) {
   try {
     while (step(recorder)) {
     }
+  } catch (const RecorderError&) {
+    throw;  // nothing more can be recorded; the recorder has said why
   } catch (const TrialFailure& e) {
     s.done = true;
     s.result.status = "failed";
@@ -382,8 +382,9 @@ TrialResult Trial::run(TrialRecorder* recorder) {
   return s.result;
 }
 
-TrialResult run_trial(const Scenario& scenario, const TrialConfig& config, TrialRecorder* recorder) {
-  Trial trial(scenario, config);
+TrialResult run_trial(const Scenario& scenario, const TrialConfig& config, TrialRecorder* recorder,
+                      const ResourceLimits& limits) {
+  Trial trial(scenario, config, limits);
   return trial.run(recorder);
 }
 

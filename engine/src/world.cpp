@@ -7,6 +7,8 @@
 #include <cmath>
 #include <limits>
 
+#include "explora/robot.h"
+
 namespace explora {
 namespace {
 
@@ -254,6 +256,15 @@ bool World::line_of_sight(const Eigen::Vector2d& a, const Eigen::Vector2d& b, do
     return s_exit * len >= limit;
   });
   return !blocked;
+}
+
+Pose2 World::move_footprint(const Pose2& from, double v, double w, double dt,
+                            const std::vector<Eigen::Vector2d>& footprint, bool& blocked) const {
+  const Pose2 whole = unicycle_step(from, v, w, dt);
+  blocked = footprint_collides(whole, footprint);
+  if (!blocked) return whole;
+  const Pose2 turned{from.x, from.y, whole.theta};
+  return footprint_collides(turned, footprint) ? from : turned;
 }
 
 bool World::footprint_collides(const Pose2& pose, const std::vector<Eigen::Vector2d>& footprint) const {

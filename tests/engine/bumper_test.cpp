@@ -1,5 +1,6 @@
-// The bumper (trial.cpp, controller.bump_backoff_*): a robot driven into a wall reverses after
-// the blocked motion, so a square footprint pressed against a wall is never pinned there.
+// The bumper (bumper.h, controller.bump_backoff_*): a robot driven into a wall reverses after the
+// blocked motion, so a square footprint pressed against a wall is not pinned there; one that
+// cannot reverse either slides along the wall.
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -8,6 +9,8 @@
 #include "explora/planner.h"
 #include "explora/scenario.h"
 #include "explora/trial.h"
+#include "explora/world.h"
+#include "bumper.h"
 
 namespace explora {
 namespace {
@@ -67,6 +70,54 @@ TEST(Bumper, ARobotDrivenIntoAWallBacksOff) {
 
 TEST(Bumper, WithoutItTheRobotStaysPressedAgainstTheWall) {
   EXPECT_GE(smallest_x_after_bump(0.0), 5.29);
+}
+
+// the pose a robot was pinned in on `rooms` (finish matrix, integrated, pf, 1 robot): its bottom
+// edge 0.3 mm above a wall beneath it, heading 0.01 rad, so reversing runs into the wall and
+// turning left sweeps its rear corner into it
+constexpr const char* kWallBeneath = R"(name: wall-beneath
+bounds: [0, 0, 10, 10]
+walls:
+  - [0, 0, 10, 0]
+  - [10, 0, 10, 10]
+  - [10, 10, 0, 10]
+  - [0, 10, 0, 0]
+  - [1, 4.75, 9, 4.75]
+robots:
+  starts:
+    - [5, 8, 0]
+)";
+
+TEST(Bumper, ARobotPinnedAlongAWallSlidesInsteadOfBackingOff) {
+  const Scenario scenario = parse_scenario(kWallBeneath, "<wall-beneath>");
+  const TrialConfig c;
+  const World world(scenario, c.grid.resolution, c.grid.margin);
+  const auto footprint = c.robot.footprint_points();
+  const double dt = c.simulation.dt;
+  Pose2 pose{5, 5.0028, 0.01};
+  ASSERT_FALSE(world.footprint_collides(pose, footprint));
+  // what the controller commanded the pinned robot: forward, turning left, which sweeps its rear
+  // corner into the wall; turning in place does too
+  const VelocityCommand planned{0.03, 0.25};
+  bool blocked = false;
+  EXPECT_EQ(world.move_footprint(pose, planned.v, planned.w, dt, footprint, blocked).x, pose.x);
+  EXPECT_TRUE(blocked);
+  // and reversing at heading 0.01 runs into the wall beneath
+  EXPECT_EQ(world.move_footprint(pose, -c.controller.bump_backoff_speed, 0.0, dt, footprint, blocked).x, pose.x);
+  EXPECT_TRUE(blocked);
+
+  Bumper bumper(c.controller.bump_backoff_time, c.controller.bump_backoff_speed, dt);
+  const double x0 = pose.x;
+  for (int k = 0; k < 40; ++k) {
+    const VelocityCommand command = bumper.command(planned);
+    pose = bumper.move(world, footprint, pose, command, blocked);
+    ASSERT_FALSE(world.footprint_collides(pose, footprint)) << k;
+  }
+  // blocked forward and blocked back, it was pinned for good (the stuck detector ended that trial);
+  // sliding, it gets along the wall by more than the detector's 0.2 m
+  EXPECT_TRUE(bumper.pinned());
+  EXPECT_GT(pose.x - x0, 0.2);
+  EXPECT_GT(pose.y, 5.0028) << "and never into the wall";
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <sqlite3.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -29,10 +30,43 @@ class CrashingPlanner final : public Planner {
   bool finished() const override { return false; }
 };
 
+// Ground truth until step 5, then one corruption of what it exports: the trial must check it.
+class CorruptingSlam final : public SlamBackend {
+ public:
+  enum class Fault { kNanPose, kInfiniteCovariance, kNotPositiveDefinite };
+  explicit CorruptingSlam(Fault fault) : fault_(fault) {}
+  std::string name() const override { return "test-corrupt"; }
+  void initialize(const std::vector<Pose2>& starts) override {
+    estimate_.poses = starts;
+    estimate_.pose_covariances.assign(starts.size(), Eigen::Matrix3d::Identity() * 1e-4);
+  }
+  void step(const SlamStepInput& input) override {
+    estimate_.poses = *input.oracle_poses;
+    if (input.step < 5) return;
+    if (fault_ == Fault::kNanPose) estimate_.poses[0].x = std::nan("");
+    if (fault_ == Fault::kInfiniteCovariance) estimate_.pose_covariances[0](1, 1) = INFINITY;
+    if (fault_ == Fault::kNotPositiveDefinite) {
+      // symmetric, positive diagonal, but x and y more than perfectly correlated
+      estimate_.pose_covariances[0] << 1e-2, 2e-2, 0, 2e-2, 1e-2, 0, 0, 0, 1e-3;
+    }
+  }
+  const TeamEstimate& estimate() const override { return estimate_; }
+
+ private:
+  Fault fault_;
+  TeamEstimate estimate_;
+};
+
 class CampaignTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     // registered before any worker thread runs
+    using Fault = CorruptingSlam::Fault;
+    for (auto [name, fault] : {std::pair{"test-nan-pose", Fault::kNanPose}, std::pair{"test-inf-covariance", Fault::kInfiniteCovariance},
+                               std::pair{"test-not-pd", Fault::kNotPositiveDefinite}})
+      register_slam_backend({name, "corrupts its estimate at step 5 (test)", [fault](const TrialConfig&) {
+                               return std::make_unique<CorruptingSlam>(fault);
+                             }});
     register_planner({"test-crash", "throws at step 3 (test)", [](const TrialConfig&) {
                         return std::make_unique<CrashingPlanner>();
                       }});
@@ -283,6 +317,73 @@ sweep: {simulation.max_steps: [40]}
   EXPECT_EQ(setup.planner, "test-no-setup");
   // failed trials are completed: a rerun does not retry them
   EXPECT_EQ(run(specs, db("f.db"), 1).progress.already_done, 3);
+}
+
+TEST_F(CampaignTest, ANonFiniteOrNonPositiveDefiniteEstimateFailsThatTrialAtItsStepAndTheOthersFinish) {
+  const std::vector<TrialSpec> specs = expand_text(R"(name: numerics
+scenarios: [small]
+slam: [test-nan-pose, none, test-inf-covariance, test-not-pd]
+sweep: {simulation.max_steps: [40]}
+)");
+  ASSERT_EQ(specs.size(), 4u);
+  const CampaignRunResult r = run(specs, db("n.db"), 2);
+  EXPECT_TRUE(r.complete());
+  EXPECT_EQ(r.progress.finished, 1);
+  EXPECT_EQ(r.progress.failed, 3);
+  auto store = Store::open(db("n.db"), OpenMode::kReadOnly);
+  const std::vector<std::pair<int, std::string>> expected = {
+      {0, "step 5: estimated pose of robot 0 is not finite"},
+      {2, "step 5: test-corrupt: pose covariance of robot 0 has a non-finite entry"},
+      {3, "step 5: test-corrupt: pose covariance of robot 0 is not positive semi-definite (smallest eigenvalue -0.01"}};
+  for (const auto& [index, reason] : expected) {
+    const StoredTrial t = *store->trial(specs[index].trial_id);
+    EXPECT_EQ(t.status, "failed") << index;
+    EXPECT_EQ(t.termination, "error") << index;
+    EXPECT_EQ(t.reason.rfind(reason, 0), 0u) << t.reason;
+    EXPECT_EQ(t.steps, 4) << index;  // the steps recorded
+    // every step before the failure is recorded, none after
+    EXPECT_EQ(store->team_steps(specs[index].trial_id).size(), 4u) << index;
+  }
+  EXPECT_EQ(store->trial(specs[1].trial_id)->status, "finished");
+  EXPECT_EQ(integrity(db("n.db")), "ok");
+}
+
+TEST_F(CampaignTest, ATrialOverTheMemoryBudgetIsRecordedAsFailedWithTheNumbersBeforeItStarts) {
+  const std::vector<TrialSpec> specs = expand_text(R"(name: budget
+scenarios: [small]
+sweep: {simulation.max_steps: [40], grid.resolution: [0.1, 0.002]}
+)");
+  ASSERT_EQ(specs.size(), 2u);
+  CampaignRunOptions o;
+  o.db_path = db("b.db");
+  o.jobs = 1;
+  o.limits.memory_budget_mb = 256;
+  const CampaignRunResult r = run_campaign(specs, o);
+  EXPECT_TRUE(r.complete());
+  EXPECT_EQ(r.progress.finished, 1);
+  EXPECT_EQ(r.progress.failed, 1);
+  auto store = Store::open(db("b.db"), OpenMode::kReadOnly);
+  const StoredTrial big = *store->trial(specs[1].trial_id);
+  EXPECT_EQ(big.status, "failed");
+  EXPECT_EQ(big.steps, 0);
+  EXPECT_NE(big.reason.find("memory_budget_mb' = '256'"), std::string::npos) << big.reason;
+  EXPECT_NE(big.reason.find("cells at 0.002 m"), std::string::npos) << big.reason;
+  EXPECT_NE(big.reason.find("more than this budget"), std::string::npos) << big.reason;
+  EXPECT_EQ(store->trial(specs[0].trial_id)->status, "finished");
+}
+
+TEST_F(CampaignTest, ACampaignOfMoreTrialsThanOneMayHoldIsRefusedBeforeExpanding) {
+  std::string values;
+  for (int i = 0; i < 400; ++i) values += (i ? ", " : "") + std::to_string(100 + i);
+  try {
+    expand_text("name: huge\nscenarios: [small]\nseeds: {count: 300}\nsweep:\n  simulation.max_steps: [" + values + "]\n");
+    FAIL() << "a campaign of 120000 trials was expanded";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("expands into 120000 trials (1 scenarios x 1 planners x 1 slam x 1 team sizes x "
+                                         "300 seeds x 400 sweep combinations), more than the 100000"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST_F(CampaignTest, ResumesAfterAStopAndAKilledProcessWithEachTrialOnce) {

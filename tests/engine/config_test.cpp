@@ -146,5 +146,57 @@ TEST(Config, DescribeListsEveryFieldWithUnits) {
   EXPECT_GT(fields.size(), 60u);
 }
 
+
+// The bad-input corpus of the configuration: each text, applied and validated as `explora run
+// --config` does, must give exactly this message (file, line, column, key, value, rule).
+struct BadConfig {
+  const char* yaml;
+  const char* message;  // the whole what(), or its beginning when it ends in "..."
+};
+
+class BadConfigCorpus : public ::testing::TestWithParam<BadConfig> {};
+
+TEST_P(BadConfigCorpus, GivesExactlyItsMessage) {
+  const BadConfig& c = GetParam();
+  std::string what = "(accepted)";
+  try {
+    TrialConfig config;
+    ConfigProvenance where;
+    apply_config_yaml(config, c.yaml, "c.yaml", &where);
+    validate_config(config, where);
+  } catch (const InputError& e) {
+    what = e.what();
+  }
+  std::string expected = c.message;
+  if (expected.size() > 3 && expected.compare(expected.size() - 3, 3, "...") == 0) {
+    expected.resize(expected.size() - 3);
+    EXPECT_EQ(what.substr(0, expected.size()), expected) << c.yaml;
+  } else {
+    EXPECT_EQ(what, expected) << c.yaml;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Config, BadConfigCorpus,
+    ::testing::Values(
+        BadConfig{"robots: two\n", "c.yaml:1:9: key 'robots' = 'two': must be an integer"},
+        BadConfig{"seed: -4\n", "c.yaml:1:7: key 'seed' = '-4': must be a non-negative integer"},
+        BadConfig{"simulation:\n  max_steps: 99999999999\n",
+                  "c.yaml:2:14: key 'simulation.max_steps' = '99999999999': integer out of range"},
+        BadConfig{"laser:\n  range_max: .inf\n", "c.yaml:2:14: key 'laser.range_max' = '.inf': must be a finite number"},
+        BadConfig{"laser:\n  range_max: [1, 2]\n", "c.yaml:2:14: key 'laser.range_max' = '[1, 2]': must be a number"},
+        BadConfig{"recording:\n  robot_steps: maybe\n",
+                  "c.yaml:2:16: key 'recording.robot_steps' = 'maybe': must be true or false"},
+        BadConfig{"robot:\n  footprint: [0, 0, 1, x]\n", "c.yaml:2:24: key 'robot.footprint[3]' = 'x': must be a number"},
+        BadConfig{"planner:\n  name: [a, b]\n", "c.yaml:2:9: key 'planner.name' = '[a, b]': must be a string"},
+        BadConfig{"laser:\n  bemas: 3\n", "c.yaml:2:3: key 'laser.bemas' = '3': unknown key; known keys here: ..."},
+        BadConfig{"laser: 3\n", "c.yaml:1:8: key 'laser' = '3': ..."},
+        BadConfig{"laser: {beams: [\n", "c.yaml:..."},
+        BadConfig{"simulation:\n  dt: 0\n", "c.yaml:2:7: key 'simulation.dt' = '0': must be > 0"},
+        BadConfig{"planner:\n  name: teleport\n",
+                  "c.yaml:2:9: key 'planner.name' = 'teleport': must be one of: coordinated, cost-utility, ..."},
+        BadConfig{"slam:\n  backend: ekf\n  ekf:\n    association: psychic\n",
+                  "c.yaml:4:18: key 'slam.ekf.association' = 'psychic': must be one of: known, nn, jcbb"}));
+
 }  // namespace
 }  // namespace explora

@@ -40,8 +40,11 @@ TEST(Install, ExamplesBuildAndRunAgainstTheInstalledPackage) {
   EXPECT_TRUE(fs::exists(prefix / "lib" / "cmake" / "explora" / "explora-config.cmake") ||
               fs::exists(prefix / "lib64" / "cmake" / "explora" / "explora-config.cmake"));
   const fs::path build = tmp / "build";
+  // a sanitized explora links only into sanitized programs: the examples get the same flags
+  const std::string sanitizers = EXPLORA_SANITIZER_FLAGS;
+  const std::string flags = sanitizers.empty() ? "" : " '-DCMAKE_CXX_FLAGS=" + sanitizers + "' '-DCMAKE_EXE_LINKER_FLAGS=" + sanitizers + "'";
   ASSERT_EQ(sh("cmake -S '" EXPLORA_SOURCE_DIR "/examples' -B '" + build.string() + "' -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH='" +
-                   prefix.string() + "'",
+                   prefix.string() + "' -DCMAKE_CXX_COMPILER='" EXPLORA_CXX_COMPILER "'" + flags,
                log),
             0)
       << tail(log);

@@ -15,6 +15,7 @@
 
 #include "explora/config.h"
 #include "explora/error.h"
+#include "explora/memory_budget.h"
 #include "explora/metrics.h"
 #include "explora/scenario.h"
 
@@ -62,10 +63,16 @@ struct TrialSpec {
   std::vector<std::string> overrides;  // the sweep assignments of this trial, "key=value"
 };
 
+/// Trials a campaign expands into, counted without expanding it (a double: sweeps multiply).
+double planned_trial_count(const Campaign& campaign);
+/// The most trials one campaign may expand into; a larger one is refused before expanding.
+inline constexpr double kMaxCampaignTrials = 100000;
+
 /// Expands in a fixed order (scenario, planner, slam, robots, sweep, seed innermost). Each trial's
 /// configuration is scenario defaults, then the config file, then the campaign's choices, then
 /// the sweep, as `explora run` builds it, so both give the same trial id. Every configuration is
-/// validated (errors point into the campaign file); two specs with one id are refused.
+/// validated (errors point into the campaign file); two specs with one id are refused, and so is
+/// a campaign of more than kMaxCampaignTrials trials.
 std::vector<TrialSpec> expand_campaign(const Campaign& campaign);
 
 /// A fixed slice of a campaign: the specs whose index mod count == index.
@@ -93,6 +100,7 @@ struct CampaignProgress {
 
 struct CampaignRunOptions {
   std::string db_path;
+  ResourceLimits limits;  // per trial; a trial over budget is recorded as failed, with the numbers
   int jobs = 0;  // worker threads; 0 = std::thread::hardware_concurrency()
   /// Once true (a signal handler may set it), no new trial starts; running trials finish.
   const std::atomic<bool>* stop = nullptr;
@@ -116,8 +124,9 @@ struct CampaignRunResult {
 CampaignRunResult run_campaign(const std::vector<TrialSpec>& specs, const CampaignRunOptions& options);
 
 /// Runs one spec and records it; a Trial that cannot be constructed (a planner factory that
-/// throws, a placement that fails) is recorded as failed with the reason.
-TrialResult record_trial_spec(const TrialSpec& spec, Store& store);
+/// throws, a placement that fails, a trial over the memory budget) is recorded as failed with the
+/// reason.
+TrialResult record_trial_spec(const TrialSpec& spec, Store& store, const ResourceLimits& limits = {});
 
 /// The scripts of `explora campaign slurm`: an sbatch job array whose task i runs shard i/N into
 /// DIR/shard-i.db, a merge job (after the array, afterok) that merges them into DIR/campaign.db

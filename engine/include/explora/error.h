@@ -1,4 +1,4 @@
-// Error policy (docs/errors.md in short):
+// Error policy (docs/reliability.md in short):
 //  - programmer bugs: assert() (on in Debug and RelWithDebInfo) and abort;
 //  - bad user input (scenario, configuration, command line, database): InputError, whose message
 //    names the file, line, column, key, value and the rule broken;

@@ -6,10 +6,12 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "explora/config.h"
+#include "explora/memory_budget.h"
 #include "explora/metrics.h"
 #include "explora/planner.h"
 #include "explora/scenario.h"
@@ -66,7 +68,16 @@ struct StepRecord {
   std::vector<Event> events;
 };
 
-/// Receives what a trial produces. The store implements it; a benchmark may pass none.
+/// A recorder could not write (a full disk, a read-only database). Not a failure of the trial:
+/// Trial::run passes it on instead of recording the trial as failed, and the campaign counts it
+/// as an error left for a rerun.
+class RecorderError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Receives what a trial produces. The store implements it; a benchmark may pass none. Any
+/// method may throw RecorderError.
 class TrialRecorder {
  public:
   virtual ~TrialRecorder() = default;
@@ -84,9 +95,10 @@ std::string make_trial_id(const Scenario& scenario, const TrialConfig& config);
 
 class Trial {
  public:
-  /// Validates the configuration, compiles the world, places the robots. Throws InputError for
-  /// bad input. scenario must outlive the trial.
-  Trial(const Scenario& scenario, const TrialConfig& config);
+  /// Validates the configuration, checks the memory estimate against limits (before allocating
+  /// anything), compiles the world, places the robots. Throws InputError for bad input or a trial
+  /// over budget. scenario must outlive the trial.
+  Trial(const Scenario& scenario, const TrialConfig& config, const ResourceLimits& limits = {});
   ~Trial();
   Trial(const Trial&) = delete;
   Trial& operator=(const Trial&) = delete;
@@ -113,6 +125,7 @@ class Trial {
 };
 
 /// Runs one trial from start to end; convenience over Trial.
-TrialResult run_trial(const Scenario& scenario, const TrialConfig& config, TrialRecorder* recorder = nullptr);
+TrialResult run_trial(const Scenario& scenario, const TrialConfig& config, TrialRecorder* recorder = nullptr,
+                      const ResourceLimits& limits = {});
 
 }  // namespace explora

@@ -30,6 +30,11 @@ class World {
   bool line_of_sight(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double end_margin) const;
   /// True when the footprint (robot-frame polygon) at pose touches a wall or leaves the bounds.
   bool footprint_collides(const Pose2& pose, const std::vector<Eigen::Vector2d>& footprint) const;
+  /// Where unicycle motion (v, w) over dt takes a robot with this footprint, as far as the walls
+  /// allow: the whole motion, else the turn alone (turning in place may still be possible), else
+  /// nowhere. `blocked` says whether the whole motion was refused.
+  Pose2 move_footprint(const Pose2& from, double v, double w, double dt, const std::vector<Eigen::Vector2d>& footprint,
+                       bool& blocked) const;
   /// Distance from p to the nearest wall.
   double clearance(const Eigen::Vector2d& p) const;
 

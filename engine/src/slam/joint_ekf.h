@@ -16,6 +16,7 @@
 
 #include "explora/geometry.h"
 #include "explora/robot.h"
+#include "slam/covariance_check.h"
 #include "slam/data_association.h"
 #include "slam/measurement_model.h"
 
@@ -423,6 +424,14 @@ template <class Model> std::string JointEkf<Model>::health_problem() const {
     if (!std::isfinite(v)) return "non-finite variance at row " + std::to_string(i);
     if (v < -1e-12) return "negative variance " + std::to_string(v) + " at row " + std::to_string(i);
   }
+  // the marginal of every robot and every landmark must stay a covariance; the whole matrix is
+  // not factorised each step (O(n^3) for up to 3000 rows), its blocks are (O(n))
+  for (int r = 0; r < robots_; ++r)
+    if (const std::string p = covariance_problem(P_.template block<3, 3>(3 * r, 3 * r)); !p.empty())
+      return "pose covariance of robot " + std::to_string(r) + " " + p;
+  for (int i = 0; i < landmarks(); ++i)
+    if (const std::string p = covariance_problem(landmark_covariance(i)); !p.empty())
+      return "covariance of landmark " + std::to_string(i) + " " + p;
   return {};
 }
 

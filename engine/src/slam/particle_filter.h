@@ -29,6 +29,7 @@
 #include "explora/rng.h"
 #include "explora/robot.h"
 #include "explora/slam.h"
+#include "slam/covariance_check.h"
 #include "slam/data_association.h"
 #include "slam/measurement_model.h"
 #include "slam/particle_map.h"
@@ -355,7 +356,11 @@ void FastSlam<Model>::update_particle(int p, int robot, const std::vector<Observ
     const Eigen::Matrix<double, kD, kK> k = llt.solve(b.transpose()).transpose();
     const LandmarkVector mean = l.mean + k * Model::innovation(z_[pr.observation], pred.h);
     LandmarkCovariance cov = l.covariance - k * b.transpose();
-    map.set(pr.landmark, mean, 0.5 * (cov + cov.transpose()));
+    cov = 0.5 * (cov + cov.transpose());
+    if (problem_.empty())
+      if (const std::string bad = covariance_problem(cov); !bad.empty())
+        problem_ = "covariance of landmark " + std::to_string(pr.landmark) + " in particle " + std::to_string(p) + " " + bad;
+    map.set(pr.landmark, mean, cov);
   }
   for (int i : new_obs_) {
     const auto inv = Model::inverse(x, z_[i]);

@@ -1,0 +1,97 @@
+// The memory estimate of a trial, from the sizes its arrays will have (docs/reliability.md).
+#include "explora/memory_budget.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+
+#include "explora/config.h"
+#include "explora/error.h"
+#include "explora/scenario.h"
+
+namespace explora {
+namespace {
+
+constexpr double kMiB = 1024.0 * 1024.0;
+// bytes per raster cell: truth raster 1, occupancy grid 10 (log-odds 4, counts 2, state, percent,
+// scan and change marks), explored bookkeeping 2, and two planner cost maps of 24 each (cost 8,
+// parent 4, penalty 4, two summed-area tables 8)
+constexpr double kBytesPerCell = 1 + 10 + 2 + 2 * 24;
+constexpr double kBucketSize = 1.0;  // m, as the World's ray-casting index
+// one FastSLAM landmark in one particle: id, 3D mean, 3 x 3 covariance, sightings, map overhead
+constexpr double kPfLandmarkBytes = 8 + 3 * 8 + 9 * 8 + 8 + 16;
+
+}  // namespace
+
+void ResourceLimits::validate() const {
+  if (!std::isfinite(memory_budget_mb) || memory_budget_mb <= 0)
+    throw InputError({"limits", 0, 0}, "memory_budget_mb", fmt::format("{}", memory_budget_mb),
+                     "must be a positive number of MiB");
+}
+
+std::string MemoryEstimate::describe(double resolution) const {
+  return fmt::format("grid {:.0f} x {:.0f} cells at {} m: {:.1f} MiB; ray-casting index: {:.1f} MiB; {}: {:.1f} MiB",
+                     grid_width, grid_height, resolution, grid_bytes / kMiB, index_bytes / kMiB, slam_what,
+                     slam_bytes / kMiB);
+}
+
+MemoryEstimate estimate_trial_memory(const Scenario& scenario, const TrialConfig& config) {
+  MemoryEstimate e;
+  const double res = config.grid.resolution, margin = config.grid.margin;
+  // as GridGeometry::covering, in doubles
+  e.grid_width = std::max(1.0, std::ceil((scenario.bounds.width() + 2 * margin) / res));
+  e.grid_height = std::max(1.0, std::ceil((scenario.bounds.height() + 2 * margin) / res));
+  e.grid_cells = e.grid_width * e.grid_height;
+  e.grid_bytes = e.grid_cells * kBytesPerCell;
+
+  // the ray-casting buckets span the bounds, every wall and every landmark
+  double xmin = scenario.bounds.xmin, ymin = scenario.bounds.ymin;
+  double xmax = scenario.bounds.xmax, ymax = scenario.bounds.ymax;
+  for (const Segment& s : scenario.all_segments()) {
+    xmin = std::min({xmin, s.a.x(), s.b.x()});
+    ymin = std::min({ymin, s.a.y(), s.b.y()});
+    xmax = std::max({xmax, s.a.x(), s.b.x()});
+    ymax = std::max({ymax, s.a.y(), s.b.y()});
+  }
+  for (const Landmark& l : scenario.landmarks) {
+    xmin = std::min(xmin, l.position.x());
+    ymin = std::min(ymin, l.position.y());
+    xmax = std::max(xmax, l.position.x());
+    ymax = std::max(ymax, l.position.y());
+  }
+  const double buckets = std::ceil((xmax - xmin) / kBucketSize + 1) * std::ceil((ymax - ymin) / kBucketSize + 1);
+  e.index_bytes = 2 * 4 * buckets;  // CSR offsets of walls and of landmarks
+
+  const double robots = config.robots;
+  const double landmarks = static_cast<double>(scenario.landmarks.size());
+  if (config.slam.backend == "ekf") {
+    // the state grows to 3 per robot plus 3 per landmark, max_landmarks at most; the covariance
+    // is copied once when its capacity doubles
+    const double n = 3 * robots + 3 * static_cast<double>(config.slam.ekf.max_landmarks);
+    e.slam_bytes = 2 * n * n * 8;
+    e.slam_what = fmt::format("ekf covariance of {:.0f} x {:.0f} (max_landmarks {}, copied once as it grows)", n, n,
+                              config.slam.ekf.max_landmarks);
+  } else if (config.slam.backend == "pf") {
+    // every particle may end up with a private copy of every landmark (copy-on-write after
+    // resampling), twice while resampling
+    const double particles = config.slam.pf.particles;
+    e.slam_bytes = 2 * particles * (robots * 12 * 8 + landmarks * kPfLandmarkBytes);
+    e.slam_what = fmt::format("pf maps of {:.0f} particles x {:.0f} landmarks", particles, landmarks);
+  } else {
+    // none holds no state; a registered back end of a user's is not known here
+    e.slam_what = config.slam.backend == "none" ? "no SLAM state" : config.slam.backend + " state (not estimated)";
+  }
+  return e;
+}
+
+void check_memory_budget(const Scenario& scenario, const TrialConfig& config, const ResourceLimits& limits) {
+  limits.validate();
+  const MemoryEstimate e = estimate_trial_memory(scenario, config);
+  if (!(e.total_bytes() <= limits.memory_budget_mb * kMiB))  // also refuses a NaN estimate
+    throw InputError({scenario.source_path, 0, 0}, "memory_budget_mb", fmt::format("{}", limits.memory_budget_mb),
+                     fmt::format("the trial would need about {:.0f} MiB ({}), more than this budget of MiB; "
+                                 "raise it with --memory-budget or coarsen grid.resolution",
+                                 e.total_bytes() / kMiB, e.describe(config.grid.resolution)));
+}
+
+}  // namespace explora
