@@ -15,9 +15,12 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
-# assertions stay on in RelWithDebInfo (CMake adds -DNDEBUG there by default)
-string(REPLACE "-DNDEBUG" "" CMAKE_CXX_FLAGS_RELWITHDEBINFO "${CMAKE_CXX_FLAGS_RELWITHDEBINFO}")
-string(REPLACE "-O2" "-O3" CMAKE_CXX_FLAGS_RELWITHDEBINFO "${CMAKE_CXX_FLAGS_RELWITHDEBINFO}")
+# assertions stay on in RelWithDebInfo and Release (CMake adds -DNDEBUG there by default);
+# Release is RelWithDebInfo's code without the debug info (a third less compile time)
+foreach(type RELWITHDEBINFO RELEASE)
+  string(REPLACE "-DNDEBUG" "" CMAKE_CXX_FLAGS_${type} "${CMAKE_CXX_FLAGS_${type}}")
+  string(REPLACE "-O2" "-O3" CMAKE_CXX_FLAGS_${type} "${CMAKE_CXX_FLAGS_${type}}")
+endforeach()
 
 # the sanitizers go on every target, the tests' too, through the global flags (the install test
 # hands them to the examples it builds); any report aborts the program (no recovery)

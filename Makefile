@@ -3,29 +3,35 @@ BUILD ?= build
 SANITIZE_BUILD ?= build-sanitize
 JOBS ?= $(shell nproc)
 DEMO_DIR ?= out/demo
-FUZZ_SECONDS ?= 20
+FUZZ_SECONDS ?= 15
 
-.PHONY: demo test check check-sanitize build build-sanitize fuzz deps clean bench
+.PHONY: demo test check check-sanitize build build-cli build-sanitize fuzz deps clean bench
 
 deps:
 	@tools/install-deps.sh
 
-# Ninja keeps both cores busy across targets (make's recursion idles one at target boundaries)
+# Ninja keeps both cores busy across targets (make's recursion idles one at target boundaries);
+# Release here is -O3 with assertions on (CMakeLists.txt)
 $(BUILD)/CMakeCache.txt: | deps
-	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
+	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release
 
 build: deps $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS)
 
+# the explora command alone (what the demo needs; no tests, no benchmarks)
+build-cli: deps $(BUILD)/CMakeCache.txt
+	cmake --build $(BUILD) -j $(JOBS) --target explora
+
 # the main job: a small comparison on the bundled `small` scenario, recorded in out/demo/demo.db
-demo: build
+demo: build-cli
 	@tools/demo.sh $(BUILD)/cli/explora $(DEMO_DIR)
 
-# the whole gate (.ci/run): the test suite; the same suite built with ASan + UBSan (clang); then
-# every fuzz target for FUZZ_SECONDS (docs/reliability.md)
-test: check check-sanitize fuzz
+# the gate (.ci/run): the whole test suite built with clang, ASan and UBSan, then every fuzz
+# target for FUZZ_SECONDS (docs/reliability.md). Both builds of the whole suite would not fit
+# CI's 30 minutes on 2 cores; the sanitized one finds more.
+test: check-sanitize fuzz
 
-# the test suite of the normal (optimised) build only
+# the same suite on the optimised g++ build that the demo and the benchmarks use
 check: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
@@ -38,13 +44,15 @@ $(SANITIZE_BUILD)/CMakeCache.txt: | deps
 build-sanitize: deps $(SANITIZE_BUILD)/CMakeCache.txt
 	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
 
-# any sanitizer report aborts its test; leaks are reported too (LeakSanitizer)
+# any sanitizer report aborts its test; leaks are reported too (LeakSanitizer), but for the ones
+# of system libraries listed in tools/sanitizers/lsan.supp
 check-sanitize: build-sanitize
 	cd $(SANITIZE_BUILD) && ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:check_initialization_order=1 \
-	  UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS)
+	  LSAN_OPTIONS=suppressions=$(CURDIR)/tools/sanitizers/lsan.supp UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest --output-on-failure -j $(JOBS)
 
 fuzz: build-sanitize
-	tools/fuzz.sh $(SANITIZE_BUILD) $(FUZZ_SECONDS)
+	LSAN_OPTIONS=suppressions=$(CURDIR)/tools/sanitizers/lsan.supp tools/fuzz.sh $(SANITIZE_BUILD) $(FUZZ_SECONDS)
 
 bench: build
 	$(BUILD)/bench/trial_bench

@@ -1,3 +1,5 @@
 file(GLOB EXPLORA_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(explora ${EXPLORA_CLI_SOURCES})
 target_link_libraries(explora PRIVATE explora::engine explora::render explora::report explora_options CLI11::CLI11 fmt::fmt)
+# CLI11, fmt and json are most of each command's compile time
+target_precompile_headers(explora PRIVATE <CLI/CLI.hpp> <fmt/format.h> <nlohmann/json.hpp> <explora/trial.h> <explora/store.h>)

@@ -14,7 +14,21 @@ function(explora_add_test source)
     EXPLORA_CXX_COMPILER="${CMAKE_CXX_COMPILER}"
     EXPLORA_SANITIZER_FLAGS="${EXPLORA_SANITIZER_FLAGS}")
   add_dependencies(${name} explora)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  # one precompiled header for every test (same flags): gtest, json and Eigen dominate their parse
+  if(NOT EXPLORA_TEST_PCH_OWNER)
+    target_precompile_headers(${name} PRIVATE <gtest/gtest.h> <gmock/gmock.h> <nlohmann/json.hpp> <Eigen/Core>
+      <filesystem> <fstream> <map> <string> <vector> <explora/trial.h> <explora/store.h>)
+    set(EXPLORA_TEST_PCH_OWNER ${name} PARENT_SCOPE)
+  else()
+    target_precompile_headers(${name} REUSE_FROM ${EXPLORA_TEST_PCH_OWNER})
+  endif()
+  set(properties TIMEOUT 600)
+  if(EXPLORA_SANITIZE AND name STREQUAL "gl_view_test")
+    # Mesa's EGL driver leaks inside a module it unloads, where no suppression can name it;
+    # AddressSanitizer still checks every access of these tests
+    list(APPEND properties ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:strict_string_checks=1")
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
 endfunction()
 file(GLOB_RECURSE EXPLORA_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(source ${EXPLORA_TEST_SOURCES})

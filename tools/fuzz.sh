@@ -6,12 +6,13 @@
 # OUT/<format>/ and the message says how to make it a regression input.
 # Usage: tools/fuzz.sh BUILD_DIR [SECONDS_PER_TARGET] [OUT_DIR]
 set -euo pipefail
-build=${1:?usage: tools/fuzz.sh BUILD_DIR [SECONDS] [OUT_DIR]}
-seconds=${2:-20}
+build=$(cd "${1:?usage: tools/fuzz.sh BUILD_DIR [SECONDS] [OUT_DIR]}" && pwd)
+seconds=${2:-15}
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=${3:-$build/fuzz-out}
 rm -rf "$out"
 mkdir -p "$out"
+out=$(cd "$out" && pwd)
 
 shopt -s nullglob
 targets=("$build"/fuzz/*_fuzz)

@@ -82,7 +82,8 @@ class Parser {
     if (const YAML::Node config = root["config"]; config.IsDefined() && !config.IsNull()) {
       if (!config.IsScalar() || config.Scalar().empty()) bad(config, "config", yaml_text(config), "must be a file path");
       const fs::path p = resolve(config.Scalar());
-      if (!fs::is_regular_file(p)) bad(config, "config", config.Scalar(), "no such file (relative to the campaign file: " + p.string() + ")");
+      std::error_code ec;  // a name too long for the file system is just not a file
+      if (!fs::is_regular_file(p, ec)) bad(config, "config", config.Scalar(), "no such file (relative to the campaign file: " + p.string() + ")");
       c.config = Located<std::string>{p.string(), location_of(config, source_)};
     }
     c.sweep = sweep(root["sweep"]);
@@ -103,7 +104,8 @@ class Parser {
   // a file (relative to the campaign file) wins over a bundled scenario of the same name
   std::string resolve_scenario(const Located<std::string>& s) const {
     const fs::path p = resolve(s.value);
-    if (fs::is_regular_file(p)) return p.string();
+    std::error_code ec;  // a name too long for the file system is just not a file (found by the fuzzer)
+    if (fs::is_regular_file(p, ec)) return p.string();
     for (const auto& name : bundled_scenario_names())
       if (name == s.value) return name;
     std::string names;

@@ -24,11 +24,13 @@ struct Entry {
   int column = 0;  // of the value
 };
 
-// "WALL12" -> ("WALL", 12); keys without a trailing number give n = 0
+// "WALL12" -> ("WALL", 12); keys without a trailing number give n = 0, numbers of more than 9
+// digits n = -1 (they would overflow an int)
 std::pair<std::string, int> split_index(const std::string& key) {
   std::size_t i = key.size();
   while (i > 0 && std::isdigit(static_cast<unsigned char>(key[i - 1]))) --i;
   if (i == key.size() || i == 0) return {key, 0};
+  if (key.size() - i > 9) return {key.substr(0, i), -1};
   return {key.substr(0, i), std::stoi(key.substr(i))};
 }
 
@@ -87,6 +89,8 @@ MapImport import_map_text(const std::string& text, const std::string& path) {
     e.raw.erase(e.raw.find_last_not_of(" \t") + 1);
     if (key.empty()) throw InputError({path, line_no, static_cast<int>(key_start) + 1}, "", e.raw, "a key is missing before '='");
     const auto [stem, index] = split_index(key);
+    if (index < 0)
+      throw InputError({path, line_no, static_cast<int>(key_start) + 1}, key, e.raw, "the number in the key is too large");
     const bool listed = index > 0 && (stem == "WALL" || stem == "FEAT" || stem == "R");
     if (key != "GRIDMAP") {
       std::istringstream values(e.raw);
@@ -124,8 +128,15 @@ MapImport import_map_text(const std::string& text, const std::string& path) {
     for (int i = 1; i <= n; ++i) {
       const auto it = entries.find(i);
       if (it == entries.end()) {
-        const Entry& c = single.at(count_key);
-        throw InputError({path, c.line, c.column}, count_key, c.raw, fmt::format("{}{} is missing", stem, i));
+        if (const auto counted = single.find(count_key); counted != single.end()) {
+          const Entry& c = counted->second;
+          throw InputError({path, c.line, c.column}, count_key, c.raw, fmt::format("{}{} is missing", stem, i));
+        }
+        // no count line: the entries themselves must run 1..n (found by the fuzzer)
+        const Entry& first = entries.begin()->second;
+        throw InputError({path, first.line, first.column}, first.key, first.raw,
+                         fmt::format("{}{} is missing (without {}, the {} lines are numbered from 1)", stem, i,
+                                     count_key, stem));
       }
       const Entry& e = it->second;
       if (e.numbers.size() < arity) throw InputError({path, e.line, e.column}, e.key, e.raw, fmt::format("must be {}", shape));

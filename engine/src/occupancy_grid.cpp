@@ -191,6 +191,7 @@ void OccupancyGrid::integrate(const LaserScan& scan, const LaserConfig& laser) {
 }
 
 void OccupancyGrid::set_state(int index, CellState state) {
+  assert(index >= 0 && index < geometry_.size() && "set_state outside the grid");
   const auto c = static_cast<std::size_t>(index);
   const bool occupied = state == CellState::kOccupied;
   if (!occ_count_.empty()) {

@@ -62,11 +62,13 @@ class CampaignTest : public ::testing::Test {
   static void SetUpTestSuite() {
     // registered before any worker thread runs
     using Fault = CorruptingSlam::Fault;
-    for (auto [name, fault] : {std::pair{"test-nan-pose", Fault::kNanPose}, std::pair{"test-inf-covariance", Fault::kInfiniteCovariance},
-                               std::pair{"test-not-pd", Fault::kNotPositiveDefinite}})
-      register_slam_backend({name, "corrupts its estimate at step 5 (test)", [fault](const TrialConfig&) {
+    for (const auto& entry : {std::pair{"test-nan-pose", Fault::kNanPose}, std::pair{"test-inf-covariance", Fault::kInfiniteCovariance},
+                              std::pair{"test-not-pd", Fault::kNotPositiveDefinite}}) {
+      const Fault fault = entry.second;
+      register_slam_backend({entry.first, "corrupts its estimate at step 5 (test)", [fault](const TrialConfig&) {
                                return std::make_unique<CorruptingSlam>(fault);
                              }});
+    }
     register_planner({"test-crash", "throws at step 3 (test)", [](const TrialConfig&) {
                         return std::make_unique<CrashingPlanner>();
                       }});
@@ -334,7 +336,7 @@ sweep: {simulation.max_steps: [40]}
   const std::vector<std::pair<int, std::string>> expected = {
       {0, "step 5: estimated pose of robot 0 is not finite"},
       {2, "step 5: test-corrupt: pose covariance of robot 0 has a non-finite entry"},
-      {3, "step 5: test-corrupt: pose covariance of robot 0 is not positive semi-definite (smallest eigenvalue -0.01"}};
+      {3, "step 5: test-corrupt: pose covariance of robot 0 is not positive semi-definite (smallest eigenvalue -0.01, largest entry 0.02)"}};
   for (const auto& [index, reason] : expected) {
     const StoredTrial t = *store->trial(specs[index].trial_id);
     EXPECT_EQ(t.status, "failed") << index;

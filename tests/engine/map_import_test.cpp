@@ -74,6 +74,14 @@ TEST(MapImport, BadLinesNameFileLineAndKey) {
     EXPECT_EQ(e.key(), "NUMWALLS");
     EXPECT_NE(std::string(e.what()).find("WALL2 is missing"), std::string::npos) << e.what();
   }
+  // a gap in the numbering without a count line (fuzz regression: an uncaught out_of_range)
+  try {
+    import_map_text("WALL5 = 5 0 5 3\nWALL6 = 5 5 5 8\n", "x.map");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "x.map:1:9: key 'WALL5' = '5 0 5 3': WALL1 is missing (without NUMWALLS, the WALL "
+                                     "lines are numbered from 1)");
+  }
   EXPECT_THROW(import_map_text("WALL1 0 0 1 1\n", "x.map"), InputError);  // no '='
   EXPECT_THROW(import_map_text("NUMROBOTS = 1\nR1 = 1 1 0\n", "x.map"), InputError);  // no walls
   EXPECT_THROW(import_map_text("WALL1 = 0 0 4 0\nWALL1 = 0 0 4 4\n", "x.map"), InputError);  // duplicate

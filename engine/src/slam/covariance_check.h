@@ -3,9 +3,11 @@
 // stops being positive definite ends the trial as failed (with the step) instead of feeding NaNs on.
 #pragma once
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace explora {
@@ -21,13 +23,18 @@ std::string covariance_problem(const Eigen::MatrixBase<Derived>& p, double relat
   if (!m.allFinite()) return "has a non-finite entry";
   const double scale = std::max(m.cwiseAbs().maxCoeff(), 1e-300);
   if ((m - m.transpose()).cwiseAbs().maxCoeff() > 1e-6 * scale) return "is not symmetric";
-  Eigen::SelfAdjointEigenSolver<Matrix> eigen;
-  if constexpr (Derived::RowsAtCompileTime == 2 || Derived::RowsAtCompileTime == 3) eigen.computeDirect(m, Eigen::EigenvaluesOnly);
-  else eigen.compute(m, Eigen::EigenvaluesOnly);
-  const double smallest = eigen.eigenvalues().minCoeff();
-  if (smallest < -(relative_tolerance * scale + 1e-15))
-    return "is not positive semi-definite (smallest eigenvalue " + std::to_string(smallest) + ")";
-  return {};
+  // a Cholesky factorisation of the matrix lifted by the tolerance succeeds exactly when its
+  // smallest eigenvalue is above -tolerance: cheap, and accurate where a closed-form 3 x 3
+  // eigensolver is not (nearly singular clouds of particles)
+  const double tolerance = relative_tolerance * scale + 1e-15;
+  Matrix lifted = m;
+  lifted.diagonal().array() += tolerance;
+  if (Eigen::LLT<Matrix>(lifted).info() == Eigen::Success) return {};
+  const double smallest = Eigen::SelfAdjointEigenSolver<Matrix>(m, Eigen::EigenvaluesOnly).eigenvalues().minCoeff();
+  char text[96];
+  std::snprintf(text, sizeof text, "is not positive semi-definite (smallest eigenvalue %.3g, largest entry %.3g)",
+                smallest, scale);
+  return text;
 }
 
 }  // namespace explora

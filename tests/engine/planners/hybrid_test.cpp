@@ -3,6 +3,8 @@
 // low one; whole trials.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 
 #include "explora/config.h"
@@ -35,8 +37,10 @@ OccupancyGrid walled_grid(double w, double h, double unknown_x) {
 
 void wall(OccupancyGrid& grid, double x0, double y0, double x1, double y1) {
   const GridGeometry& g = grid.geometry();
-  for (int y = g.world_to_cell_y(y0); y <= g.world_to_cell_y(y1); ++y)
-    for (int x = g.world_to_cell_x(x0); x <= g.world_to_cell_x(x1); ++x) grid.set_state(g.index(x, y), CellState::kOccupied);
+  // a wall up to the grid's edge ends in its last row (y1 = 4.0 m is row 40 of 40 rows)
+  for (int y = g.world_to_cell_y(y0); y <= std::min(g.world_to_cell_y(y1), g.height - 1); ++y)
+    for (int x = g.world_to_cell_x(x0); x <= std::min(g.world_to_cell_x(x1), g.width - 1); ++x)
+      grid.set_state(g.index(x, y), CellState::kOccupied);
 }
 
 // room A (x < 4 m) and room B joined by a 1 m door at y 1.5-2.5 m; unknown beyond x = 15 m

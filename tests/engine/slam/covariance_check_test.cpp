@@ -31,7 +31,7 @@ TEST(CovarianceCheck, RefusesNonFiniteAsymmetricAndIndefiniteMatrices) {
   EXPECT_EQ(covariance_problem(p), "is not symmetric");
   // positive diagonal, correlation 2: eigenvalues 3, -1 and 1
   p << 1, 2, 0, 2, 1, 0, 0, 0, 1;
-  EXPECT_EQ(covariance_problem(p), "is not positive semi-definite (smallest eigenvalue -1.000000)");
+  EXPECT_EQ(covariance_problem(p), "is not positive semi-definite (smallest eigenvalue -1, largest entry 2)");
   // a negative variance
   p = Eigen::Matrix3d::Identity() * 0.01;
   p(1, 1) = -1e-6;

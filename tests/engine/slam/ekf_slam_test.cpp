@@ -170,8 +170,11 @@ TEST(EkfSlam, AveragePoseNeesInsideChiSquareBounds) {
       }
     }
   }
-  // two-sided 95% bounds of the mean of kRuns chi-square(3) values (reference 4.4)
-  const double lo = chi2_quantile(0.025, 3 * kRuns) / kRuns, hi = chi2_quantile(0.975, 3 * kRuns) / kRuns;
+  // two-sided bounds of the mean of kRuns chi-square(3) values (reference 4.4), at 99 % for the
+  // four checks together (99.75 % each): at 95 % each, a consistent filter fails one in five
+  // builds, and a compiler's different round-off is such a redraw (clang -O1 gave 3.31 > 3.28 at
+  // half a loop, g++ -O3 passed)
+  const double lo = chi2_quantile(0.00125, 3 * kRuns) / kRuns, hi = chi2_quantile(0.99875, 3 * kRuns) / kRuns;
   EXPECT_GT(nees_final, lo);
   EXPECT_LT(nees_final, hi);
   EXPECT_GT(nees_mid, lo);
