@@ -12,7 +12,7 @@ trap 'rm -rf "$scratch"' EXIT
 
 # the estimate: a budget of 1e-6 MiB refuses every trial and prints the estimate it was refused with
 estimate() {
-  "$explora" run "$@" --memory-budget 0.000001 --db "$scratch/estimate.db" 2>&1 |
+  { "$explora" run "$@" --memory-budget 0.000001 --db "$scratch/estimate.db" 2>&1 || true; } |
     grep -o 'would need about [0-9]* MiB' | grep -o '[0-9]*' || echo '?'
 }
 

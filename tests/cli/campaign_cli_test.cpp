@@ -18,27 +18,17 @@
 
 #include "explora/campaign.h"
 #include "explora/store.h"
+#include "shell.h"
 
 namespace explora {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Output {
-  int status = -1;
-  std::string text;  // stdout and stderr together
-};
+using Output = explora::testing::CommandOutput;
 
 Output run(const std::string& args, const std::string& env = "") {
-  const std::string cmd = env + " " + std::string(EXPLORA_BINARY) + " " + args + " 2>&1";
-  Output out;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return out;
-  std::array<char, 4096> buf;
-  while (std::size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.text.append(buf.data(), n);
-  const int status = pclose(pipe);
-  out.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return out;
+  return explora::testing::run_shell(env + " " + std::string(EXPLORA_BINARY) + " " + args);
 }
 
 // the explora command as a child process, to signal it mid-run

@@ -9,26 +9,15 @@
 #include <fstream>
 #include <string>
 
+#include "shell.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Output {
-  int status = -1;
-  std::string text;  // stdout and stderr together
-};
+using Output = explora::testing::CommandOutput;
 
-Output run(const std::string& args) {
-  const std::string cmd = std::string(EXPLORA_BINARY) + " " + args + " 2>&1";
-  Output out;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return out;
-  std::array<char, 4096> buf;
-  while (std::size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.text.append(buf.data(), n);
-  const int status = pclose(pipe);
-  out.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return out;
-}
+Output run(const std::string& args) { return explora::testing::run_shell(std::string(EXPLORA_BINARY) + " " + args); }
 
 fs::path temp_dir() {
   const fs::path d = fs::temp_directory_path() / ("explora_cli_test_" + std::to_string(::getpid()));

@@ -16,27 +16,16 @@
 #include <thread>
 
 #include "explora/store.h"
+#include "shell.h"
 
 namespace explora {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Output {
-  int status = -1;
-  std::string text;
-};
+using Output = explora::testing::CommandOutput;
 
-Output shell(const std::string& cmd) {
-  Output out;
-  FILE* pipe = popen((cmd + " 2>&1").c_str(), "r");
-  if (!pipe) return out;
-  std::array<char, 4096> buf;
-  while (std::size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.text.append(buf.data(), n);
-  const int status = pclose(pipe);
-  out.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return out;
-}
+Output shell(const std::string& cmd) { return explora::testing::run_shell(cmd); }
 
 std::string read(const fs::path& p) {
   std::ifstream in(p);

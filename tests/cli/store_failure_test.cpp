@@ -13,25 +13,15 @@
 #include <filesystem>
 #include <string>
 
+#include "shell.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Output {
-  int status = -1;
-  std::string text;
-};
+using Output = explora::testing::CommandOutput;
 
-Output sh(const std::string& command) {
-  Output out;
-  FILE* pipe = popen(("bash -c '" + command + "' 2>&1").c_str(), "r");
-  if (!pipe) return out;
-  std::array<char, 4096> buf;
-  while (std::size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.text.append(buf.data(), n);
-  const int status = pclose(pipe);
-  out.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return out;
-}
+Output sh(const std::string& command) { return explora::testing::run_shell("bash -c '" + command + "'"); }
 
 std::string query(const fs::path& db, const std::string& sql, bool on_read_only_mount = false) {
   sqlite3* h = nullptr;
