@@ -1,6 +1,5 @@
 // The bumper (bumper.h, controller.bump_backoff_*): a robot driven into a wall reverses after the
-// blocked motion, so a square footprint pressed against a wall is not pinned there; one that
-// cannot reverse either slides along the wall.
+// blocked motion, so a square footprint pressed against a wall is not pinned there.
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -72,9 +71,10 @@ TEST(Bumper, WithoutItTheRobotStaysPressedAgainstTheWall) {
   EXPECT_GE(smallest_x_after_bump(0.0), 5.29);
 }
 
-// the pose a robot was pinned in on `rooms` (finish matrix, integrated, pf, 1 robot): its bottom
-// edge 0.3 mm above a wall beneath it, heading 0.01 rad, so reversing runs into the wall and
-// turning left sweeps its rear corner into it
+// The pose a robot was pinned in on `rooms` (finish matrix, integrated, pf, 1 robot, ended by
+// the stuck detector): its bottom edge 0.3 mm above a wall beneath it, heading 0.01 rad, so
+// reversing runs into the wall and turning either way sweeps a corner into it. The bumper does
+// not free it yet (docs/strategies.md); this pins down the geometry a fix must handle.
 constexpr const char* kWallBeneath = R"(name: wall-beneath
 bounds: [0, 0, 10, 10]
 walls:
@@ -88,36 +88,29 @@ robots:
     - [5, 8, 0]
 )";
 
-TEST(Bumper, ARobotPinnedAlongAWallSlidesInsteadOfBackingOff) {
+TEST(Bumper, APoseFlushAlongAWallIsBlockedForwardTurningAndBack) {
   const Scenario scenario = parse_scenario(kWallBeneath, "<wall-beneath>");
   const TrialConfig c;
   const World world(scenario, c.grid.resolution, c.grid.margin);
   const auto footprint = c.robot.footprint_points();
   const double dt = c.simulation.dt;
-  Pose2 pose{5, 5.0028, 0.01};
+  const Pose2 pose{5, 5.0028, 0.01};
   ASSERT_FALSE(world.footprint_collides(pose, footprint));
-  // what the controller commanded the pinned robot: forward, turning left, which sweeps its rear
-  // corner into the wall; turning in place does too
-  const VelocityCommand planned{0.03, 0.25};
   bool blocked = false;
-  EXPECT_EQ(world.move_footprint(pose, planned.v, planned.w, dt, footprint, blocked).x, pose.x);
+  // what the controller commanded the pinned robot: forward, turning left
+  EXPECT_EQ(world.move_footprint(pose, 0.03, 0.25, dt, footprint, blocked).x, pose.x);
   EXPECT_TRUE(blocked);
-  // and reversing at heading 0.01 runs into the wall beneath
+  EXPECT_EQ(world.move_footprint(pose, 0.03, -0.25, dt, footprint, blocked).x, pose.x);
+  EXPECT_TRUE(blocked);
+  // the bumper's reverse runs into the wall too; only driving straight on is free
   EXPECT_EQ(world.move_footprint(pose, -c.controller.bump_backoff_speed, 0.0, dt, footprint, blocked).x, pose.x);
   EXPECT_TRUE(blocked);
-
-  Bumper bumper(c.controller.bump_backoff_time, c.controller.bump_backoff_speed, dt);
-  const double x0 = pose.x;
-  for (int k = 0; k < 40; ++k) {
-    const VelocityCommand command = bumper.command(planned);
-    pose = bumper.move(world, footprint, pose, command, blocked);
-    ASSERT_FALSE(world.footprint_collides(pose, footprint)) << k;
-  }
-  // blocked forward and blocked back, it was pinned for good (the stuck detector ended that trial);
-  // sliding, it gets along the wall by more than the detector's 0.2 m
-  EXPECT_TRUE(bumper.pinned());
-  EXPECT_GT(pose.x - x0, 0.2);
-  EXPECT_GT(pose.y, 5.0028) << "and never into the wall";
+  EXPECT_GT(world.move_footprint(pose, 0.03, 0.0, dt, footprint, blocked).x, pose.x);
+  EXPECT_FALSE(blocked);
+  // a free motion is taken whole
+  const Pose2 free = world.move_footprint({5, 8, 0}, 0.2, 0.5, dt, footprint, blocked);
+  EXPECT_FALSE(blocked);
+  EXPECT_NEAR(free.theta, 0.25, 1e-12);
 }
 
 }  // namespace

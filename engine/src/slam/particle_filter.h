@@ -355,8 +355,8 @@ void FastSlam<Model>::update_particle(int p, int robot, const std::vector<Observ
     const Eigen::LLT<Eigen::Matrix<double, kK, kK>> llt(s);
     const Eigen::Matrix<double, kD, kK> k = llt.solve(b.transpose()).transpose();
     const LandmarkVector mean = l.mean + k * Model::innovation(z_[pr.observation], pred.h);
-    LandmarkCovariance cov = l.covariance - k * b.transpose();
-    cov = 0.5 * (cov + cov.transpose());
+    const LandmarkCovariance updated = l.covariance - k * b.transpose();
+    const LandmarkCovariance cov = 0.5 * (updated + updated.transpose());  // not in place: that would alias
     if (problem_.empty())
       if (const std::string bad = covariance_problem(cov); !bad.empty())
         problem_ = "covariance of landmark " + std::to_string(pr.landmark) + " in particle " + std::to_string(p) + " " + bad;
