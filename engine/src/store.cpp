@@ -318,8 +318,9 @@ class StoreRecorder final : public TrialRecorder {
   template <class Write> void guarded(const char* what, Write&& write) {
     try {
       write();
+    } catch (const RecorderError&) {
+      throw;  // already says what is wrong (a trial stored completed), and must not delete it
     } catch (const std::runtime_error& e) {
-      if (dynamic_cast<const RecorderError*>(&e)) throw;
       std::string cleanup = "its rows were removed";
       try {
         discard();
