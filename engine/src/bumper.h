@@ -1,6 +1,9 @@
 // The bumper of a simulated robot (controller.bump_backoff_*): after a blocked forward motion the
 // robot reverses for a while, so a square footprint pressed against a wall, which can neither
-// drive on nor turn in place (its corners sweep into the wall), is not pinned there.
+// drive on nor turn in place (its corners sweep into the wall), is not pinned there. When the
+// reverse is blocked too (a wall behind as well, or a heading into the wall the robot lies along)
+// the robot is pinned: it stops backing off and, until a motion goes through whole, slides, i.e.
+// keeps the drive of a blocked motion without its turn where the walls allow that.
 #pragma once
 
 #include <Eigen/Core>
@@ -18,16 +21,20 @@ class Bumper {
 
   /// The command to execute next: the reverse while backing off, else the planned one.
   VelocityCommand command(const VelocityCommand& planned);
-  /// Moves the robot by `command` over dt as far as the walls allow (World::move_footprint) and
-  /// starts a back-off after a blocked forward motion. `blocked`: the whole motion was refused.
+  /// Moves the robot by `command` over dt as far as the walls allow (World::move_footprint, and
+  /// the slide when pinned) and starts or ends a back-off. `blocked`: the whole motion was
+  /// refused (a collision).
   Pose2 move(const World& world, const std::vector<Eigen::Vector2d>& footprint, const Pose2& from,
              const VelocityCommand& command, bool& blocked);
+  bool pinned() const { return pinned_; }
 
  private:
   int backoff_steps_;
   double backoff_speed_;
   double dt_;
   int steps_left_ = 0;
+  bool reversing_ = false;  // the command last given was the back-off's reverse
+  bool pinned_ = false;
 };
 
 }  // namespace explora

@@ -1,5 +1,6 @@
 // The bumper (bumper.h, controller.bump_backoff_*): a robot driven into a wall reverses after the
-// blocked motion, so a square footprint pressed against a wall is not pinned there.
+// blocked motion, so a square footprint pressed against a wall is not pinned there; one that
+// cannot reverse either slides along the wall.
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -73,8 +74,7 @@ TEST(Bumper, WithoutItTheRobotStaysPressedAgainstTheWall) {
 
 // The pose a robot was pinned in on `rooms` (finish matrix, integrated, pf, 1 robot, ended by
 // the stuck detector): its bottom edge 0.3 mm above a wall beneath it, heading 0.01 rad, so
-// reversing runs into the wall and turning either way sweeps a corner into it. The bumper does
-// not free it yet (docs/strategies.md); this pins down the geometry a fix must handle.
+// reversing runs into the wall and turning either way sweeps a corner into it.
 constexpr const char* kWallBeneath = R"(name: wall-beneath
 bounds: [0, 0, 10, 10]
 walls:
@@ -111,6 +111,49 @@ TEST(Bumper, APoseFlushAlongAWallIsBlockedForwardTurningAndBack) {
   const Pose2 free = world.move_footprint({5, 8, 0}, 0.2, 0.5, dt, footprint, blocked);
   EXPECT_FALSE(blocked);
   EXPECT_NEAR(free.theta, 0.25, 1e-12);
+}
+
+TEST(Bumper, ARobotPinnedAlongAWallSlidesInsteadOfBackingOff) {
+  const Scenario scenario = parse_scenario(kWallBeneath, "<wall-beneath>");
+  const TrialConfig c;
+  const World world(scenario, c.grid.resolution, c.grid.margin);
+  const auto footprint = c.robot.footprint_points();
+  const double dt = c.simulation.dt;
+  Pose2 pose{5, 5.0028, 0.01};
+  // what the controller commanded the pinned robot, over and over
+  const VelocityCommand planned{0.03, 0.25};
+  Bumper bumper(c.controller.bump_backoff_time, c.controller.bump_backoff_speed, dt);
+  const double x0 = pose.x;
+  bool blocked = false;
+  for (int k = 0; k < 40; ++k) {
+    const VelocityCommand command = bumper.command(planned);
+    pose = bumper.move(world, footprint, pose, command, blocked);
+    ASSERT_FALSE(world.footprint_collides(pose, footprint)) << k;
+  }
+  // blocked forward and blocked back, the old bumper left it there until the stuck detector ended
+  // the trial; sliding, it gets along the wall by more than the detector's 0.2 m
+  EXPECT_TRUE(bumper.pinned());
+  EXPECT_GT(pose.x - x0, 0.2);
+  EXPECT_GT(pose.y, 5.0028) << "and never into the wall";
+}
+
+TEST(Bumper, AMotionThatGoesThroughWholeEndsTheSlide) {
+  const Scenario scenario = parse_scenario(kWallBeneath, "<wall-beneath>");
+  const TrialConfig c;
+  const World world(scenario, c.grid.resolution, c.grid.margin);
+  const auto footprint = c.robot.footprint_points();
+  const double dt = c.simulation.dt;
+  Pose2 pose{5, 5.0028, 0.01};
+  Bumper bumper(c.controller.bump_backoff_time, c.controller.bump_backoff_speed, dt);
+  bool blocked = false;
+  for (int k = 0; k < 20; ++k) pose = bumper.move(world, footprint, pose, bumper.command({0.03, 0.25}), blocked);
+  ASSERT_TRUE(bumper.pinned());
+  // driving straight on is free (the heading rises off the wall): the slide ends there
+  const Pose2 before = pose;
+  pose = bumper.move(world, footprint, pose, bumper.command({0.1, 0.0}), blocked);
+  EXPECT_GT(pose.x, before.x);
+  EXPECT_FALSE(bumper.pinned());
+  EXPECT_FALSE(blocked);
 }
 
 }  // namespace

@@ -341,7 +341,7 @@ void FastSlam<Model>::update_particle(int p, int robot, const std::vector<Observ
       x += k * nu;
       x.z() = wrap_angle(x.z());
       sx -= k * s * k.transpose();
-      sx = 0.5 * (sx + sx.transpose());
+      sx = (0.5 * (sx + sx.transpose())).eval();  // evaluated first: in place it would alias
     }
     pairs_.push_back({i, j});
   }
