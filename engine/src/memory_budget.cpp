@@ -45,21 +45,8 @@ MemoryEstimate estimate_trial_memory(const Scenario& scenario, const TrialConfig
   e.grid_bytes = e.grid_cells * kBytesPerCell;
 
   // the ray-casting buckets span the bounds, every wall and every landmark
-  double xmin = scenario.bounds.xmin, ymin = scenario.bounds.ymin;
-  double xmax = scenario.bounds.xmax, ymax = scenario.bounds.ymax;
-  for (const Segment& s : scenario.all_segments()) {
-    xmin = std::min({xmin, s.a.x(), s.b.x()});
-    ymin = std::min({ymin, s.a.y(), s.b.y()});
-    xmax = std::max({xmax, s.a.x(), s.b.x()});
-    ymax = std::max({ymax, s.a.y(), s.b.y()});
-  }
-  for (const Landmark& l : scenario.landmarks) {
-    xmin = std::min(xmin, l.position.x());
-    ymin = std::min(ymin, l.position.y());
-    xmax = std::max(xmax, l.position.x());
-    ymax = std::max(ymax, l.position.y());
-  }
-  const double buckets = std::ceil((xmax - xmin) / kBucketSize + 1) * std::ceil((ymax - ymin) / kBucketSize + 1);
+  const Bounds extent = scenario.extent();
+  const double buckets = std::ceil(extent.width() / kBucketSize + 1) * std::ceil(extent.height() / kBucketSize + 1);
   e.index_bytes = 2 * 4 * buckets;  // CSR offsets of walls and of landmarks
 
   const double robots = config.robots;

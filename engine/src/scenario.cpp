@@ -480,6 +480,22 @@ std::vector<Segment> Scenario::all_segments() const {
   return segments;
 }
 
+Bounds Scenario::extent() const {
+  Bounds e = bounds;
+  auto take_in = [&e](double x, double y) {
+    e.xmin = std::min(e.xmin, x);
+    e.ymin = std::min(e.ymin, y);
+    e.xmax = std::max(e.xmax, x);
+    e.ymax = std::max(e.ymax, y);
+  };
+  for (const Segment& s : all_segments()) {
+    take_in(s.a.x(), s.a.y());
+    take_in(s.b.x(), s.b.y());
+  }
+  for (const Landmark& l : landmarks) take_in(l.position.x(), l.position.y());
+  return e;
+}
+
 Scenario parse_scenario(const std::string& text, const std::string& path_for_errors) {
   const Parser parser(path_for_errors);
   Scenario s;

@@ -44,25 +44,12 @@ World::World(const Scenario& scenario, double resolution, double margin)
       geometry_(GridGeometry::covering(scenario.bounds, resolution, margin)),
       segments_(scenario.all_segments()) {
   // the bucket grid spans the bounds, every wall and every landmark
-  double xmin = scenario.bounds.xmin, ymin = scenario.bounds.ymin;
-  double xmax = scenario.bounds.xmax, ymax = scenario.bounds.ymax;
-  for (const Segment& s : segments_) {
-    xmin = std::min({xmin, s.a.x(), s.b.x()});
-    ymin = std::min({ymin, s.a.y(), s.b.y()});
-    xmax = std::max({xmax, s.a.x(), s.b.x()});
-    ymax = std::max({ymax, s.a.y(), s.b.y()});
-  }
-  for (const Landmark& l : scenario.landmarks) {
-    xmin = std::min(xmin, l.position.x());
-    ymin = std::min(ymin, l.position.y());
-    xmax = std::max(xmax, l.position.x());
-    ymax = std::max(ymax, l.position.y());
-  }
+  const Bounds extent = scenario.extent();
   bucket_size_ = kBucketSize;
-  bucket_x0_ = xmin - 1e-3;
-  bucket_y0_ = ymin - 1e-3;
-  buckets_x_ = std::max(1, static_cast<int>(std::ceil((xmax + 1e-3 - bucket_x0_) / bucket_size_)));
-  buckets_y_ = std::max(1, static_cast<int>(std::ceil((ymax + 1e-3 - bucket_y0_) / bucket_size_)));
+  bucket_x0_ = extent.xmin - 1e-3;
+  bucket_y0_ = extent.ymin - 1e-3;
+  buckets_x_ = std::max(1, static_cast<int>(std::ceil((extent.xmax + 1e-3 - bucket_x0_) / bucket_size_)));
+  buckets_y_ = std::max(1, static_cast<int>(std::ceil((extent.ymax + 1e-3 - bucket_y0_) / bucket_size_)));
   const int nb = buckets_x_ * buckets_y_;
   auto bx = [&](double x) {
     return std::clamp(static_cast<int>(std::floor((x - bucket_x0_) / bucket_size_)), 0, buckets_x_ - 1);

@@ -90,6 +90,22 @@ TEST(Scenario, RoomsHasAboutFourHundredFiftyLandmarks) {
   for (const Pose2& p : s.starts) EXPECT_EQ(p.y, 1.0);
 }
 
+TEST(Scenario, ExtentTakesInEveryWallPolygonAndLandmark) {
+  Scenario s;
+  s.bounds = {0, 0, 10, 10};
+  EXPECT_EQ(s.extent().xmin, 0);
+  EXPECT_EQ(s.extent().ymax, 10);
+  s.walls.push_back({{-2, 1}, {3, 1}});
+  s.polygons.push_back({{4, 4}, {12, 4}, {12, 5}});
+  s.landmarks.push_back({7, {5, -3, 1.5}});
+  s.landmarks.push_back({8, {5, 11.5, 0.5}});
+  const Bounds e = s.extent();
+  EXPECT_EQ(e.xmin, -2);
+  EXPECT_EQ(e.xmax, 12);
+  EXPECT_EQ(e.ymin, -3);
+  EXPECT_EQ(e.ymax, 11.5);
+}
+
 TEST(Scenario, SmallStartsAreSpreadAndClearOfWalls) {
   const Scenario s = load_scenario("small");
   EXPECT_EQ(s.bounds.width(), 12.0);

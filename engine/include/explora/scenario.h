@@ -51,6 +51,9 @@ struct Scenario {
 
   /// Every wall segment: the free-standing ones plus the edges of each polygon.
   std::vector<Segment> all_segments() const;
+  /// The bounds grown to take in every wall and every landmark (walls and landmarks may lie
+  /// outside the bounds the robots are kept in): what the ray-casting index must span.
+  Bounds extent() const;
 };
 
 /// Parses and validates a scenario. `path_for_errors` names the source in messages; a relative
