@@ -16,6 +16,7 @@
 #include "explora/campaign.h"
 #include "explora/error.h"
 #include "explora/store.h"
+#include "explora/version.h"
 
 namespace explora::cli {
 namespace {
@@ -139,6 +140,11 @@ int run(const CampaignOptions& o) {
   const CampaignRunResult result = run_campaign(specs, run);
   display.update(result.progress, true);
   for (const std::string& e : result.error_messages) std::fprintf(stderr, "error: %s\n", e.c_str());
+  for (const auto& [version, count] : result.skipped_from_other_code)
+    std::fprintf(stderr,
+                 "warning: %d of the trials skipped as already recorded in %s were recorded by explora %s, not by "
+                 "this build (%s); they were not rerun (use a new --db to rerun every trial with this build)\n",
+                 count, o.db.c_str(), version.c_str(), explora::code_version().c_str());
 
   const CampaignProgress& p = result.progress;
   const int not_run = p.total - p.already_done - p.finished - p.failed - p.errors;

@@ -4,6 +4,11 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <string>
+
+namespace explora {
+struct StoredTrial;
+}
 
 namespace explora::cli {
 
@@ -20,5 +25,9 @@ Action add_campaign_command(CLI::App& app);
 Action add_db_command(CLI::App& app);
 Action add_replay_command(CLI::App& app);
 Action add_export_command(CLI::App& app);
+
+/// Warns on stderr when `stored` (read back from `db` instead of being run again) was recorded
+/// by another build than this one.
+void warn_if_recorded_by_another_build(const explora::StoredTrial& stored, const std::string& db);
 
 }  // namespace explora::cli

@@ -6,9 +6,11 @@
 #include "commands.h"
 #include "explora/error.h"
 #include "explora/trial.h"
+#include "explora/version.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"explora: multi-robot exploration and SLAM simulator"};
+  app.set_version_flag("--version", "explora " + explora::code_version());
   app.require_subcommand(1);
   using namespace explora::cli;
   // each subcommand registers itself; the one the user chose runs after parsing

@@ -72,9 +72,12 @@ int run(const ReplayOptions& o) {
   auto store = Store::open(o.db, OpenMode::kReadWrite);
   nlohmann::ordered_json metrics;  // in to_json order, whether run now or read back
   bool from_store = false;
+  std::string recorded_by = info.code_version;
   if (store->has_completed_trial(info.trial_id)) {
-    // the same data and settings give the same trial: read it back
+    // the same data and settings give the same trial (with the same build): read it back
     const StoredTrial stored = *store->trial(info.trial_id);
+    warn_if_recorded_by_another_build(stored, o.db);
+    recorded_by = stored.code_version;
     metrics = nlohmann::ordered_json::parse(stored.metrics_json);
     from_store = true;
   } else {
@@ -92,6 +95,7 @@ int run(const ReplayOptions& o) {
     j["association"] = config.association;
     j["db"] = o.db;
     j["already_recorded"] = from_store;
+    j["code_version"] = recorded_by;
     for (const auto& [k, v] : metrics.items()) j[k] = v;
     std::cout << j.dump() << "\n";
   } else {

@@ -75,9 +75,13 @@ int run(const RunOptions& o) {
   const TrialInfo& info = trial.info();
   TrialResult result;
   bool from_store = false;
+  std::string recorded_by = info.code_version;
   if (store->has_completed_trial(info.trial_id)) {
-    // a trial is a pure function of its inputs: the stored one is this one
+    // a trial is a pure function of its inputs and the code: the stored one is this one when the
+    // same build recorded it
     const StoredTrial stored = *store->trial(info.trial_id);
+    recorded_by = stored.code_version;
+    warn_if_recorded_by_another_build(stored, o.db);
     const auto j = nlohmann::json::parse(stored.metrics_json);
     result.status = stored.status;
     result.termination = stored.termination;
@@ -109,6 +113,7 @@ int run(const RunOptions& o) {
     j["seed"] = info.seed;
     j["db"] = o.db;
     j["already_recorded"] = from_store;
+    j["code_version"] = recorded_by;
     const nlohmann::ordered_json metrics = result.to_json();  // items() of a temporary would dangle
     for (const auto& [k, v] : metrics.items()) j[k] = v;
     std::cout << j.dump() << "\n";

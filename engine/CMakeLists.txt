@@ -1,6 +1,14 @@
 # one .cpp per concept; the glob keeps the list in one place (re-checked at build time)
 file(GLOB_RECURSE EXPLORA_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(explora_engine ${EXPLORA_ENGINE_SOURCES})
+# the commit being built (explora::code_version), refreshed at every build
+set(EXPLORA_CODE_VERSION_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/code_version.cpp)
+add_custom_target(explora_code_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${EXPLORA_CODE_VERSION_CPP}
+          -P ${PROJECT_SOURCE_DIR}/cmake/code_version.cmake
+  BYPRODUCTS ${EXPLORA_CODE_VERSION_CPP}
+  COMMENT "explora code version from git")
+add_library(explora_engine ${EXPLORA_ENGINE_SOURCES} ${EXPLORA_CODE_VERSION_CPP})
+add_dependencies(explora_engine explora_code_version)
 add_library(explora::engine ALIAS explora_engine)
 target_include_directories(explora_engine PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>

@@ -9,10 +9,7 @@
 #include "explora/campaign.h"
 #include "explora/store.h"
 #include "explora/trial.h"
-
-#ifndef EXPLORA_VERSION
-#define EXPLORA_VERSION "unknown"
-#endif
+#include "explora/version.h"
 
 namespace explora {
 
@@ -40,7 +37,7 @@ TrialResult record_trial_spec(const TrialSpec& spec, Store& store, const Resourc
   info.robots = spec.config.robots;
   info.seed = spec.config.seed;
   info.config_json = config_to_json(spec.config).dump();
-  info.code_version = EXPLORA_VERSION;
+  info.code_version = code_version();
   recorder->begin(info);
   TrialResult result;
   result.status = "failed";
@@ -60,9 +57,15 @@ CampaignRunResult run_campaign(const std::vector<TrialSpec>& specs, const Campai
   {
     // creates the store (schema) once, before the workers race to open it
     auto store = Store::open(options.db_path, OpenMode::kReadWrite);
+    const std::string this_code = code_version();
     for (const TrialSpec& s : specs) {
-      if (store->has_completed_trial(s.trial_id)) ++p.already_done;
-      else todo.push_back(&s);
+      if (!store->has_completed_trial(s.trial_id)) {
+        todo.push_back(&s);
+        continue;
+      }
+      ++p.already_done;
+      if (const auto recorded = store->trial(s.trial_id); recorded && recorded->code_version != this_code)
+        ++out.skipped_from_other_code[recorded->code_version];
     }
   }
 

@@ -17,6 +17,7 @@
 #include "explora/rng.h"
 #include "explora/robot.h"
 #include "explora/scenario.h"
+#include "explora/version.h"
 #include "slam/data_association.h"
 #include "slam/joint_ekf.h"
 #include "slam/particle_filter.h"
@@ -373,7 +374,7 @@ TrialInfo mrclam_trial_info(const MrclamDataset& data, const ReplayConfig& confi
   info.robots = static_cast<int>(data.robots.size());
   info.seed = config.backend == "pf" ? static_cast<std::uint64_t>(config.seed) : 0;
   info.config_json = config_to_json(stored_config(data, config)).dump();
-  info.code_version = EXPLORA_VERSION;
+  info.code_version = code_version();
   info.start_poses = scenario.starts;
   // the id covers the data and every replay setting, not only what the TrialConfig holds
   const std::string key = scenario.content_hash + "\n" + info.config_json + "\n" + replay_event_data(data, config).dump();

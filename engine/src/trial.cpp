@@ -13,13 +13,10 @@
 #include "explora/laser.h"
 #include "explora/rng.h"
 #include "explora/stereo_camera.h"
+#include "explora/version.h"
 #include "bumper.h"
 #include "slam/covariance_check.h"
 #include "slam/data_association.h"
-
-#ifndef EXPLORA_VERSION
-#define EXPLORA_VERSION "unknown"
-#endif
 
 namespace explora {
 
@@ -130,7 +127,7 @@ Trial::Trial(const Scenario& scenario, const TrialConfig& config, const Resource
   s.info.robots = n;
   s.info.seed = config.seed;
   s.info.config_json = config_to_json(config).dump();
-  s.info.code_version = EXPLORA_VERSION;
+  s.info.code_version = code_version();
   s.info.start_poses = s.true_poses;
 
   s.reachable = s.world.reachable_free(s.true_poses);

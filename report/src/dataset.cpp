@@ -1,5 +1,6 @@
 #include "explora/report/dataset.h"
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -94,6 +95,21 @@ double overlap_fraction(const std::vector<std::vector<std::pair<double, double>>
   return total > 0 ? shared / total : kNaN;
 }
 
+std::string describe_code_versions(const Dataset& data) {
+  auto trials = [](int n) { return fmt::format("{} trial{}", n, n == 1 ? "" : "s"); };
+  if (data.code_versions.empty()) return "";
+  if (data.code_versions.size() == 1) {
+    const auto& [version, count] = *data.code_versions.begin();
+    return fmt::format("Recorded by explora {} ({}).", version, trials(count));
+  }
+  std::string builds;
+  for (const auto& [version, count] : data.code_versions)
+    builds += fmt::format("{}explora {} ({})", builds.empty() ? "" : ", ", version, trials(count));
+  return fmt::format("Recorded by {} builds: {}. A code change between them can move results that the "
+                     "tables set side by side.",
+                     data.code_versions.size(), builds);
+}
+
 Dataset load_dataset(const std::vector<std::string>& databases, const LoadOptions& options) {
   Dataset data;
   std::set<std::string> seen;
@@ -109,6 +125,7 @@ Dataset load_dataset(const std::vector<std::string>& databases, const LoadOption
         ++data.duplicates_skipped;
         continue;
       }
+      ++data.code_versions[t.code_version];
       TrialRow row;
       row.source = path;
       row.trial_id = t.trial_id;

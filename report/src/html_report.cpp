@@ -54,6 +54,8 @@ std::string html_report(const Report& r) {
   out += fmt::format("<p>{} trials ({} failed) in {} groups, read from:</p>\n<ul>\n", r.data.trials.size(), failed, r.groups.size());
   for (const std::string& s : r.data.sources) out += "<li><code>" + html_escape(s) + "</code></li>\n";
   out += "</ul>\n";
+  if (const std::string builds = describe_code_versions(r.data); !builds.empty())
+    out += fmt::format("<p{}>{}</p>\n", r.data.code_versions.size() > 1 ? " class=\"note\"" : "", html_escape(builds));
   if (r.data.running_skipped || r.data.duplicates_skipped)
     out += fmt::format("<p class=\"note\">Left out: {} trials still running, {} trial ids already read from an earlier database.</p>\n",
                        r.data.running_skipped, r.data.duplicates_skipped);

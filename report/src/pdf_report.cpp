@@ -214,6 +214,7 @@ std::vector<std::string> write_pdf_report(const Report& r, const std::string& pa
   std::string sources;
   for (const std::string& s : r.data.sources) sources += (sources.empty() ? "" : ", ") + s;
   pdf.paragraph(fmt::format("{} trials ({} failed) in {} groups, read from {}.", r.data.trials.size(), failed, r.groups.size(), sources));
+  if (const std::string builds = describe_code_versions(r.data); !builds.empty()) pdf.paragraph(builds, 9);
   if (r.data.running_skipped || r.data.duplicates_skipped)
     pdf.paragraph(fmt::format("Left out: {} trials still running, {} trial ids already read from an earlier database.",
                               r.data.running_skipped, r.data.duplicates_skipped), 9);

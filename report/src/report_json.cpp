@@ -46,6 +46,7 @@ nlohmann::ordered_json report_to_json(const Report& r) {
   j["trials"] = r.data.trials.size();
   j["running_skipped"] = r.data.running_skipped;
   j["duplicates_skipped"] = r.data.duplicates_skipped;
+  j["code_versions"] = r.data.code_versions;
   j["groups"] = groups(r.groups);
   nlohmann::ordered_json comparisons = nlohmann::ordered_json::array();
   for (const Comparison& c : r.comparisons)

@@ -155,6 +155,7 @@ TEST_F(CampaignCli, RunsInParallelResumesAndMergesShardsToTheSameTrials) {
   const Output again = run("campaign run " + file.string() + " --db " + db.string());
   ASSERT_EQ(again.status, 0) << again.text;
   EXPECT_NE(again.text.find("4 already recorded, 0 finished"), std::string::npos) << again.text;
+  EXPECT_EQ(again.text.find("warning"), std::string::npos) << "recorded by this very build\n" << again.text;
 
   // shard 0 from the command line, shard 1 from a Slurm array task's environment
   const Output s0 = run("campaign run " + file.string() + " --shard 0/2 --db " + (dir_ / "s0.db").string());
@@ -178,6 +179,23 @@ TEST_F(CampaignCli, RunsInParallelResumesAndMergesShardsToTheSameTrials) {
   ASSERT_EQ(expected.size(), 4u);
   EXPECT_EQ(digests(dir_ / "merged.db"), expected);
   EXPECT_EQ(integrity(dir_ / "merged.db"), "ok");
+}
+
+TEST_F(CampaignCli, ResumingOnTrialsOfAnotherBuildWarns) {
+  const fs::path file = write("tiny.yaml", kTiny);
+  const fs::path db = dir_ / "old.db";
+  ASSERT_EQ(run("campaign run " + file.string() + " --db " + db.string()).status, 0);
+  sqlite3* h = nullptr;
+  ASSERT_EQ(sqlite3_open(db.c_str(), &h), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(h, "UPDATE trials SET code_version = '0.0.9+gold' WHERE seed = 1", nullptr, nullptr, nullptr),
+            SQLITE_OK);
+  sqlite3_close(h);
+  const Output again = run("campaign run " + file.string() + " --db " + db.string());
+  ASSERT_EQ(again.status, 0) << again.text;
+  EXPECT_NE(again.text.find("warning: 2 of the trials skipped as already recorded in " + db.string() +
+                            " were recorded by explora 0.0.9+gold, not by this build"),
+            std::string::npos)
+      << again.text;
 }
 
 TEST_F(CampaignCli, BadInputExitsWithTwoAndALocatedMessage) {

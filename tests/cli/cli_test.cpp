@@ -1,6 +1,7 @@
 // The `explora` command, run as a user would run it.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <sqlite3.h>
 #include <sys/wait.h>
 
 #include <array>
@@ -9,6 +10,7 @@
 #include <fstream>
 #include <string>
 
+#include "explora/version.h"
 #include "shell.h"
 
 namespace {
@@ -32,6 +34,12 @@ TEST(Cli, ListShowsStrategiesBackEndsAndScenarios) {
     EXPECT_NE(o.text.find(s), std::string::npos) << s;
 }
 
+TEST(Cli, VersionNamesTheBuild) {
+  const Output o = run("--version");
+  EXPECT_EQ(o.status, 0) << o.text;
+  EXPECT_EQ(o.text, "explora " + explora::code_version() + "\n");
+}
+
 TEST(Cli, RunPrintsJsonAndRecordsTheTrialOnce) {
   const fs::path db = temp_dir() / "run.db";
   fs::remove(db);
@@ -53,6 +61,20 @@ TEST(Cli, RunPrintsJsonAndRecordsTheTrialOnce) {
   EXPECT_EQ(k["trial_id"], j["trial_id"]);
   EXPECT_EQ(k["steps"], j["steps"]);
   EXPECT_EQ(k["exploration_time_s"], j["exploration_time_s"]);
+  EXPECT_EQ(k["code_version"], explora::code_version());
+
+  // recorded by another build, it is still read back, with a warning that names both builds
+  sqlite3* h = nullptr;
+  ASSERT_EQ(sqlite3_open(db.c_str(), &h), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(h, "UPDATE trials SET code_version = '0.0.9+gold'", nullptr, nullptr, nullptr), SQLITE_OK);
+  sqlite3_close(h);
+  const Output old = run("run small --robots 1 --seed 3 --db " + db.string());
+  ASSERT_EQ(old.status, 0) << old.text;
+  EXPECT_NE(old.text.find("warning: trial " + j["trial_id"].get<std::string>() + " in " + db.string() +
+                          " was recorded by explora 0.0.9+gold, not by this build (" + explora::code_version() + ")"),
+            std::string::npos)
+      << old.text;
+  EXPECT_NE(old.text.find("already recorded"), std::string::npos) << old.text;
 
   const Output summary = run("summary " + db.string());
   EXPECT_EQ(summary.status, 0) << summary.text;

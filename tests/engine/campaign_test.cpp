@@ -15,6 +15,7 @@
 
 #include "explora/store.h"
 #include "explora/trial.h"
+#include "explora/version.h"
 
 namespace explora {
 namespace {
@@ -423,6 +424,25 @@ TEST_F(CampaignTest, ResumesAfterAStopAndAKilledProcessWithEachTrialOnce) {
   // the resumed store holds what an uninterrupted run records
   run(specs, db("whole.db"), 1);
   EXPECT_EQ(digests(db("r.db")), digests(db("whole.db")));
+}
+
+TEST_F(CampaignTest, ATrialSkippedOnResumeThatAnotherBuildRecordedIsReported) {
+  const std::vector<TrialSpec> specs = expand_text(kTiny);
+  run(specs, db("c.db"), 1, 2);
+  {
+    auto store = Store::open(db("c.db"), OpenMode::kReadOnly);
+    ASSERT_EQ(store->trial(specs[0].trial_id)->code_version, code_version());
+  }
+  // as if the first trial had been recorded by an older build
+  sqlite3* raw = nullptr;
+  ASSERT_EQ(sqlite3_open(db("c.db").c_str(), &raw), SQLITE_OK);
+  const std::string sql = "UPDATE trials SET code_version = '0.0.9+gold' WHERE trial_id = '" + specs[0].trial_id + "'";
+  ASSERT_EQ(sqlite3_exec(raw, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK);
+  sqlite3_close(raw);
+  const CampaignRunResult rest = run(specs, db("c.db"), 1);
+  EXPECT_TRUE(rest.complete());
+  EXPECT_EQ(rest.progress.already_done, 2);
+  EXPECT_EQ(rest.skipped_from_other_code, (std::map<std::string, int>{{"0.0.9+gold", 1}}));
 }
 
 TEST_F(CampaignTest, MergeIsIdempotentSkipsRunningTrialsAndRefusesOtherSchemas) {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include "explora/error.h"
 #include "explora/store.h"
@@ -54,6 +55,7 @@ void record(Store& store, const std::string& id, const std::string& status, cons
   info.robots = 2;
   info.seed = 3;
   info.config_json = R"({"laser": {"range_max": 1.5}})";
+  info.code_version = "0.1.0+g0123456789ab";
   info.start_poses.assign(2, Pose2{});
   auto rec = store.make_recorder();
   rec->begin(info);
@@ -96,8 +98,8 @@ TEST(Dataset, ReadsMetricsThresholdsAndOverlapFromStores) {
   sqlite3* db = nullptr;
   ASSERT_EQ(sqlite3_open(db2.c_str(), &db), SQLITE_OK);
   ASSERT_EQ(sqlite3_exec(db,
-                         "UPDATE trials SET metrics_json = '{\"status\":\"finished\",\"exploration_time_s\":7.5}' "
-                         "WHERE trial_id = 'b000000000000004'",
+                         "UPDATE trials SET metrics_json = '{\"status\":\"finished\",\"exploration_time_s\":7.5}', "
+                         "code_version = '0.0.9' WHERE trial_id = 'b000000000000004'",
                          nullptr, nullptr, nullptr),
             SQLITE_OK);
   sqlite3_close(db);
@@ -106,6 +108,10 @@ TEST(Dataset, ReadsMetricsThresholdsAndOverlapFromStores) {
   ASSERT_EQ(data.trials.size(), 3u);
   EXPECT_EQ(data.running_skipped, 1);
   EXPECT_EQ(data.duplicates_skipped, 1);
+  EXPECT_EQ(data.code_versions, (std::map<std::string, int>{{"0.0.9", 1}, {"0.1.0+g0123456789ab", 2}}));
+  EXPECT_EQ(describe_code_versions(data),
+            "Recorded by 2 builds: explora 0.0.9 (1 trial), explora 0.1.0+g0123456789ab (2 trials). A code change "
+            "between them can move results that the tables set side by side.");
   const TrialRow& a = data.trials[0];
   EXPECT_EQ(a.trial_id, "b000000000000001");
   EXPECT_EQ(a.source, db1);

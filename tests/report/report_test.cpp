@@ -19,6 +19,7 @@
 
 #include "explora/render/video.h"
 #include "explora/store.h"
+#include "explora/version.h"
 
 namespace explora::report {
 namespace {
@@ -66,6 +67,7 @@ void record_failed(const std::string& db) {
   info.robots = 1;
   info.seed = 99;
   info.config_json = "{}";
+  info.code_version = code_version();  // as if this build had recorded it
   info.start_poses.assign(1, Pose2{});
   auto rec = store->make_recorder();
   rec->begin(info);
@@ -277,6 +279,10 @@ TEST_F(ReportTest, HtmlIsOfflineEscapedAndItsAssetsExist) {
   EXPECT_NE(html.find("Nightly &lt;campaign&gt; &amp; &quot;friends&quot;"), std::string::npos);
   EXPECT_EQ(html.find("<campaign>"), std::string::npos);
   EXPECT_NE(html.find("pose became NaN &lt;injected&gt;"), std::string::npos);  // the failed trial's reason
+  // every trial was recorded by this build, and the header says so
+  EXPECT_NE(html.find("Recorded by explora " + code_version() + " ("), std::string::npos);
+  ASSERT_EQ(json_["code_versions"].size(), 1u);
+  EXPECT_EQ(json_["code_versions"][code_version()], json_["trials"]);
   std::set<std::string> sources;
   const std::regex src(R"re(<(img|video)[^>]* src="([^"]+)")re");
   for (auto it = std::sregex_iterator(html.begin(), html.end(), src); it != std::sregex_iterator(); ++it) sources.insert((*it)[2]);

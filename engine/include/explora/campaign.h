@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -114,6 +115,9 @@ struct CampaignRunOptions {
 struct CampaignRunResult {
   CampaignProgress progress;               // at the end
   std::vector<std::string> error_messages;  // one per error, "TRIAL_ID: what"
+  /// Skipped trials recorded by another build (trials.code_version), counted per code version:
+  /// they stand as recorded, so a resumed campaign may mix results of two builds.
+  std::map<std::string, int> skipped_from_other_code;
   bool complete() const { return progress.already_done + progress.finished + progress.failed == progress.total; }
 };
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -43,6 +44,7 @@ struct Dataset {
   std::vector<TrialRow> trials;      // finished and failed trials, in source then trial-id order
   int running_skipped = 0;           // trials still 'running' (incomplete), left out
   int duplicates_skipped = 0;        // trial ids already read from an earlier database
+  std::map<std::string, int> code_versions;  // trials read, per build that recorded them
 };
 
 struct LoadOptions {
@@ -50,9 +52,13 @@ struct LoadOptions {
 };
 
 /// Reads every finished or failed trial of the databases. A trial id seen in an earlier database
-/// is skipped: equal ids mean equal inputs, hence equal results. Throws InputError naming the file
+/// is skipped: equal ids mean equal inputs, hence equal results from the same build. Throws InputError naming the file
 /// when one is not a readable explora store.
 Dataset load_dataset(const std::vector<std::string>& databases, const LoadOptions& options = {});
+
+/// Which builds recorded the trials, for the report's header: "Recorded by explora 0.1.0+g... (105
+/// trials)." With more than one build it names each and warns that they may differ.
+std::string describe_code_versions(const Dataset& data);
 
 /// The overlap between robots of one trial: of the team's true path length, the fraction
 /// travelled within `radius` (the laser range) of a point another robot had already been at, at
