@@ -21,15 +21,15 @@ Pose2 Bumper::move(const World& world, const std::vector<Eigen::Vector2d>& footp
     pinned_ = false;
     return to;
   }
-  const bool stayed = to.x == from.x && to.y == from.y;
-  if (reversing_ && stayed) {
-    // blocked ahead and behind: backing off cannot help
+  // a blocked motion moves the robot nowhere (World::move_footprint: at most a turn in place)
+  if (reversing_) {
+    // blocked behind as well as ahead: backing off cannot help
     pinned_ = true;
     steps_left_ = 0;
     return to;
   }
   if (pinned_) {
-    if (!stayed) return to;  // it could turn
+    // slide: the drive without the turn, as far as the walls allow
     bool drive_blocked = false;
     return world.move_footprint(from, command.v, 0.0, dt_, footprint, drive_blocked);
   }
