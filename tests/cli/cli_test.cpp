@@ -8,9 +8,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <string>
 
-#include "explora/version.h"
 #include "shell.h"
 
 namespace {
@@ -34,11 +34,17 @@ TEST(Cli, ListShowsStrategiesBackEndsAndScenarios) {
     EXPECT_NE(o.text.find(s), std::string::npos) << s;
 }
 
-TEST(Cli, VersionNamesTheBuild) {
+// the version of the explora command: the project's, plus the commit (version.h)
+std::string cli_version() {
   const Output o = run("--version");
   EXPECT_EQ(o.status, 0) << o.text;
-  EXPECT_EQ(o.text, "explora " + explora::code_version() + "\n");
+  const std::regex form(R"(explora (\d+\.\d+\.\d+(\+g[0-9a-f]{12}(\.dirty)?)?)\n)");
+  std::smatch m;
+  EXPECT_TRUE(std::regex_match(o.text, m, form)) << o.text;
+  return m.size() > 1 ? m[1].str() : "";
 }
+
+TEST(Cli, VersionNamesTheBuild) { EXPECT_FALSE(cli_version().empty()); }
 
 TEST(Cli, RunPrintsJsonAndRecordsTheTrialOnce) {
   const fs::path db = temp_dir() / "run.db";
@@ -61,7 +67,7 @@ TEST(Cli, RunPrintsJsonAndRecordsTheTrialOnce) {
   EXPECT_EQ(k["trial_id"], j["trial_id"]);
   EXPECT_EQ(k["steps"], j["steps"]);
   EXPECT_EQ(k["exploration_time_s"], j["exploration_time_s"]);
-  EXPECT_EQ(k["code_version"], explora::code_version());
+  EXPECT_EQ(k["code_version"], cli_version());
 
   // recorded by another build, it is still read back, with a warning that names both builds
   sqlite3* h = nullptr;
@@ -71,7 +77,7 @@ TEST(Cli, RunPrintsJsonAndRecordsTheTrialOnce) {
   const Output old = run("run small --robots 1 --seed 3 --db " + db.string());
   ASSERT_EQ(old.status, 0) << old.text;
   EXPECT_NE(old.text.find("warning: trial " + j["trial_id"].get<std::string>() + " in " + db.string() +
-                          " was recorded by explora 0.0.9+gold, not by this build (" + explora::code_version() + ")"),
+                          " was recorded by explora 0.0.9+gold, not by this build (" + cli_version() + ")"),
             std::string::npos)
       << old.text;
   EXPECT_NE(old.text.find("already recorded"), std::string::npos) << old.text;

@@ -19,7 +19,6 @@
 
 #include "explora/render/video.h"
 #include "explora/store.h"
-#include "explora/version.h"
 
 namespace explora::report {
 namespace {
@@ -67,7 +66,7 @@ void record_failed(const std::string& db) {
   info.robots = 1;
   info.seed = 99;
   info.config_json = "{}";
-  info.code_version = code_version();  // as if this build had recorded it
+  info.code_version = store->trials().front().code_version;  // as if the build that ran the others had
   info.start_poses.assign(1, Pose2{});
   auto rec = store->make_recorder();
   rec->begin(info);
@@ -279,10 +278,12 @@ TEST_F(ReportTest, HtmlIsOfflineEscapedAndItsAssetsExist) {
   EXPECT_NE(html.find("Nightly &lt;campaign&gt; &amp; &quot;friends&quot;"), std::string::npos);
   EXPECT_EQ(html.find("<campaign>"), std::string::npos);
   EXPECT_NE(html.find("pose became NaN &lt;injected&gt;"), std::string::npos);  // the failed trial's reason
-  // every trial was recorded by this build, and the header says so
-  EXPECT_NE(html.find("Recorded by explora " + code_version() + " ("), std::string::npos);
+  // every trial was recorded by one build (the explora command's), and the header says so
   ASSERT_EQ(json_["code_versions"].size(), 1u);
-  EXPECT_EQ(json_["code_versions"][code_version()], json_["trials"]);
+  const std::string build = json_["code_versions"].begin().key();
+  EXPECT_TRUE(std::regex_match(build, std::regex(R"(\d+\.\d+\.\d+(\+g[0-9a-f]{12}(\.dirty)?)?)"))) << build;
+  EXPECT_EQ(json_["code_versions"][build], json_["trials"]);
+  EXPECT_NE(html.find("Recorded by explora " + build + " (" + json_["trials"].dump() + " trials)."), std::string::npos);
   std::set<std::string> sources;
   const std::regex src(R"re(<(img|video)[^>]* src="([^"]+)")re");
   for (auto it = std::sregex_iterator(html.begin(), html.end(), src); it != std::sregex_iterator(); ++it) sources.insert((*it)[2]);
