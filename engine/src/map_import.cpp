@@ -16,6 +16,9 @@
 namespace explora {
 namespace {
 
+// the largest count a NUMWALLS-style line may give: far beyond any building, well inside an int
+constexpr int kMaxCount = 1000000;
+
 struct Entry {
   std::string key;
   std::vector<double> numbers;
@@ -117,6 +120,9 @@ MapImport import_map_text(const std::string& text, const std::string& path) {
     if (e.numbers.size() != 1 || e.numbers[0] < 0 || e.numbers[0] != std::floor(e.numbers[0])) {
       throw InputError({path, e.line, e.column}, key, e.raw, "must be a non-negative integer");
     }
+    // checked before the conversion, which would be undefined beyond an int (found by the fuzzer)
+    if (e.numbers[0] > kMaxCount)
+      throw InputError({path, e.line, e.column}, key, e.raw, fmt::format("must be at most {}", kMaxCount));
     return static_cast<int>(e.numbers[0]);
   };
   const int descriptor = count("DESCRIPTORLENGTH", 0);

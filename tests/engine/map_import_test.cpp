@@ -82,6 +82,14 @@ TEST(MapImport, BadLinesNameFileLineAndKey) {
     EXPECT_EQ(std::string(e.what()), "x.map:1:9: key 'WALL5' = '5 0 5 3': WALL1 is missing (without NUMWALLS, the WALL "
                                      "lines are numbered from 1)");
   }
+  // a count beyond an int (fuzz regression: an undefined conversion)
+  try {
+    import_map_text("DESCRIPTORLENGTH = 6666666666666666666666661\nWALL1 = 0 0 4 0\n", "x.map");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "x.map:1:20: key 'DESCRIPTORLENGTH' = '6666666666666666666666661': must be at "
+                                     "most 1000000");
+  }
   EXPECT_THROW(import_map_text("WALL1 0 0 1 1\n", "x.map"), InputError);  // no '='
   EXPECT_THROW(import_map_text("NUMROBOTS = 1\nR1 = 1 1 0\n", "x.map"), InputError);  // no walls
   EXPECT_THROW(import_map_text("WALL1 = 0 0 4 0\nWALL1 = 0 0 4 4\n", "x.map"), InputError);  // duplicate
