@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <vector>
 
 #include "explora/config.h"
 #include "explora/planner.h"
@@ -88,13 +89,20 @@ robots:
     - [5, 8, 0]
 )";
 
-TEST(Bumper, APoseFlushAlongAWallIsBlockedForwardTurningAndBack) {
+// the wall-beneath world with the default robot, and the pinned pose
+class WallBeneath : public ::testing::Test {
+ protected:
   const Scenario scenario = parse_scenario(kWallBeneath, "<wall-beneath>");
   const TrialConfig c;
-  const World world(scenario, c.grid.resolution, c.grid.margin);
-  const auto footprint = c.robot.footprint_points();
+  const World world{scenario, c.grid.resolution, c.grid.margin};
+  const std::vector<Eigen::Vector2d> footprint = c.robot.footprint_points();
   const double dt = c.simulation.dt;
-  const Pose2 pose{5, 5.0028, 0.01};
+  const Pose2 pinned_pose{5, 5.0028, 0.01};
+  Bumper bumper{c.controller.bump_backoff_time, c.controller.bump_backoff_speed, dt};
+};
+
+TEST_F(WallBeneath, APoseFlushAlongAWallIsBlockedForwardTurningAndBack) {
+  const Pose2 pose = pinned_pose;
   ASSERT_FALSE(world.footprint_collides(pose, footprint));
   bool blocked = false;
   // what the controller commanded the pinned robot: forward, turning left
@@ -113,16 +121,10 @@ TEST(Bumper, APoseFlushAlongAWallIsBlockedForwardTurningAndBack) {
   EXPECT_NEAR(free.theta, 0.25, 1e-12);
 }
 
-TEST(Bumper, ARobotPinnedAlongAWallSlidesInsteadOfBackingOff) {
-  const Scenario scenario = parse_scenario(kWallBeneath, "<wall-beneath>");
-  const TrialConfig c;
-  const World world(scenario, c.grid.resolution, c.grid.margin);
-  const auto footprint = c.robot.footprint_points();
-  const double dt = c.simulation.dt;
-  Pose2 pose{5, 5.0028, 0.01};
+TEST_F(WallBeneath, ARobotPinnedAlongAWallSlidesInsteadOfBackingOff) {
+  Pose2 pose = pinned_pose;
   // what the controller commanded the pinned robot, over and over
   const VelocityCommand planned{0.03, 0.25};
-  Bumper bumper(c.controller.bump_backoff_time, c.controller.bump_backoff_speed, dt);
   const double x0 = pose.x;
   bool blocked = false;
   for (int k = 0; k < 40; ++k) {
@@ -134,17 +136,11 @@ TEST(Bumper, ARobotPinnedAlongAWallSlidesInsteadOfBackingOff) {
   // the trial; sliding, it gets along the wall by more than the detector's 0.2 m
   EXPECT_TRUE(bumper.pinned());
   EXPECT_GT(pose.x - x0, 0.2);
-  EXPECT_GT(pose.y, 5.0028) << "and never into the wall";
+  EXPECT_GT(pose.y, pinned_pose.y) << "and never into the wall";
 }
 
-TEST(Bumper, AMotionThatGoesThroughWholeEndsTheSlide) {
-  const Scenario scenario = parse_scenario(kWallBeneath, "<wall-beneath>");
-  const TrialConfig c;
-  const World world(scenario, c.grid.resolution, c.grid.margin);
-  const auto footprint = c.robot.footprint_points();
-  const double dt = c.simulation.dt;
-  Pose2 pose{5, 5.0028, 0.01};
-  Bumper bumper(c.controller.bump_backoff_time, c.controller.bump_backoff_speed, dt);
+TEST_F(WallBeneath, AMotionThatGoesThroughWholeEndsTheSlide) {
+  Pose2 pose = pinned_pose;
   bool blocked = false;
   for (int k = 0; k < 20; ++k) pose = bumper.move(world, footprint, pose, bumper.command({0.03, 0.25}), blocked);
   ASSERT_TRUE(bumper.pinned());

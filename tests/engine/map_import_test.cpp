@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <string>
 
 #include "explora/config.h"
 #include "explora/error.h"
@@ -15,6 +16,16 @@ using namespace explora;
 
 namespace {
 std::string data(const char* name) { return (fs::path(EXPLORA_SOURCE_DIR) / "tests" / "data" / name).string(); }
+
+// the message importing `text` (as x.map) is refused with; "" when it is accepted
+std::string refusal(const std::string& text) {
+  try {
+    import_map_text(text, "x.map");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
 }  // namespace
 
 TEST(MapImport, WallsFeaturesStartsAndCountsAreHonoured) {
@@ -75,21 +86,12 @@ TEST(MapImport, BadLinesNameFileLineAndKey) {
     EXPECT_NE(std::string(e.what()).find("WALL2 is missing"), std::string::npos) << e.what();
   }
   // a gap in the numbering without a count line (fuzz regression: an uncaught out_of_range)
-  try {
-    import_map_text("WALL5 = 5 0 5 3\nWALL6 = 5 5 5 8\n", "x.map");
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "x.map:1:9: key 'WALL5' = '5 0 5 3': WALL1 is missing (without NUMWALLS, the WALL "
-                                     "lines are numbered from 1)");
-  }
+  EXPECT_EQ(refusal("WALL5 = 5 0 5 3\nWALL6 = 5 5 5 8\n"),
+            "x.map:1:9: key 'WALL5' = '5 0 5 3': WALL1 is missing (without NUMWALLS, the WALL lines are numbered "
+            "from 1)");
   // a count beyond an int (fuzz regression: an undefined conversion)
-  try {
-    import_map_text("DESCRIPTORLENGTH = 6666666666666666666666661\nWALL1 = 0 0 4 0\n", "x.map");
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "x.map:1:20: key 'DESCRIPTORLENGTH' = '6666666666666666666666661': must be at "
-                                     "most 1000000");
-  }
+  EXPECT_EQ(refusal("DESCRIPTORLENGTH = 6666666666666666666666661\nWALL1 = 0 0 4 0\n"),
+            "x.map:1:20: key 'DESCRIPTORLENGTH' = '6666666666666666666666661': must be at most 1000000");
   EXPECT_THROW(import_map_text("WALL1 0 0 1 1\n", "x.map"), InputError);  // no '='
   EXPECT_THROW(import_map_text("NUMROBOTS = 1\nR1 = 1 1 0\n", "x.map"), InputError);  // no walls
   EXPECT_THROW(import_map_text("WALL1 = 0 0 4 0\nWALL1 = 0 0 4 4\n", "x.map"), InputError);  // duplicate
