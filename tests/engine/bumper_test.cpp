@@ -93,7 +93,7 @@ robots:
 class WallBeneath : public ::testing::Test {
  protected:
   const Scenario scenario = parse_scenario(kWallBeneath, "<wall-beneath>");
-  const TrialConfig c;
+  const TrialConfig c{};
   const World world{scenario, c.grid.resolution, c.grid.margin};
   const std::vector<Eigen::Vector2d> footprint = c.robot.footprint_points();
   const double dt = c.simulation.dt;
