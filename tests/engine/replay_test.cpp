@@ -315,17 +315,19 @@ TEST(ReplayDataset6, ParticleFilterFarBetterThanDeadReckoning) {
   ASSERT_EQ(out.result.status, "finished") << out.result.reason;
   EXPECT_EQ(m.landmarks_mapped, 15);
   EXPECT_EQ(m.landmark_duplicates, 0);
-  // 100 particles on 900 s of real data are sensitive to round-off: the g++ -O3 build gives a map
-  // RMS of 0.24 m and a team ATE of 0.32 m (0.27-0.40 m per robot), the clang -O1 sanitizer build
-  // 0.61 m and 0.47 m (0.44-0.51 m per robot; docs/replay.md); dead reckoning is 1.7-4.2 m
-  EXPECT_LT(m.map_error_rms_m, 0.8);
+  // One replay is one draw from a wide spread: seeds 1-12 of the g++ -O3 build give a map RMS of
+  // 0.19-1.05 m, a team ATE of 0.26-0.75 m (at most 0.27 of dead reckoning's, 2.83 m) and a robot's
+  // ATE at most 0.44 of its dead reckoning (docs/replay.md), and a round-off change (another
+  // compiler, another order of two sums) draws another outcome. So the bounds hold for the whole
+  // spread, and still fail a filter that does not correct the odometry.
+  EXPECT_LT(m.map_error_rms_m, 1.5);
   ASSERT_EQ(out.robots.size(), 5u);
   for (int r = 0; r < 5; ++r) {
     const ReplayRobotSummary& s = out.robots[r];
-    EXPECT_LT(s.ate_rms_m, 0.6) << "robot " << r + 1;
-    EXPECT_LT(s.ate_rms_m, 0.3 * s.dead_reckoning_ate_rms_m) << "robot " << r + 1;
+    EXPECT_LT(s.ate_rms_m, 0.6 * s.dead_reckoning_ate_rms_m) << "robot " << r + 1;
   }
-  EXPECT_LT(m.ate_rms_m, 0.6);
+  EXPECT_LT(m.ate_rms_m, 0.4 * m.dead_reckoning_ate_rms_m);
+  EXPECT_LT(m.ate_rms_m, 1.0);
   EXPECT_GT(m.nees_mean, 0.5);
 }
 
