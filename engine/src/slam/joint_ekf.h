@@ -435,4 +435,9 @@ template <class Model> std::string JointEkf<Model>::health_problem() const {
   return {};
 }
 
+// Both models are instantiated once, in joint_ekf.cpp: each file that uses the filter would
+// otherwise compile all of it again (a third of the sanitized build's time).
+extern template class JointEkf<StereoPointModel>;
+extern template class JointEkf<RangeBearingModel>;
+
 }  // namespace explora

@@ -542,4 +542,8 @@ template <class Model> std::size_t FastSlam<Model>::memory_bytes() const {
   return bytes + blocks.size() * sizeof(typename Map::Block);
 }
 
+// Both models are instantiated once, in particle_filter.cpp (see joint_ekf.h).
+extern template class FastSlam<StereoPointModel>;
+extern template class FastSlam<RangeBearingModel>;
+
 }  // namespace explora
