@@ -436,7 +436,7 @@ template <class Model> std::string JointEkf<Model>::health_problem() const {
 }
 
 // Both models are instantiated once, in joint_ekf.cpp: each file that uses the filter would
-// otherwise compile all of it again (a third of the sanitized build's time).
+// otherwise compile all of it again.
 extern template class JointEkf<StereoPointModel>;
 extern template class JointEkf<RangeBearingModel>;
 
