@@ -5,7 +5,8 @@ function(explora_add_test source)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE explora::engine explora::render explora::report explora_options
     GTest::gtest_main GTest::gmock SQLite::SQLite3 ZLIB::ZLIB PkgConfig::CAIRO)
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
+  # engine/src for the internal headers a unit test needs, tests/ for support/
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/engine/src ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     EXPLORA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     EXPLORA_BUILD_DIR="${PROJECT_BINARY_DIR}"

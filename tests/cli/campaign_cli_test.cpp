@@ -19,6 +19,7 @@
 #include "explora/campaign.h"
 #include "explora/store.h"
 #include "shell.h"
+#include "support/raw_sql.h"
 
 namespace explora {
 namespace {
@@ -185,11 +186,7 @@ TEST_F(CampaignCli, ResumingOnTrialsOfAnotherBuildWarns) {
   const fs::path file = write("tiny.yaml", kTiny);
   const fs::path db = dir_ / "old.db";
   ASSERT_EQ(run("campaign run " + file.string() + " --db " + db.string()).status, 0);
-  sqlite3* h = nullptr;
-  ASSERT_EQ(sqlite3_open(db.c_str(), &h), SQLITE_OK);
-  ASSERT_EQ(sqlite3_exec(h, "UPDATE trials SET code_version = '0.0.9+gold' WHERE seed = 1", nullptr, nullptr, nullptr),
-            SQLITE_OK);
-  sqlite3_close(h);
+  ASSERT_EQ(testing::execute_sql(db, "UPDATE trials SET code_version = '0.0.9+gold' WHERE seed = 1"), SQLITE_OK);
   const Output again = run("campaign run " + file.string() + " --db " + db.string());
   ASSERT_EQ(again.status, 0) << again.text;
   EXPECT_NE(again.text.find("warning: 2 of the trials skipped as already recorded in " + db.string() +

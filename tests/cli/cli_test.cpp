@@ -12,6 +12,7 @@
 #include <string>
 
 #include "shell.h"
+#include "support/raw_sql.h"
 
 namespace {
 
@@ -70,10 +71,7 @@ TEST(Cli, RunPrintsJsonAndRecordsTheTrialOnce) {
   EXPECT_EQ(k["code_version"], cli_version());
 
   // recorded by another build, it is still read back, with a warning that names both builds
-  sqlite3* h = nullptr;
-  ASSERT_EQ(sqlite3_open(db.c_str(), &h), SQLITE_OK);
-  ASSERT_EQ(sqlite3_exec(h, "UPDATE trials SET code_version = '0.0.9+gold'", nullptr, nullptr, nullptr), SQLITE_OK);
-  sqlite3_close(h);
+  ASSERT_EQ(explora::testing::execute_sql(db, "UPDATE trials SET code_version = '0.0.9+gold'"), SQLITE_OK);
   const Output old = run("run small --robots 1 --seed 3 --db " + db.string());
   ASSERT_EQ(old.status, 0) << old.text;
   EXPECT_NE(old.text.find("warning: trial " + j["trial_id"].get<std::string>() + " in " + db.string() +

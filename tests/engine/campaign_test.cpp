@@ -16,6 +16,7 @@
 #include "explora/store.h"
 #include "explora/trial.h"
 #include "explora/version.h"
+#include "support/raw_sql.h"
 
 namespace explora {
 namespace {
@@ -434,11 +435,9 @@ TEST_F(CampaignTest, ATrialSkippedOnResumeThatAnotherBuildRecordedIsReported) {
     ASSERT_EQ(store->trial(specs[0].trial_id)->code_version, code_version());
   }
   // as if the first trial had been recorded by an older build
-  sqlite3* raw = nullptr;
-  ASSERT_EQ(sqlite3_open(db("c.db").c_str(), &raw), SQLITE_OK);
-  const std::string sql = "UPDATE trials SET code_version = '0.0.9+gold' WHERE trial_id = '" + specs[0].trial_id + "'";
-  ASSERT_EQ(sqlite3_exec(raw, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK);
-  sqlite3_close(raw);
+  ASSERT_EQ(testing::execute_sql(db("c.db"), "UPDATE trials SET code_version = '0.0.9+gold' WHERE trial_id = '" +
+                                                specs[0].trial_id + "'"),
+            SQLITE_OK);
   const CampaignRunResult rest = run(specs, db("c.db"), 1);
   EXPECT_TRUE(rest.complete());
   EXPECT_EQ(rest.progress.already_done, 2);
@@ -489,12 +488,7 @@ TEST_F(CampaignTest, MergeIsIdempotentSkipsRunningTrialsAndRefusesOtherSchemas) 
 
   // another schema version, a foreign file, a missing file, the store itself
   fs::copy_file(db("a.db"), db("v9.db"));
-  {
-    sqlite3* raw = nullptr;
-    ASSERT_EQ(sqlite3_open(db("v9.db").c_str(), &raw), SQLITE_OK);
-    sqlite3_exec(raw, "PRAGMA user_version = 9", nullptr, nullptr, nullptr);
-    sqlite3_close(raw);
-  }
+  ASSERT_EQ(testing::execute_sql(db("v9.db"), "PRAGMA user_version = 9"), SQLITE_OK);
   auto target = Store::open(db("t.db"), OpenMode::kReadWrite);
   for (const std::string& bad : {db("v9.db"), write("junk.db", "not a database at all, clearly"), db("none.db"), db("t.db")}) {
     try {

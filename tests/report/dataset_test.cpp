@@ -11,6 +11,7 @@
 
 #include "explora/error.h"
 #include "explora/store.h"
+#include "support/raw_sql.h"
 
 namespace explora::report {
 namespace {
@@ -95,14 +96,10 @@ TEST(Dataset, ReadsMetricsThresholdsAndOverlapFromStores) {
     record(*store, "b000000000000004", "finished", {0.5, 0.6});
   }
   // a metrics_json written by an older build, without most keys
-  sqlite3* db = nullptr;
-  ASSERT_EQ(sqlite3_open(db2.c_str(), &db), SQLITE_OK);
-  ASSERT_EQ(sqlite3_exec(db,
-                         "UPDATE trials SET metrics_json = '{\"status\":\"finished\",\"exploration_time_s\":7.5}', "
-                         "code_version = '0.0.9' WHERE trial_id = 'b000000000000004'",
-                         nullptr, nullptr, nullptr),
+  ASSERT_EQ(testing::execute_sql(db2,
+                                 "UPDATE trials SET metrics_json = '{\"status\":\"finished\",\"exploration_time_s\":7.5}', "
+                                 "code_version = '0.0.9' WHERE trial_id = 'b000000000000004'"),
             SQLITE_OK);
-  sqlite3_close(db);
 
   const Dataset data = load_dataset({db1, db2});
   ASSERT_EQ(data.trials.size(), 3u);

@@ -19,6 +19,7 @@
 
 #include "explora/render/video.h"
 #include "explora/store.h"
+#include "support/raw_sql.h"
 
 namespace explora::report {
 namespace {
@@ -407,11 +408,8 @@ TEST_F(ReportTest, SeveralDatabasesGiveTheSameGroups) {
   fs::copy_file(db_, part_a, fs::copy_options::overwrite_existing);
   fs::copy_file(db_, part_b, fs::copy_options::overwrite_existing);
   for (const auto& [path, where] : {std::pair{part_a, "seed = 3"}, std::pair{part_b, "seed <> 3"}}) {
-    sqlite3* db = nullptr;
-    ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
-    ASSERT_EQ(sqlite3_exec(db, ("PRAGMA foreign_keys = ON; DELETE FROM trials WHERE " + std::string(where)).c_str(), nullptr, nullptr, nullptr),
+    ASSERT_EQ(testing::execute_sql(path, "PRAGMA foreign_keys = ON; DELETE FROM trials WHERE " + std::string(where)),
               SQLITE_OK);
-    sqlite3_close(db);
   }
   ReportOptions options;
   options.databases = {part_a, part_b, db_};

@@ -52,8 +52,8 @@ struct LoadOptions {
 };
 
 /// Reads every finished or failed trial of the databases. A trial id seen in an earlier database
-/// is skipped: equal ids mean equal inputs, hence equal results from the same build. Throws InputError naming the file
-/// when one is not a readable explora store.
+/// is skipped: equal ids mean equal inputs, hence equal results from the same build. Throws
+/// InputError naming the file when one is not a readable explora store.
 Dataset load_dataset(const std::vector<std::string>& databases, const LoadOptions& options = {});
 
 /// Which builds recorded the trials, for the report's header: "Recorded by explora 0.1.0+g... (105
