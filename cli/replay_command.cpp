@@ -62,7 +62,7 @@ int run(const ReplayOptions& o) {
     throw InputError({"command line", 0, 0}, "--slam", o.slam, "must be ekf or pf (the back ends with a replay)");
   ReplayConfig config;
   if (!o.slam.empty()) config.backend = o.slam;
-  if (!o.association.empty()) config.association = o.association;
+  if (!o.association.empty()) config.set_association(o.association);
   if (o.duration >= 0.0) config.duration = o.duration;
   for (const auto& s : o.sets) apply_replay_override(config, s);
   validate_replay_config(config);
@@ -92,7 +92,7 @@ int run(const ReplayOptions& o) {
     j["planner"] = info.planner;
     j["slam"] = info.slam;
     j["robots"] = info.robots;
-    j["association"] = config.association;
+    j["association"] = config.backend == "pf" ? config.pf.association : config.ekf.association;
     j["db"] = o.db;
     j["already_recorded"] = from_store;
     j["code_version"] = recorded_by;

@@ -3,11 +3,10 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include "commands.h"
+#include "trial_options.h"
 #include "explora/config.h"
 #include "explora/error.h"
 #include "explora/scenario.h"
@@ -19,25 +18,11 @@ namespace {
 
 struct RunOptions {
   std::string scenario;
-  std::string planner;
-  int robots = 0;
-  std::string slam;
-  std::uint64_t seed = 0;
-  bool seed_given = false;
-  std::string config_file;
-  std::vector<std::string> sets;
+  TrialOptions trial;
   std::string db = "explora.db";
   bool json = false;
   ResourceLimits limits;
 };
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({path, 0, 0}, "cannot read file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 std::string number(double v, const char* format = "{:.3f}") { return std::isfinite(v) ? fmt::format(fmt::runtime(format), v) : "-"; }
 
@@ -59,16 +44,7 @@ void print_summary(const TrialInfo& info, const TrialResult& result, const std::
 
 int run(const RunOptions& o) {
   const Scenario scenario = load_scenario(o.scenario);
-  TrialConfig config;
-  ConfigProvenance provenance;
-  apply_scenario_defaults(config, scenario);
-  if (!o.config_file.empty()) apply_config_yaml(config, read_file(o.config_file), o.config_file, &provenance);
-  if (!o.planner.empty()) config.planner.name = o.planner;
-  if (o.robots > 0) config.robots = o.robots;
-  if (!o.slam.empty()) config.slam.backend = o.slam;
-  if (o.seed_given) config.seed = o.seed;
-  for (const auto& s : o.sets) apply_config_override(config, s, &provenance);
-  validate_config(config, provenance);
+  const TrialConfig config = o.trial.build(scenario);
 
   auto store = Store::open(o.db, OpenMode::kReadWrite);
   Trial trial(scenario, config, o.limits);
@@ -129,12 +105,7 @@ Action add_run_command(CLI::App& app) {
   auto o = std::make_shared<RunOptions>();
   CLI::App* cmd = app.add_subcommand("run", "run one trial and record every step in the database");
   cmd->add_option("scenario", o->scenario, "scenario file, or the name of a bundled scenario")->required();
-  cmd->add_option("--planner", o->planner, "exploration strategy (explora list)");
-  cmd->add_option("--robots", o->robots, "team size")->check(CLI::Range(1, 64));
-  cmd->add_option("--slam", o->slam, "SLAM back end (explora list)");
-  cmd->add_option("--seed", o->seed, "root seed of the trial")->each([o](const std::string&) { o->seed_given = true; });
-  cmd->add_option("--config", o->config_file, "trial configuration YAML");
-  cmd->add_option("--set", o->sets, "override one field: key.path=value (repeatable)");
+  o->trial.add_to(cmd);
   cmd->add_option("--db", o->db, "SQLite database to record into")->capture_default_str();
   cmd->add_option("--memory-budget", o->limits.memory_budget_mb, "MiB the trial may use; a larger one is refused before it starts")
       ->capture_default_str();

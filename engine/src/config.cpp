@@ -212,6 +212,8 @@ void TrialConfig::validate(Validator& check) const {
   laser.validate(l);
   auto c = check.nested("camera");
   camera.validate(c);
+  auto ap = check.nested("appearance");
+  appearance.validate(ap);
   auto g = check.nested("grid");
   grid.validate(g);
   auto p = check.nested("planner");

@@ -42,6 +42,13 @@ nlohmann::ordered_json TrialResult::to_json() const {
   j["nees_in_bounds_fraction"] = number_or_null(metrics.nees_in_bounds_fraction);
   j["nis_mean"] = number_or_null(metrics.nis_mean);
   j["nees_mean_per_robot"] = metrics.nees_mean_per_robot;
+  j["association_true"] = metrics.association_true;
+  j["association_false"] = metrics.association_false;
+  j["association_missed"] = metrics.association_missed;
+  j["association_duplicates"] = metrics.association_duplicates;
+  j["landmarks_rejected_full"] = metrics.landmarks_rejected_full;
+  j["association_precision"] = number_or_null(metrics.association_precision);
+  j["association_recall"] = number_or_null(metrics.association_recall);
   j["dead_reckoning_ate_rms_m"] = number_or_null(metrics.dead_reckoning_ate_rms_m);
   j["dead_reckoning_ate_rms_per_robot_m"] = metrics.dead_reckoning_ate_rms_per_robot_m;
   return j;

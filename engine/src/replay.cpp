@@ -19,8 +19,8 @@
 #include "explora/scenario.h"
 #include "explora/version.h"
 #include "slam/data_association.h"
-#include "slam/joint_ekf.h"
-#include "slam/particle_filter.h"
+#include "slam/ekf_slam.h"
+#include "slam/fastslam.h"
 #include "slam/measurement_model.h"
 
 namespace explora {
@@ -30,6 +30,10 @@ namespace {
 struct JsonWriter {
   nlohmann::ordered_json& out;
   template <class T> void field(const char* name, T& value, const char*, const char*) { out[name] = value; }
+  template <class S> void section(const char* name, S& sub) {
+    JsonWriter w{out[name]};
+    sub.visit(w);
+  }
 };
 
 // sets the one field named `key` from text; `found` tells whether there was one
@@ -45,6 +49,10 @@ struct OverrideSetter {
     field = v;
   }
   void set(std::string& field) { field = value; }
+  void set(bool& field) {
+    if (value != "true" && value != "false") throw InputError({"--set", 0, 0}, key, value, "must be true or false");
+    field = value == "true";
+  }
   void set(int& field) {
     double v = 0.0;
     set(v);
@@ -52,10 +60,17 @@ struct OverrideSetter {
     field = static_cast<int>(v);
   }
   template <class T> void field(const char* name, T& member, const char*, const char*) {
-    if (key != name) return;
+    if (key != prefix + name) return;
     set(member);
     found = true;
   }
+  template <class S> void section(const char* name, S& sub) {
+    const std::string outer = prefix;
+    prefix += std::string(name) + ".";
+    sub.visit(*this);
+    prefix = outer;
+  }
+  std::string prefix;  // of the section being visited, "ekf." say
 };
 
 // uncertainty of the interpolated ground truth: Vicon, interpolation and the offset between the
@@ -86,16 +101,11 @@ struct RobotRun {
 
 void ReplayConfig::validate(Validator& check) const {
   check.one_of("backend", backend, {"ekf", "pf"});
-  check.one_of("association", association, {"known", "nn"});
-  check.ge("particles", particles, 1);
-  check.one_of("proposal", proposal, {"fastslam1", "fastslam2"});
-  check.require(resample_threshold >= 0.0 && resample_threshold <= 1.0, "resample_threshold",
-                Validator::str(resample_threshold), "must be in [0, 1]");
-  check.one_of("estimate", estimate, {"mean", "best"});
+  Validator e = check.nested("ekf");
+  ekf.validate(e);
+  Validator p = check.nested("pf");
+  pf.validate(p);
   check.ge("seed", seed, 0);
-  check.require(gate_quantile > 0.0 && gate_quantile < 1.0, "gate_quantile", Validator::str(gate_quantile), "must be in (0, 1)");
-  check.require(new_landmark_quantile > 0.0 && new_landmark_quantile < 1.0, "new_landmark_quantile",
-                Validator::str(new_landmark_quantile), "must be in (0, 1)");
   check.require(outlier_quantile > 0.0 && outlier_quantile <= 1.0, "outlier_quantile", Validator::str(outlier_quantile),
                 "must be in (0, 1]");
   check.ge("v_stddev", v_stddev, 0.0);
@@ -108,6 +118,11 @@ void ReplayConfig::validate(Validator& check) const {
   check.gt("bearing_stddev", bearing_stddev, 0.0);
   check.gt("record_period", record_period, 0.0);
   check.ge("duration", duration, 0.0);
+}
+
+void ReplayConfig::set_association(const std::string& name) {
+  ekf.association = name;
+  pf.association = name == "nn" ? "ml" : name;
 }
 
 void validate_replay_config(const ReplayConfig& config) {
@@ -185,16 +200,8 @@ TrialConfig stored_config(const MrclamDataset& data, const ReplayConfig& config)
   c.seed = config.backend == "pf" ? static_cast<std::uint64_t>(config.seed) : 0;
   c.simulation.dt = config.record_period;
   c.slam.backend = config.backend;
-  c.slam.ekf.association = config.association;
-  c.slam.ekf.gate_quantile = config.gate_quantile;
-  c.slam.ekf.new_landmark_quantile = config.new_landmark_quantile;
-  c.slam.pf.particles = config.particles;
-  c.slam.pf.proposal = config.proposal;
-  c.slam.pf.resample_threshold = config.resample_threshold;
-  c.slam.pf.association = config.association == "nn" ? "ml" : "known";
-  c.slam.pf.gate_quantile = config.gate_quantile;
-  c.slam.pf.new_landmark_quantile = config.new_landmark_quantile;
-  c.slam.pf.estimate = config.estimate;
+  c.slam.ekf = config.ekf;
+  c.slam.pf = config.pf;
   c.planner.name = "replay";
   c.recording.grid_every = 0;
   return c;
@@ -231,7 +238,7 @@ class ReplayFilter {
 
 class EkfReplay final : public ReplayFilter {
  public:
-  EkfReplay(const ReplayConfig& config, const std::vector<Pose2>& starts) : ekf_(options(config)) {
+  EkfReplay(const ReplayConfig& config, const std::vector<Pose2>& starts) : ekf_(ekf_options(config.ekf)) {
     ekf_.initialize(starts);
   }
   void predict_velocity(int r, double v, double w, double dt, const Eigen::Matrix2d& q) override {
@@ -267,7 +274,7 @@ class EkfReplay final : public ReplayFilter {
   }
   SlamStepStats update(int r, const std::vector<RangeBearingObservation>& batch) override {
     const EkfUpdateStats s = ekf_.update(r, batch);
-    return {s.matched, s.new_landmarks, s.rejected, s.nis, s.nis_dof};
+    return step_stats(s);
   }
   int landmarks() const override { return ekf_.landmarks(); }
   Pose2 pose(int r) const override { return ekf_.pose(r); }
@@ -281,21 +288,13 @@ class EkfReplay final : public ReplayFilter {
   std::string health_problem() const override { return ekf_.health_problem(); }
 
  private:
-  static JointEkfOptions options(const ReplayConfig& config) {
-    JointEkfOptions o;
-    o.association = config.association == "nn" ? Association::kNearestNeighbour : Association::kKnown;
-    o.gate_quantile = config.gate_quantile;
-    o.new_landmark_quantile = config.new_landmark_quantile;
-    o.max_landmarks = 1000;
-    return o;
-  }
   JointEkf<RangeBearingModel> ekf_;
 };
 
 class PfReplay final : public ReplayFilter {
  public:
   PfReplay(const ReplayConfig& config, const std::vector<Pose2>& starts)
-      : pf_(options(config), Rng::stream(static_cast<std::uint64_t>(config.seed), StreamKind::kSlam, 0).next_u64()) {
+      : pf_(fastslam_options(config.pf), Rng::stream(static_cast<std::uint64_t>(config.seed), StreamKind::kSlam, 0).next_u64()) {
     pf_.initialize(starts);
   }
   void predict_velocity(int r, double v, double w, double dt, const Eigen::Matrix2d& q) override {
@@ -340,17 +339,6 @@ class PfReplay final : public ReplayFilter {
   std::string health_problem() const override { return pf_.health_problem(); }
 
  private:
-  static FastSlamOptions options(const ReplayConfig& config) {
-    FastSlamOptions o;
-    o.particles = config.particles;
-    o.proposal = config.proposal == "fastslam1" ? PfProposal::kFastSlam1 : PfProposal::kFastSlam2;
-    o.resample_threshold = config.resample_threshold;
-    o.association = config.association == "nn" ? PfAssociation::kMaximumLikelihood : PfAssociation::kKnown;
-    o.gate_quantile = config.gate_quantile;
-    o.new_landmark_quantile = config.new_landmark_quantile;
-    o.estimate = config.estimate == "best" ? PfEstimate::kBest : PfEstimate::kMean;
-    return o;
-  }
   FastSlam<RangeBearingModel> pf_;
 };
 

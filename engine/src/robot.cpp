@@ -41,6 +41,7 @@ void OdometryConfig::validate(Validator& check) const {
   check.ge("alpha3", alpha3, 0.0);
   check.ge("alpha4", alpha4, 0.0);
   check.one_of("noise_form", noise_form, {"std-linear", "variance"});
+  check.one_of("reverse", reverse, {"negative", "turn"});
 }
 
 Pose2 unicycle_step(const Pose2& pose, double v, double w, double dt) {
@@ -48,7 +49,7 @@ Pose2 unicycle_step(const Pose2& pose, double v, double w, double dt) {
   return {pose.x + v * dt * std::cos(mid), pose.y + v * dt * std::sin(mid), wrap_angle(pose.theta + w * dt)};
 }
 
-OdometryIncrement odometry_increment(const Pose2& from, const Pose2& to) {
+OdometryIncrement odometry_increment(const Pose2& from, const Pose2& to, bool negative_reverse) {
   const double dx = to.x - from.x, dy = to.y - from.y;
   OdometryIncrement inc;
   inc.trans = std::hypot(dx, dy);
@@ -58,6 +59,11 @@ OdometryIncrement odometry_increment(const Pose2& from, const Pose2& to) {
     inc.rot2 = 0.0;
   } else {
     inc.rot1 = wrap_angle(std::atan2(dy, dx) - from.theta);
+    if (negative_reverse && std::abs(inc.rot1) > 0.5 * M_PI) {
+      // backwards: the same displacement as a negative translation along the flipped direction
+      inc.trans = -inc.trans;
+      inc.rot1 = wrap_angle(inc.rot1 + M_PI);
+    }
     inc.rot2 = wrap_angle(to.theta - from.theta - inc.rot1);
   }
   return inc;

@@ -26,7 +26,9 @@ detail::Registry<SlamRegistration>& registry() {
 }  // namespace
 
 void EkfConfig::validate(Validator& check) const {
-  check.one_of("association", association, {"known", "nn", "jcbb"});
+  check.one_of("association", association, {"appearance", "known", "nn", "jcbb"});
+  check.gt("descriptor_threshold", descriptor_threshold, 0.0);
+  check.one_of("nearest_by", nearest_by, {"descriptor", "mahalanobis"});
   check.require(gate_quantile > 0.0 && gate_quantile < 1.0, "gate_quantile", Validator::str(gate_quantile),
                 "must be in (0, 1)");
   check.require(new_landmark_quantile > 0.0 && new_landmark_quantile < 1.0, "new_landmark_quantile",
@@ -35,6 +37,8 @@ void EkfConfig::validate(Validator& check) const {
                 "must be >= gate_quantile");
   check.ge("confirm_after", confirm_after, 1);
   check.ge("max_landmarks", max_landmarks, 1);
+  check.one_of("measurement_space", measurement_space, {"pixel", "point"});
+  check.ge("new_landmark_max_depth", new_landmark_max_depth, 0.0);
 }
 
 void SlamConfig::validate(Validator& check) const {

@@ -59,7 +59,7 @@ Eigen::Vector3d stereo_back_project(const Eigen::Vector3d& crd, const CameraConf
   return {f * b / d, b * (cx - crd.x()) / d, b * (crd.y() - cy) / d};
 }
 
-Eigen::Matrix3d stereo_covariance(const Eigen::Vector3d& crd, const CameraConfig& config) {
+Eigen::Matrix3d stereo_back_projection_jacobian(const Eigen::Vector3d& crd, const CameraConfig& config) {
   const double f = config.focal_px, b = config.baseline;
   const double cx = 0.5 * config.width_px, cy = 0.5 * config.height_px;
   const double c = crd.x(), r = crd.y(), d = crd.z();
@@ -67,13 +67,28 @@ Eigen::Matrix3d stereo_covariance(const Eigen::Vector3d& crd, const CameraConfig
   j << 0.0, 0.0, -f * b / (d * d),
       -b / d, 0.0, -b * (cx - c) / (d * d),
       0.0, b / d, -b * (r - cy) / (d * d);
+  return j;
+}
+
+Eigen::Matrix3d stereo_covariance(const Eigen::Vector3d& crd, const CameraConfig& config) {
+  const Eigen::Matrix3d j = stereo_back_projection_jacobian(crd, config);
   const Eigen::Vector3d var(config.sigma_c * config.sigma_c, config.sigma_r * config.sigma_r,
                             config.sigma_d * config.sigma_d);
   return j * var.asDiagonal() * j.transpose();
 }
 
+Eigen::Matrix3d stereo_pixel_covariance(const CameraConfig& config) {
+  // variance of N(0, 1) truncated at +-k: 1 - 2 k phi(k) / (2 Phi(k) - 1)
+  const double k = config.truncate_sigmas;
+  const double phi = std::exp(-0.5 * k * k) / std::sqrt(2.0 * M_PI);
+  const double mass = std::erf(k / std::sqrt(2.0));
+  const double ratio = 1.0 - 2.0 * k * phi / mass;
+  return Eigen::Vector3d(config.sigma_c * config.sigma_c, config.sigma_r * config.sigma_r,
+                         config.sigma_d * config.sigma_d).asDiagonal() * ratio;
+}
+
 void simulate_stereo(const World& world, const Pose2& robot_pose, const CameraConfig& config, Rng& rng,
-                     std::vector<StereoObservation>& out) {
+                     std::vector<StereoObservation>& out, const StereoAppearance& appearance) {
   out.clear();
   thread_local std::vector<int> candidates;
   const Eigen::Vector2d camera_xy = robot_pose.transform({config.offset_x, config.offset_y});
@@ -94,6 +109,13 @@ void simulate_stereo(const World& world, const Pose2& robot_pose, const CameraCo
     // camera axes are the robot's, so only the offset separates the two frames
     obs.point = stereo_back_project(crd, config) + offset;
     obs.covariance = stereo_covariance(crd, config);
+    obs.pixel = crd;
+    if (appearance.descriptors) {
+      obs.descriptor = (*appearance.descriptors)[i];
+      // a stream of its own, so the pixel noise is the same with or without descriptors
+      if (appearance.noise > 0.0)
+        for (int k = 0; k < obs.descriptor.size(); ++k) obs.descriptor[k] += appearance.rng->normal(0.0, appearance.noise);
+    }
     out.push_back(obs);
   }
   std::sort(out.begin(), out.end(),

@@ -89,6 +89,11 @@ CREATE TABLE team_steps (
   nis_dof INTEGER NOT NULL,
   nees REAL,
   nees_dof INTEGER NOT NULL,
+  assoc_true INTEGER NOT NULL,
+  assoc_false INTEGER NOT NULL,
+  assoc_missed INTEGER NOT NULL,
+  assoc_duplicates INTEGER NOT NULL,
+  landmarks_rejected_full INTEGER NOT NULL,
   PRIMARY KEY (trial_id, step)
 ) STRICT, WITHOUT ROWID;
 CREATE TABLE events (
@@ -138,8 +143,9 @@ constexpr const char* kInsertRobotStep =
     "?19, ?20, ?21, ?22, ?23, ?24)";
 constexpr const char* kInsertTeamStep =
     "INSERT INTO team_steps (trial_id, step, time, explored_fraction, frontier_cells, known_cells, landmarks_mapped, "
-    "slam_matched, slam_new, slam_rejected, nis, nis_dof, nees, nees_dof) "
-    "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14)";
+    "slam_matched, slam_new, slam_rejected, nis, nis_dof, nees, nees_dof, assoc_true, assoc_false, assoc_missed, "
+    "assoc_duplicates, landmarks_rejected_full) "
+    "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18, ?19)";
 constexpr const char* kInsertEvent =
     "INSERT INTO events (trial_id, seq, step, robot, type, data_json) VALUES (?1, ?2, ?3, ?4, ?5, ?6)";
 constexpr const char* kInsertGrid =
@@ -465,6 +471,11 @@ class StoreRecorder final : public TrialRecorder {
       team.bind(12, t.slam.nis_dof);
       team.bind(13, t.nees);
       team.bind(14, t.nees_dof);
+      team.bind(15, t.slam.true_matches);
+      team.bind(16, t.slam.false_matches);
+      team.bind(17, t.slam.missed_matches);
+      team.bind(18, t.slam.duplicates);
+      team.bind(19, t.slam.capacity_rejected);
       team.run();
       for (const Event& e : record.events) {
         event.bind(1, trial_id_);
@@ -727,7 +738,8 @@ std::vector<StoredRobotStep> Store::robot_steps(const std::string& trial_id) con
 std::vector<StoredTeamStep> Store::team_steps(const std::string& trial_id) const {
   sqlite::Statement& s = impl_->db->cached(
       "SELECT step, time, explored_fraction, frontier_cells, known_cells, landmarks_mapped, slam_matched, slam_new, "
-      "slam_rejected, nis, nis_dof, nees, nees_dof FROM team_steps WHERE trial_id = ?1 ORDER BY step");
+      "slam_rejected, nis, nis_dof, nees, nees_dof, assoc_true, assoc_false, assoc_missed, assoc_duplicates, "
+      "landmarks_rejected_full FROM team_steps WHERE trial_id = ?1 ORDER BY step");
   s.bind(1, trial_id);
   std::vector<StoredTeamStep> out;
   while (s.step()) {
@@ -746,6 +758,11 @@ std::vector<StoredTeamStep> Store::team_steps(const std::string& trial_id) const
     t.slam.nis_dof = s.column_int(10);
     t.nees = s.column_double(11);
     t.nees_dof = s.column_int(12);
+    t.slam.true_matches = s.column_int(13);
+    t.slam.false_matches = s.column_int(14);
+    t.slam.missed_matches = s.column_int(15);
+    t.slam.duplicates = s.column_int(16);
+    t.slam.capacity_rejected = s.column_int(17);
     out.push_back(row);
   }
   return out;

@@ -51,7 +51,9 @@ struct Trial::State {
   Comms comms;
 
   std::vector<Pose2> true_poses;
-  std::vector<Rng> odometry_rng, laser_rng, camera_rng;
+  std::vector<Rng> odometry_rng, laser_rng, camera_rng, descriptor_rng;
+  std::vector<Descriptor> descriptors;  // by scenario landmark index
+  bool map_full_reported = false;
   std::vector<RobotDirective> directives;
   std::vector<ControlOutput> control;
   std::vector<bool> collided;
@@ -106,7 +108,9 @@ Trial::Trial(const Scenario& scenario, const TrialConfig& config, const Resource
     s.odometry_rng.push_back(Rng::stream(config.seed, StreamKind::kOdometry, r));
     s.laser_rng.push_back(Rng::stream(config.seed, StreamKind::kLaser, r));
     s.camera_rng.push_back(Rng::stream(config.seed, StreamKind::kCamera, r));
+    s.descriptor_rng.push_back(Rng::stream(config.seed, StreamKind::kDescriptorNoise, r));
   }
+  s.descriptors = landmark_descriptors(scenario.landmarks, config.appearance, config.seed);
   s.directives.assign(n, RobotDirective{});
   s.control.assign(n, ControlOutput{});
   s.collided.assign(n, false);
@@ -179,8 +183,9 @@ bool Trial::step(TrialRecorder* recorder) {
     s.true_poses[r] = after;
     s.result.metrics.path_length_m[r] += std::hypot(after.x - before.x, after.y - before.y);
     // 2. odometry of that motion
-    s.slam_input.odometry[r] = sample_odometry(odometry_increment(before, after), c.odometry, s.odometry_rng[r]);
-    simulate_stereo(s.world, after, c.camera, s.camera_rng[r], s.slam_input.observations[r]);
+    s.slam_input.odometry[r] = sample_odometry(odometry_increment(before, after, c.odometry.reverse == "negative"), c.odometry, s.odometry_rng[r]);
+    simulate_stereo(s.world, after, c.camera, s.camera_rng[r], s.slam_input.observations[r],
+                    {&s.descriptors, c.appearance.noise, &s.descriptor_rng[r]});
   }
 
   // 3. SLAM
@@ -246,6 +251,21 @@ bool Trial::step(TrialRecorder* recorder) {
   rec.team.known_cells = s.grid.known_cells();
   rec.team.landmarks_mapped = static_cast<int>(est.landmarks.size());
   rec.team.slam = s.slam->last_step_stats();
+  {
+    const SlamStepStats& st = rec.team.slam;
+    TrialMetrics& m = s.result.metrics;
+    m.association_true += st.true_matches;
+    m.association_false += st.false_matches;
+    m.association_missed += st.missed_matches;
+    m.association_duplicates += st.duplicates;
+    m.landmarks_rejected_full += st.capacity_rejected;
+    // a full map silently loses every landmark seen after it: said once, as it happens
+    if (st.capacity_rejected > 0 && !s.map_full_reported) {
+      s.map_full_reported = true;
+      rec.events.push_back({s.step, -1, "MAP_FULL",
+                            {{"landmarks", static_cast<int>(est.landmarks.size())}, {"rejected", st.capacity_rejected}}});
+    }
+  }
   rec.team.frontier_cells = -1;  // counted only on grid-snapshot steps (a full-grid pass)
   rec.team.nees = 0;
   rec.team.nees_dof = 0;
@@ -346,6 +366,12 @@ bool Trial::step(TrialRecorder* recorder) {
         m.nees_in_bounds_fraction = static_cast<double>(s.nees_in_bounds) / static_cast<double>(s.nees_samples);
       }
       if (s.nis_dof_sum) m.nis_mean = s.nis_sum / static_cast<double>(s.nis_dof_sum);
+      if (m.association_true + m.association_false > 0)
+        m.association_precision = static_cast<double>(m.association_true) /
+                                  static_cast<double>(m.association_true + m.association_false);
+      if (m.association_true + m.association_missed > 0)
+        m.association_recall = static_cast<double>(m.association_true) /
+                               static_cast<double>(m.association_true + m.association_missed);
     }
     if (recorder && c.recording.landmarks && !est.landmarks.empty()) recorder->record_landmarks(est.landmarks);
     if (recorder) recorder->finish(s.result);

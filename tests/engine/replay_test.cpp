@@ -134,8 +134,8 @@ TEST_F(SyntheticReplay, ParticleFilterRecoversANoiseFreeTeam) {
   for (const std::string association : {"known", "nn"}) {
     ReplayConfig config;
     config.backend = "pf";
-    config.association = association;
-    config.particles = 50;
+    config.set_association(association);
+    config.pf.particles = 50;
     const ReplayResult out = replay_mrclam(data, config);
     const TrialMetrics& m = out.result.metrics;
     ASSERT_EQ(out.result.status, "finished") << out.result.reason;
@@ -215,13 +215,29 @@ TEST_F(SyntheticReplay, RecordsATrialLikeAnyOtherTwiceTheSame) {
 TEST(ReplayConfig, OverridesAndValidation) {
   ReplayConfig c;
   apply_replay_override(c, "bearing_stddev=0.03");
-  apply_replay_override(c, "association=nn");
+  apply_replay_override(c, "ekf.association=nn");
+  apply_replay_override(c, "pf.particles=20");
+  apply_replay_override(c, "ekf.first_estimate_jacobians=false");
   EXPECT_DOUBLE_EQ(c.bearing_stddev, 0.03);
-  EXPECT_EQ(c.association, "nn");
+  EXPECT_EQ(c.ekf.association, "nn");
+  EXPECT_EQ(c.pf.particles, 20);
+  EXPECT_FALSE(c.ekf.first_estimate_jacobians);
+  EXPECT_THROW(apply_replay_override(c, "ekf.joseph=maybe"), InputError);
+  // the replay's own fields are not inside the back ends' sections
+  EXPECT_THROW(apply_replay_override(c, "association=nn"), InputError);
   EXPECT_THROW(apply_replay_override(c, "bearing_stddev=abc"), InputError);
   EXPECT_THROW(apply_replay_override(c, "no_such_field=1"), InputError);
   EXPECT_THROW(apply_replay_override(c, "bearing_stddev"), InputError);
-  c.association = "jcbb";
+  // the back ends' own rules: here the one a new-landmark gate below the matching gate breaks
+  c.ekf.new_landmark_quantile = 0.9;
+  try {
+    validate_replay_config(c);
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "ekf.new_landmark_quantile");
+  }
+  c.ekf.new_landmark_quantile = 0.9999;
+  c.pf.association = "jcbb";
   EXPECT_THROW(validate_replay_config(c), InputError);
   c = {};
   c.range_stddev = 0.0;
@@ -257,7 +273,7 @@ TEST_F(SyntheticReplay, CommandRecordsPrintsAndReadsBack) {
   EXPECT_NE(out.find("ATE dead r."), std::string::npos) << out;
   EXPECT_NE(out.find("team"), std::string::npos) << out;
   // the particle filter replays too, as its own trial; bad input exits 2
-  ASSERT_EQ(run_explora("replay mrclam \"" + data + "\" --slam pf --duration 10 --set particles=20 --json --db \"" + db + "\"", out),
+  ASSERT_EQ(run_explora("replay mrclam \"" + data + "\" --slam pf --duration 10 --set pf.particles=20 --json --db \"" + db + "\"", out),
             0) << out;
   EXPECT_EQ(nlohmann::json::parse(out).at("slam"), "pf");
   EXPECT_EQ(nlohmann::json::parse(out).at("already_recorded"), false);

@@ -47,6 +47,31 @@ TEST(Robot, IncrementRoundTripsBetweenPoses) {
   }
 }
 
+TEST(Robot, ReversingIsANegativeTranslationWithSmallRotations) {
+  // the bumper's back-off: 0.05 m straight back
+  const Pose2 from{1.0, 1.0, 0.4};
+  const Pose2 to{1.0 - 0.05 * std::cos(0.4), 1.0 - 0.05 * std::sin(0.4), 0.4};
+  const OdometryIncrement turn = odometry_increment(from, to);
+  EXPECT_NEAR(std::abs(turn.rot1), kPi, 1e-9);  // read as a half turn, a drive and a half turn back
+  const OdometryIncrement neg = odometry_increment(from, to, true);
+  EXPECT_NEAR(neg.trans, -0.05, 1e-12);
+  EXPECT_NEAR(neg.rot1, 0.0, 1e-9);
+  EXPECT_NEAR(neg.rot2, 0.0, 1e-9);
+  const Pose2 back = apply_increment(from, neg);
+  EXPECT_NEAR(back.x, to.x, 1e-12);
+  EXPECT_NEAR(back.y, to.y, 1e-12);
+  // the rotation noise of the half-turn reading is alpha1 pi a step; backwards it stays small
+  const OdometryConfig c;
+  EXPECT_GT(odometry_noise_stddev(turn, c).x(), 0.12);
+  EXPECT_LT(odometry_noise_stddev(neg, c).x(), 0.01);
+  // forward motion reads the same either way
+  const Pose2 ahead{1.0 + 0.05 * std::cos(0.4), 1.0 + 0.05 * std::sin(0.4), 0.45};
+  const OdometryIncrement f1 = odometry_increment(from, ahead), f2 = odometry_increment(from, ahead, true);
+  EXPECT_EQ(f1.trans, f2.trans);
+  EXPECT_EQ(f1.rot1, f2.rot1);
+  EXPECT_EQ(f1.rot2, f2.rot2);
+}
+
 TEST(Robot, IncrementOfPureRotationPutsTheTurnInRot1) {
   const OdometryIncrement inc = odometry_increment({1.0, 1.0, 3.0}, {1.0, 1.0, -3.0});
   EXPECT_DOUBLE_EQ(inc.trans, 0.0);

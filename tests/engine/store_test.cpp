@@ -429,13 +429,23 @@ std::string open_error(const std::string& path, OpenMode mode) {
 
 TEST_F(StoreTest, RefusesANewerSchema) {
   Store::open(file("s.db"), OpenMode::kReadWrite);
-  sqlite::Database(file("s.db"), SQLITE_OPEN_READWRITE).exec("PRAGMA user_version = 2");
+  const int newer = kStoreSchemaVersion + 1;
+  sqlite::Database(file("s.db"), SQLITE_OPEN_READWRITE).exec("PRAGMA user_version = " + std::to_string(newer));
   for (const OpenMode mode : {OpenMode::kReadWrite, OpenMode::kReadOnly}) {
     const std::string message = open_error(file("s.db"), mode);
     EXPECT_NE(message.find(file("s.db")), std::string::npos) << message;
-    EXPECT_NE(message.find("newer explora (schema 2)"), std::string::npos) << message;
-    EXPECT_NE(message.find("reads schema 1"), std::string::npos) << message;
+    EXPECT_NE(message.find("newer explora (schema " + std::to_string(newer) + ")"), std::string::npos) << message;
+    EXPECT_NE(message.find("reads schema " + std::to_string(kStoreSchemaVersion)), std::string::npos) << message;
   }
+}
+
+TEST_F(StoreTest, RefusesTheSchemaBeforeAssociationCounts) {
+  // schema 1 had no association columns in team_steps: its files are read by older builds only
+  ASSERT_EQ(kStoreSchemaVersion, 2);
+  Store::open(file("s.db"), OpenMode::kReadWrite);
+  sqlite::Database(file("s.db"), SQLITE_OPEN_READWRITE).exec("PRAGMA user_version = 1");
+  const std::string message = open_error(file("s.db"), OpenMode::kReadOnly);
+  EXPECT_NE(message.find("schema version 1"), std::string::npos) << message;
 }
 
 TEST_F(StoreTest, RefusesAnUnknownOlderSchema) {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "explora/appearance.h"
 #include "explora/comms.h"
 #include "explora/controller.h"
 #include "explora/error.h"
@@ -57,6 +58,7 @@ struct TrialConfig {
   OdometryConfig odometry;
   LaserConfig laser;
   CameraConfig camera;
+  AppearanceConfig appearance;
   GridConfig grid;
   PlannerConfig planner;
   ControllerConfig controller;
@@ -72,6 +74,7 @@ struct TrialConfig {
     v.section("odometry", odometry);
     v.section("laser", laser);
     v.section("camera", camera);
+    v.section("appearance", appearance);
     v.section("grid", grid);
     v.section("planner", planner);
     v.section("controller", controller);

@@ -38,6 +38,14 @@ struct TrialMetrics {
   double nees_in_bounds_fraction = kNoValue;  // robot-steps with NEES inside the two-sided 95% chi2(3) bounds
   double nis_mean = kNoValue;              // mean NIS per degree of freedom over the steps with updates
   std::vector<double> nees_mean_per_robot;  // mean pose NEES of each robot (3 dof)
+  // data association against the true ids the observations carry, summed over the steps
+  long association_true = 0;        // observations matched to a landmark of their true landmark
+  long association_false = 0;       // matched to a landmark of another true landmark
+  long association_missed = 0;      // not matched although the map held their true landmark
+  long association_duplicates = 0;  // of those, started a second landmark of it
+  long landmarks_rejected_full = 0; // new landmarks refused because the map held slam.*.max_landmarks
+  double association_precision = kNoValue;  // true / (true + false)
+  double association_recall = kNoValue;     // true / (true + missed)
   // dead reckoning beside the estimator (replays of recorded data; NaN / empty otherwise)
   double dead_reckoning_ate_rms_m = kNoValue;
   std::vector<double> dead_reckoning_ate_rms_per_robot_m;

@@ -10,6 +10,7 @@
 
 #include "explora/metrics.h"
 #include "explora/mrclam.h"
+#include "explora/slam.h"
 #include "explora/trial.h"
 #include "explora/validator.h"
 
@@ -21,9 +22,9 @@ namespace explora {
 /// dataset 6 against its ground truth (docs/replay.md).
 struct ReplayConfig {
   std::string backend = "ekf";         // ekf (joint EKF) | pf (FastSLAM particle filter); typically ekf
-  std::string association = "known";  // known (barcodes) | nn (nearest neighbour; maximum likelihood for pf); typically known
-  double gate_quantile = 0.99;           // nn: chi-square quantile of the matching gate; typically 0.99
-  double new_landmark_quantile = 0.9999; // nn: quantile beyond which a sighting starts a landmark; typically 0.9999
+  // the back ends' own settings, validated by their own rules; the barcodes give known ids
+  EkfConfig ekf = replay_defaults(EkfConfig{});
+  PfConfig pf = replay_defaults(PfConfig{});
   double outlier_quantile = 0.999;    // sightings with NIS above this chi2(2) quantile are left out (1 = keep all); typically 0.999
   double v_stddev = 0.02;             // m/s, 1 s average, at rest; typically 0.02
   double v_stddev_per_v = 0.2;        // 1, grows with |v|; typically 0.2
@@ -34,17 +35,12 @@ struct ReplayConfig {
   double bearing_stddev = 0.015;      // rad; typically 0.015
   double record_period = 0.5;         // s between recorded steps; typically 0.5
   double duration = 0.0;              // s replayed from the start (0 = all of it); typically 0
-  int particles = 100;                // pf: count, for the whole team; typically 100
-  std::string proposal = "fastslam2"; // pf: fastslam1 | fastslam2; typically fastslam2
-  double resample_threshold = 0.5;    // pf: resample when ESS < this * particles; typically 0.5
-  std::string estimate = "mean";      // pf: mean | best; typically mean
   int seed = 1;                       // pf: root of the filter's random stream; typically 1
 
   template <class V> void visit(V& v) {
     v.field("backend", backend, "", "SLAM back end: ekf or pf");
-    v.field("association", association, "", "data association: known (barcodes) or nn");
-    v.field("gate_quantile", gate_quantile, "1", "nn: chi-square quantile of the matching gate");
-    v.field("new_landmark_quantile", new_landmark_quantile, "1", "nn: quantile beyond which a sighting starts a landmark");
+    v.section("ekf", ekf);
+    v.section("pf", pf);
     v.field("outlier_quantile", outlier_quantile, "1", "sightings with NIS above this chi2(2) quantile are left out (1 = none)");
     v.field("v_stddev", v_stddev, "m/s", "forward speed noise at rest (1 s average)");
     v.field("v_stddev_per_v", v_stddev_per_v, "1", "forward speed noise per m/s of speed");
@@ -55,13 +51,23 @@ struct ReplayConfig {
     v.field("bearing_stddev", bearing_stddev, "rad", "bearing noise");
     v.field("record_period", record_period, "s", "time between recorded steps");
     v.field("duration", duration, "s", "time replayed from the start (0 = all)");
-    v.field("particles", particles, "count", "pf: particles for the whole team");
-    v.field("proposal", proposal, "", "pf: fastslam1 or fastslam2");
-    v.field("resample_threshold", resample_threshold, "1", "pf: resample when ESS < this * particles");
-    v.field("estimate", estimate, "", "pf: team estimate, mean or best particle");
     v.field("seed", seed, "", "pf: root seed of the filter's random stream");
   }
   void validate(Validator& check) const;
+  /// Sets the association of both back ends from the replay's short names: known (barcodes) or
+  /// nn (the EKF's nearest neighbour, the particle filter's maximum likelihood).
+  void set_association(const std::string& name);
+
+ private:
+  static EkfConfig replay_defaults(EkfConfig c) {
+    c.association = "known";
+    c.new_landmark_max_depth = 0.0;  // a stereo limit: range-bearing sightings are Gaussian at any range
+    return c;
+  }
+  static PfConfig replay_defaults(PfConfig c) {
+    c.association = "known";
+    return c;
+  }
 };
 
 /// Throws InputError naming the first broken rule of `config`.

@@ -17,6 +17,8 @@ enum class StreamKind : std::uint64_t {
   kPlanner = 6,
   kComms = 7,
   kLandmarks = 8,
+  kAppearance = 9,       // the landmarks' descriptors and look-alikes
+  kDescriptorNoise = 10, // per robot, the noise of the descriptors its camera reports
 };
 
 /// xoshiro256** seeded through splitmix64; fast, 256-bit state, identical on every platform.

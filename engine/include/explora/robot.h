@@ -37,6 +37,10 @@ struct OdometryConfig {
   // "std-linear": standard deviations linear in the motion (the original tool);
   // "variance": Thrun's table, variances alpha1*rot^2 + alpha2*trans^2
   std::string noise_form = "std-linear";
+  // a motion against the heading (the bumper's back-off): "negative" reads it as a negative
+  // translation, so its rotations stay small; "turn" as rot1 = pi and rot2 = -pi (noise
+  // alpha1 pi, 0.13 rad a step at 0.04); typically negative
+  std::string reverse = "negative";
 
   template <class V> void visit(V& v) {
     v.field("alpha1", alpha1, "1", "rotation noise from rotation");
@@ -44,6 +48,7 @@ struct OdometryConfig {
     v.field("alpha3", alpha3, "1", "translation noise from translation");
     v.field("alpha4", alpha4, "m/rad", "translation noise from rotation");
     v.field("noise_form", noise_form, "", "std-linear (original tool) or variance (Thrun)");
+    v.field("reverse", reverse, "", "a motion against the heading: negative translation, or a half turn (turn)");
   }
   void validate(Validator& check) const;
 };
@@ -58,8 +63,9 @@ struct OdometryIncrement {
 /// One step of unicycle motion with mid-point heading: x += v dt cos(theta + w dt / 2), ...
 Pose2 unicycle_step(const Pose2& pose, double v, double w, double dt);
 
-/// The exact increment that takes `from` to `to`.
-OdometryIncrement odometry_increment(const Pose2& from, const Pose2& to);
+/// The exact increment that takes `from` to `to`. With `negative_reverse`, a motion against the
+/// heading has a negative translation (and small rotations) instead of rot1 = pi.
+OdometryIncrement odometry_increment(const Pose2& from, const Pose2& to, bool negative_reverse = false);
 
 /// Applies an increment to a pose.
 Pose2 apply_increment(const Pose2& pose, const OdometryIncrement& inc);

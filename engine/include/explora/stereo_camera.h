@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "explora/appearance.h"
 #include "explora/geometry.h"
 #include "explora/rng.h"
 #include "explora/validator.h"
@@ -48,12 +49,23 @@ struct CameraConfig {
   void validate(Validator& check) const;
 };
 
-/// One landmark seen by one robot: a 3D point in the ROBOT frame (x forward, y left, z up, origin at
-/// the robot centre on the floor) with its covariance from the back-projection Jacobian.
+/// One landmark seen by one robot: the noisy pixels (column, row, disparity), and the 3D point
+/// they back-project to in the ROBOT frame (x forward, y left, z up, origin at the robot centre
+/// on the floor) with its covariance from the back-projection Jacobian at those pixels.
 struct StereoObservation {
   int landmark_id = -1;  // true identity, for back ends that use known association and for metrics
   Eigen::Vector3d point = Eigen::Vector3d::Zero();
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d pixel = Eigen::Vector3d::Zero();  // px, (column, row, disparity) as measured
+  Descriptor descriptor;  // the landmark's descriptor as seen (empty when the camera reports none)
+};
+
+/// The descriptors a camera reports: the true ones (by landmark index in the World) plus
+/// Gaussian noise of `noise` per value drawn from `rng` (the robot's descriptor-noise stream).
+struct StereoAppearance {
+  const std::vector<Descriptor>* descriptors = nullptr;  // none: observations carry no descriptor
+  double noise = 0.0;
+  Rng* rng = nullptr;
 };
 
 /// Pixel measurement (column, row, disparity) of a point in the camera frame, and back.
@@ -61,11 +73,17 @@ Eigen::Vector3d stereo_project(const Eigen::Vector3d& camera_point, const Camera
 Eigen::Vector3d stereo_back_project(const Eigen::Vector3d& crd, const CameraConfig& config);
 /// Covariance of the back-projected point: J diag(sc^2, sr^2, sd^2) J^T at (c, r, d).
 Eigen::Matrix3d stereo_covariance(const Eigen::Vector3d& crd, const CameraConfig& config);
+/// d(point)/d(c, r, d) of the back-projection at (c, r, d).
+Eigen::Matrix3d stereo_back_projection_jacobian(const Eigen::Vector3d& crd, const CameraConfig& config);
+/// The covariance of the pixel noise the camera draws: diag(sc^2, sr^2, sd^2) times the variance
+/// ratio of a normal truncated at truncate_sigmas (0.973 at 3 sigma).
+Eigen::Matrix3d stereo_pixel_covariance(const CameraConfig& config);
 
 /// Simulates what the camera of a robot at `robot_pose` sees: field of view, range, image bounds,
-/// occlusion by walls, truncated pixel noise. Observations come sorted by landmark id.
+/// occlusion by walls, truncated pixel noise, and each landmark's descriptor when `appearance`
+/// gives them. Observations come sorted by landmark id.
 void simulate_stereo(const World& world, const Pose2& robot_pose, const CameraConfig& config, Rng& rng,
-                     std::vector<StereoObservation>& out);
+                     std::vector<StereoObservation>& out, const StereoAppearance& appearance = {});
 
 /// How many landmarks the camera at `robot_pose` sees under simulate_stereo's visibility rules
 /// (field of view, range, image bounds, occlusion), without noise. Used by the start placement.

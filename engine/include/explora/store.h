@@ -12,7 +12,7 @@
 namespace explora {
 
 /// Schema version kept in PRAGMA user_version; a file with another version is refused.
-inline constexpr int kStoreSchemaVersion = 1;
+inline constexpr int kStoreSchemaVersion = 2;  // 2: association counts per team step
 /// application_id marks the file as an explora store ('EXPL').
 inline constexpr int kStoreApplicationId = 0x4558504c;
 

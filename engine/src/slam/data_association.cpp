@@ -78,21 +78,41 @@ double chi2_quantile(double p, int dof) {
   return x;
 }
 
-std::vector<int> associate_nearest_neighbour(const Eigen::MatrixXd& d2, double gate) {
-  std::vector<std::tuple<double, int, int>> pairs;
-  for (int i = 0; i < d2.rows(); ++i)
-    for (int j = 0; j < d2.cols(); ++j)
-      if (d2(i, j) < gate) pairs.emplace_back(d2(i, j), i, j);
-  // ties broken by index, so the result never depends on the sort's stability
+namespace {
+
+// pairs (key, tie, observation, landmark) taken greedily in ascending order, each observation and
+// each landmark at most once; ties fall to the index, so the result never depends on the sort
+std::vector<int> take_greedily(std::vector<std::tuple<double, double, int, int>>& pairs, int rows, int cols) {
   std::sort(pairs.begin(), pairs.end());
-  std::vector<int> result(d2.rows(), -1);
-  std::vector<char> used(d2.cols(), 0);
-  for (const auto& [d, i, j] : pairs) {
+  std::vector<int> result(rows, -1);
+  std::vector<char> used(cols, 0);
+  for (const auto& [key, tie, i, j] : pairs) {
     if (result[i] >= 0 || used[j]) continue;
     result[i] = j;
     used[j] = 1;
   }
   return result;
+}
+
+}  // namespace
+
+std::vector<int> associate_nearest_neighbour(const Eigen::MatrixXd& d2, double gate) {
+  std::vector<std::tuple<double, double, int, int>> pairs;
+  for (int i = 0; i < d2.rows(); ++i)
+    for (int j = 0; j < d2.cols(); ++j)
+      if (d2(i, j) < gate) pairs.emplace_back(d2(i, j), 0.0, i, j);
+  return take_greedily(pairs, static_cast<int>(d2.rows()), static_cast<int>(d2.cols()));
+}
+
+std::vector<int> associate_appearance(const Eigen::MatrixXd& d2, const Eigen::MatrixXd& dd, double gate,
+                                      double threshold, bool by_descriptor) {
+  assert(d2.rows() == dd.rows() && d2.cols() == dd.cols());
+  std::vector<std::tuple<double, double, int, int>> pairs;
+  for (int i = 0; i < d2.rows(); ++i)
+    for (int j = 0; j < d2.cols(); ++j)
+      if (d2(i, j) < gate && dd(i, j) < threshold)
+        pairs.emplace_back(by_descriptor ? dd(i, j) : d2(i, j), by_descriptor ? d2(i, j) : dd(i, j), i, j);
+  return take_greedily(pairs, static_cast<int>(d2.rows()), static_cast<int>(d2.cols()));
 }
 
 namespace {

@@ -21,6 +21,14 @@ double chi2_quantile(double p, int dof);
 /// landmark at most once. Returns, per observation, its landmark column or -1.
 std::vector<int> associate_nearest_neighbour(const Eigen::MatrixXd& d2, double gate);
 
+/// Appearance-based association (the original tool's, reference 4.2): a pair is a candidate when
+/// its squared Mahalanobis distance d2 is below `gate` and its descriptor distance dd below
+/// `threshold`; candidates pair greedily in ascending descriptor distance (`by_descriptor`) or
+/// ascending d2, each observation and each landmark at most once. Per observation: its landmark
+/// column or -1.
+std::vector<int> associate_appearance(const Eigen::MatrixXd& d2, const Eigen::MatrixXd& dd, double gate,
+                                      double threshold, bool by_descriptor);
+
 /// Squared Mahalanobis distance of the joint innovation of a hypothesis (per observation its
 /// landmark column or -1), with the joint innovation covariance including cross-covariances.
 using JointDistance = std::function<double(const std::vector<int>& hypothesis)>;

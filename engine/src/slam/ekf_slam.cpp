@@ -11,17 +11,37 @@ JointEkfOptions ekf_options(const EkfConfig& config) {
   JointEkfOptions o;
   o.association = config.association == "known" ? Association::kKnown
                   : config.association == "jcbb" ? Association::kJcbb
-                                                 : Association::kNearestNeighbour;
+                  : config.association == "nn"   ? Association::kNearestNeighbour
+                                                 : Association::kAppearance;
+  o.descriptor_threshold = config.descriptor_threshold;
+  o.nearest_by = config.nearest_by == "mahalanobis" ? NearestBy::kMahalanobis : NearestBy::kDescriptor;
   o.gate_quantile = config.gate_quantile;
   o.new_landmark_quantile = config.new_landmark_quantile;
   o.confirm_after = config.confirm_after;
   o.max_landmarks = config.max_landmarks;
   o.joseph = config.joseph;
+  o.first_estimate_jacobians = config.first_estimate_jacobians;
+  if (config.new_landmark_max_depth > 0.0) o.max_new_depth = config.new_landmark_max_depth;
   return o;
 }
 
-EkfSlam::EkfSlam(const EkfConfig& config, const OdometryConfig& odometry)
-    : odometry_(odometry), filter_(ekf_options(config)) {}
+SlamStepStats step_stats(const EkfUpdateStats& u) {
+  SlamStepStats s;
+  s.matched = u.matched;
+  s.new_landmarks = u.new_landmarks;
+  s.rejected = u.rejected;
+  s.nis = u.nis;
+  s.nis_dof = u.nis_dof;
+  s.true_matches = u.true_matches;
+  s.false_matches = u.false_matches;
+  s.missed_matches = u.missed_matches;
+  s.duplicates = u.duplicates;
+  s.capacity_rejected = u.capacity_rejected;
+  return s;
+}
+
+EkfSlam::EkfSlam(const EkfConfig& config, const OdometryConfig& odometry, const CameraConfig& camera)
+    : odometry_(odometry), filter_(ekf_options(config), stereo_model(config.measurement_space, camera)) {}
 
 void EkfSlam::initialize(const std::vector<Pose2>& start_poses) {
   filter_.initialize(start_poses);
@@ -38,7 +58,7 @@ void EkfSlam::step(const SlamStepInput& input) {
     total += filter_.update(r, input.observations[r]);
   if (const std::string problem = filter_.health_problem(); !problem.empty())
     throw TrialFailure(input.step, "ekf: " + problem);
-  stats_ = {total.matched, total.new_landmarks, total.rejected, total.nis, total.nis_dof};
+  stats_ = step_stats(total);
   export_estimate();
 }
 
@@ -59,8 +79,8 @@ void EkfSlam::export_estimate() {
 }
 
 SlamRegistration ekf_registration() {
-  return {"ekf", "joint EKF over the team's poses and one shared landmark map (known, nn or jcbb association)",
-          [](const TrialConfig& config) { return std::make_unique<EkfSlam>(config.slam.ekf, config.odometry); }};
+  return {"ekf", "joint EKF over the team's poses and one shared landmark map (appearance, known, nn or jcbb association)",
+          [](const TrialConfig& config) { return std::make_unique<EkfSlam>(config.slam.ekf, config.odometry, config.camera); }};
 }
 
 }  // namespace explora

@@ -10,10 +10,12 @@ namespace explora {
 
 /// The filter options of an EkfConfig (its association string already validated).
 JointEkfOptions ekf_options(const EkfConfig& config);
+/// The step stats a back end reports for a filter update's.
+SlamStepStats step_stats(const EkfUpdateStats& update);
 
 class EkfSlam final : public SlamBackend {
  public:
-  EkfSlam(const EkfConfig& config, const OdometryConfig& odometry);
+  EkfSlam(const EkfConfig& config, const OdometryConfig& odometry, const CameraConfig& camera);
   std::string name() const override { return "ekf"; }
   void initialize(const std::vector<Pose2>& start_poses) override;
   /// Predicts every robot from its odometry, then updates robot by robot; throws TrialFailure when
@@ -22,13 +24,13 @@ class EkfSlam final : public SlamBackend {
   const TeamEstimate& estimate() const override { return estimate_; }
   SlamStepStats last_step_stats() const override { return stats_; }
 
-  const JointEkf<StereoPointModel>& filter() const { return filter_; }
+  const JointEkf<StereoModel>& filter() const { return filter_; }
 
  private:
   void export_estimate();
 
   OdometryConfig odometry_;
-  JointEkf<StereoPointModel> filter_;
+  JointEkf<StereoModel> filter_;
   TeamEstimate estimate_;
   SlamStepStats stats_;
 };

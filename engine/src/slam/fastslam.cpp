@@ -21,6 +21,9 @@ void PfConfig::validate(Validator& check) const {
   check.require(new_landmark_quantile >= gate_quantile, "new_landmark_quantile", Validator::str(new_landmark_quantile),
                 "must be >= gate_quantile");
   check.one_of("estimate", estimate, {"mean", "best"});
+  check.one_of("measurement_space", measurement_space, {"pixel", "point"});
+  check.ge("proposal_inflation", proposal_inflation, 1.0);
+  check.ge("roughening", roughening, 0.0);
 }
 
 FastSlamOptions fastslam_options(const PfConfig& config) {
@@ -32,11 +35,15 @@ FastSlamOptions fastslam_options(const PfConfig& config) {
   o.gate_quantile = config.gate_quantile;
   o.new_landmark_quantile = config.new_landmark_quantile;
   o.estimate = config.estimate == "best" ? PfEstimate::kBest : PfEstimate::kMean;
+  o.proposal_inflation = config.proposal_inflation;
+  o.roughening = config.roughening;
   return o;
 }
 
-PfSlam::PfSlam(const PfConfig& config, const OdometryConfig& odometry, std::uint64_t seed)
-    : odometry_(odometry), filter_(fastslam_options(config), Rng::stream(seed, StreamKind::kSlam, 0).next_u64()) {}
+PfSlam::PfSlam(const PfConfig& config, const OdometryConfig& odometry, const CameraConfig& camera, std::uint64_t seed)
+    : odometry_(odometry),
+      filter_(fastslam_options(config), Rng::stream(seed, StreamKind::kSlam, 0).next_u64(),
+              stereo_model(config.measurement_space, camera)) {}
 
 void PfSlam::initialize(const std::vector<Pose2>& start_poses) {
   filter_.initialize(start_poses);
@@ -80,7 +87,7 @@ void PfSlam::export_estimate() {
 SlamRegistration pf_registration() {
   return {"pf", "FastSLAM 1.0 or 2.0 particle filter over the team's poses, one landmark map per particle (known or ml)",
           [](const TrialConfig& config) {
-            return std::make_unique<PfSlam>(config.slam.pf, config.odometry, config.seed);
+            return std::make_unique<PfSlam>(config.slam.pf, config.odometry, config.camera, config.seed);
           }};
 }
 

@@ -16,7 +16,7 @@ FastSlamOptions fastslam_options(const PfConfig& config);
 class PfSlam final : public SlamBackend {
  public:
   /// `seed` is the trial seed; the filter draws from its StreamKind::kSlam stream.
-  PfSlam(const PfConfig& config, const OdometryConfig& odometry, std::uint64_t seed);
+  PfSlam(const PfConfig& config, const OdometryConfig& odometry, const CameraConfig& camera, std::uint64_t seed);
   std::string name() const override { return "pf"; }
   void initialize(const std::vector<Pose2>& start_poses) override;
   /// Predicts every robot from its odometry, updates robot by robot, then resamples when the
@@ -25,13 +25,13 @@ class PfSlam final : public SlamBackend {
   const TeamEstimate& estimate() const override { return estimate_; }
   SlamStepStats last_step_stats() const override { return stats_; }
 
-  const FastSlam<StereoPointModel>& filter() const { return filter_; }
+  const FastSlam<StereoModel>& filter() const { return filter_; }
 
  private:
   void export_estimate();
 
   OdometryConfig odometry_;
-  FastSlam<StereoPointModel> filter_;
+  FastSlam<StereoModel> filter_;
   TeamEstimate estimate_;
   SlamStepStats stats_;
 };

@@ -3,7 +3,7 @@
 
 namespace explora {
 
-template class JointEkf<StereoPointModel>;
+template class JointEkf<StereoModel>;
 template class JointEkf<RangeBearingModel>;
 
 }  // namespace explora

@@ -12,6 +12,7 @@
 #include <limits>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "explora/geometry.h"
@@ -22,8 +23,10 @@
 
 namespace explora {
 
-enum class Association { kKnown, kNearestNeighbour, kJcbb };
+enum class Association { kKnown, kNearestNeighbour, kJcbb, kAppearance };
+enum class NearestBy { kDescriptor, kMahalanobis };
 
+// The filter's own defaults are the textbook EKF; EkfConfig (slam.h) holds the trial defaults.
 struct JointEkfOptions {
   Association association = Association::kNearestNeighbour;
   double gate_quantile = 0.99;            // individual (and joint) compatibility gate
@@ -31,6 +34,15 @@ struct JointEkfOptions {
   int confirm_after = 1;                  // sightings before a landmark counts as confirmed
   int max_landmarks = 1000;               // state capacity; later new landmarks are rejected
   bool joseph = true;                     // Joseph-form covariance update
+  // first-estimate Jacobians (Huang, Mourikis and Roumeliotis 2008): each landmark's Jacobians at
+  // its first estimate and each robot's at its propagated pose, so that the filter gains no
+  // information along the unobservable directions (global position and heading)
+  bool first_estimate_jacobians = false;
+  double descriptor_threshold = 0.5;      // appearance: descriptor distance below which a landmark may match
+  NearestBy nearest_by = NearestBy::kDescriptor;  // appearance: among the candidates, the nearest by this
+  // observations measured deeper than this start no landmark: a single far stereo point is too
+  // skewed for a Gaussian (its linearised covariance is smallest where its depth came out too near)
+  double max_new_depth = std::numeric_limits<double>::infinity();
 };
 
 /// Association outcomes and consistency of one update (or a sum of them).
@@ -40,11 +52,23 @@ struct EkfUpdateStats {
   int rejected = 0;  // not used: between the gates, a duplicate pairing, or the map was full
   double nis = 0.0;
   int nis_dof = 0;
+  // against the ids the observations carry (the simulator's truth; never used to associate
+  // unless the association is `known`)
+  int true_matches = 0;       // matched to a landmark created from the same true landmark
+  int false_matches = 0;      // matched to a landmark of another true landmark
+  int missed_matches = 0;     // not matched although the state holds its true landmark
+  int duplicates = 0;         // of those, started a second landmark of the same true landmark
+  int capacity_rejected = 0;  // new landmarks refused because the state held max_landmarks
 
   EkfUpdateStats& operator+=(const EkfUpdateStats& o) {
     matched += o.matched;
     new_landmarks += o.new_landmarks;
     rejected += o.rejected;
+    true_matches += o.true_matches;
+    false_matches += o.false_matches;
+    missed_matches += o.missed_matches;
+    duplicates += o.duplicates;
+    capacity_rejected += o.capacity_rejected;
     nis += o.nis;
     nis_dof += o.nis_dof;
     return *this;
@@ -59,7 +83,7 @@ template <class Model> class JointEkf {
   using LandmarkVector = typename Model::LandmarkVector;
   using LandmarkCovariance = Eigen::Matrix<double, kD, kD>;
 
-  explicit JointEkf(JointEkfOptions options = {}) : options_(options) {}
+  explicit JointEkf(JointEkfOptions options = {}, Model model = {}) : options_(options), model_(std::move(model)) {}
 
   /// Known start poses with zero covariance (this fixes the global frame); no landmarks.
   void initialize(const std::vector<Pose2>& start_poses);
@@ -68,6 +92,7 @@ template <class Model> class JointEkf {
   int landmarks() const { return static_cast<int>(landmarks_.size()); }
   int state_size() const { return n_; }
   const JointEkfOptions& options() const { return options_; }
+  const Model& model() const { return model_; }
 
   Pose2 pose(int robot) const { return {x_[3 * robot], x_[3 * robot + 1], x_[3 * robot + 2]}; }
   Eigen::Matrix3d pose_covariance(int robot) const { return P_.template block<3, 3>(3 * robot, 3 * robot); }
@@ -108,6 +133,9 @@ template <class Model> class JointEkf {
   struct LandmarkInfo {
     int true_id = -1;
     int sightings = 0;
+    LandmarkVector first;  // the estimate it was added with (first-estimate Jacobians)
+    Descriptor descriptor;  // the mean of the descriptors it was seen with
+    int descriptor_samples = 0;
   };
   struct Pairing {
     int observation;
@@ -117,6 +145,13 @@ template <class Model> class JointEkf {
   int landmark_row(int i) const { return 3 * robots_ + kD * i; }
   void reserve(int n);
   Eigen::Vector3d pose_vector(int robot) const { return x_.template segment<3>(3 * robot); }
+  // the prediction of landmark j from the robot's current pose, with Jacobians at the
+  // linearisation point the options choose
+  typename Model::Prediction predict_landmark(int robot, const Eigen::Vector3d& xr, int j) const {
+    if (options_.first_estimate_jacobians)
+      return model_.predict_linearised(xr, landmark(j), propagated_[robot], landmarks_[j].first);
+    return model_.predict(xr, landmark(j));
+  }
   // squared Mahalanobis distance of observation i against landmark j, or +inf when it cannot pass
   // `bound` (a cheap trace bound skips most far landmarks)
   void individual_distances(int robot, const std::vector<Observation>& obs, double bound, Eigen::MatrixXd& d2) const;
@@ -128,12 +163,14 @@ template <class Model> class JointEkf {
   void mirror_lower();
 
   JointEkfOptions options_;
+  Model model_;
   int robots_ = 0;
   int n_ = 0;
   Eigen::VectorXd x_;
   Eigen::MatrixXd P_;  // capacity x capacity; only the top-left n_ x n_ is used
   std::vector<LandmarkInfo> landmarks_;
   std::map<int, int> by_true_id_;  // for known association
+  std::vector<Eigen::Vector3d> propagated_;  // per robot, the pose its last prediction gave
   Eigen::MatrixXd b_, k_, c_;       // scratch of the batch update, kept to avoid reallocation
 };
 
@@ -146,7 +183,11 @@ template <class Model> void JointEkf<Model>::initialize(const std::vector<Pose2>
   by_true_id_.clear();
   x_.setZero(n_ + kD * 16);
   P_.setZero(n_ + kD * 16, n_ + kD * 16);
-  for (int r = 0; r < robots_; ++r) x_.template segment<3>(3 * r) << start_poses[r].x, start_poses[r].y, start_poses[r].theta;
+  propagated_.clear();
+  for (int r = 0; r < robots_; ++r) {
+    x_.template segment<3>(3 * r) << start_poses[r].x, start_poses[r].y, start_poses[r].theta;
+    propagated_.push_back(x_.template segment<3>(3 * r));
+  }
 }
 
 template <class Model> void JointEkf<Model>::reserve(int n) {
@@ -161,8 +202,16 @@ template <class Model> void JointEkf<Model>::reserve(int n) {
 }
 
 template <class Model>
-void JointEkf<Model>::predict(int robot, const Pose2& new_pose, const Eigen::Matrix3d& f, const Eigen::Matrix3d& q) {
+void JointEkf<Model>::predict(int robot, const Pose2& new_pose, const Eigen::Matrix3d& f_current, const Eigen::Matrix3d& q) {
   const int r = 3 * robot;
+  Eigen::Matrix3d f = f_current;
+  if (options_.first_estimate_jacobians) {
+    // the displacement from the last propagated pose instead of the updated one: the position
+    // terms of F then telescope along the trajectory, as the unobservable heading needs
+    f(0, 2) = -(new_pose.y - propagated_[robot].y());
+    f(1, 2) = new_pose.x - propagated_[robot].x();
+  }
+  propagated_[robot] << new_pose.x, new_pose.y, new_pose.theta;
   // rows of the robot: F P_r,: (covers the other robots and every landmark), then the columns by symmetry
   const Eigen::MatrixXd rows = f * P_.block(r, 0, 3, n_);
   P_.block(r, 0, 3, n_) = rows;
@@ -215,15 +264,16 @@ void JointEkf<Model>::individual_distances(int robot, const std::vector<Observat
   const Eigen::Matrix3d prr = P_.template block<3, 3>(r, r);
   for (int j = 0; j < m; ++j) {
     const int l = landmark_row(j);
-    const auto pred = Model::predict(xr, landmark(j));
+    const auto pred = predict_landmark(robot, xr, j);
+    if (!pred.valid) continue;
     const Eigen::Matrix<double, kK, kD> cross = pred.h_r * P_.template block<3, kD>(r, l) * pred.h_m.transpose();
     // S without R depends only on the pose and the landmark, so it is shared by every observation
     const Eigen::Matrix<double, kK, kK> s0 = pred.h_r * prr * pred.h_r.transpose() + cross + cross.transpose() +
                                              pred.h_m * P_.template block<kD, kD>(l, l) * pred.h_m.transpose();
     const double trace0 = s0.trace();
     for (int i = 0; i < q; ++i) {
-      const auto nu = Model::innovation(Model::measurement(obs[i]), pred.h);
-      const auto rc = Model::covariance(obs[i]);
+      const auto nu = model_.innovation(model_.measurement(obs[i]), pred.h);
+      const auto rc = model_.covariance(obs[i]);
       // D^2 >= |nu|^2 / lambda_max(S) >= |nu|^2 / trace(S)
       if (nu.squaredNorm() > bound * (trace0 + rc.trace())) continue;
       const Eigen::Matrix<double, kK, kK> s = s0 + rc;
@@ -242,8 +292,8 @@ void JointEkf<Model>::joint_innovation(int robot, const std::vector<Observation>
   std::vector<typename Model::Prediction> preds;
   preds.reserve(q);
   for (int a = 0; a < q; ++a) {
-    preds.push_back(Model::predict(xr, landmark(pairs[a].landmark)));
-    nu.template segment<kK>(kK * a) = Model::innovation(Model::measurement(obs[pairs[a].observation]), preds[a].h);
+    preds.push_back(predict_landmark(robot, xr, pairs[a].landmark));
+    nu.template segment<kK>(kK * a) = model_.innovation(model_.measurement(obs[pairs[a].observation]), preds[a].h);
   }
   if (b) {
     // B = P H^T from the robot and the landmark columns only
@@ -275,7 +325,7 @@ void JointEkf<Model>::joint_innovation(int robot, const std::vector<Observation>
       }
     }
   }
-  for (int a = 0; a < q; ++a) s.template block<kK, kK>(kK * a, kK * a) += Model::covariance(obs[pairs[a].observation]);
+  for (int a = 0; a < q; ++a) s.template block<kK, kK>(kK * a, kK * a) += model_.covariance(obs[pairs[a].observation]);
 }
 
 template <class Model>
@@ -302,6 +352,7 @@ typename JointEkf<Model>::AssociationResult JointEkf<Model>::associate(int robot
     std::vector<char> used(landmarks(), 0);
     for (int i = 0; i < q; ++i) {
       const auto it = by_true_id_.find(Model::landmark_id(obs[i]));
+      if (it != by_true_id_.end() && !predict_landmark(robot, pose_vector(robot), it->second).valid) continue;
       if (it == by_true_id_.end()) {
         // the same new id twice in one step: the first creates it, the second is left out
         bool seen_before = false;
@@ -318,6 +369,30 @@ typename JointEkf<Model>::AssociationResult JointEkf<Model>::associate(int robot
   const double new_gate = chi2_quantile(options_.new_landmark_quantile, kK);
   Eigen::MatrixXd d2;
   individual_distances(robot, obs, std::max(gate, new_gate), d2);
+  if (options_.association == Association::kAppearance) {
+    // descriptor distances where the geometry could pass (an observation or a landmark without
+    // a descriptor is compared by geometry alone)
+    Eigen::MatrixXd dd = Eigen::MatrixXd::Constant(q, landmarks(), std::numeric_limits<double>::infinity());
+    for (int i = 0; i < q; ++i) {
+      const Descriptor* od = Model::descriptor(obs[i]);
+      for (int j = 0; j < landmarks(); ++j) {
+        if (!std::isfinite(d2(i, j))) continue;
+        const Descriptor& ld = landmarks_[j].descriptor;
+        dd(i, j) = od && ld.size() > 0 ? descriptor_distance(*od, ld) : 0.0;
+      }
+    }
+    out.match = associate_appearance(d2, dd, gate, options_.descriptor_threshold,
+                                     options_.nearest_by == NearestBy::kDescriptor);
+    // new only when no landmark that looks the same lies within the new-landmark gate
+    for (int i = 0; i < q; ++i) {
+      if (out.match[i] >= 0) continue;
+      bool explained = false;
+      for (int j = 0; j < landmarks() && !explained; ++j)
+        explained = dd(i, j) < options_.descriptor_threshold && d2(i, j) <= new_gate;
+      out.is_new[i] = !explained;
+    }
+    return out;
+  }
   if (options_.association == Association::kNearestNeighbour) {
     out.match = associate_nearest_neighbour(d2, gate);
   } else {
@@ -341,13 +416,27 @@ EkfUpdateStats JointEkf<Model>::update(int robot, const std::vector<Observation>
   for (int i = 0; i < q; ++i)
     if (match[i] >= 0) pairs.push_back({i, match[i]});
   if (!pairs.empty()) stats = batch_update(robot, obs, pairs);
-  for (const auto& p : pairs) ++landmarks_[p.landmark].sightings;
+  for (const auto& p : pairs) {
+    LandmarkInfo& l = landmarks_[p.landmark];
+    ++l.sightings;
+    if (const Descriptor* d = Model::descriptor(obs[p.observation]); d && d->size() == l.descriptor.size()) {
+      ++l.descriptor_samples;
+      l.descriptor += (*d - l.descriptor) / l.descriptor_samples;
+    }
+    (l.true_id == Model::landmark_id(obs[p.observation]) ? stats.true_matches : stats.false_matches) += 1;
+  }
   for (int i = 0; i < q; ++i) {
     if (match[i] >= 0) continue;
-    if (is_new[i] && landmarks() < options_.max_landmarks) {
+    const bool held = by_true_id_.count(Model::landmark_id(obs[i])) > 0;
+    stats.missed_matches += held;
+    if (is_new[i] && Model::depth(obs[i]) > options_.max_new_depth) {
+      ++stats.rejected;
+    } else if (is_new[i] && landmarks() < options_.max_landmarks) {
+      stats.duplicates += held;
       add_landmark(robot, obs[i]);
       ++stats.new_landmarks;
     } else {
+      stats.capacity_rejected += is_new[i];
       ++stats.rejected;
     }
   }
@@ -403,18 +492,19 @@ template <class Model> void JointEkf<Model>::mirror_lower() {
 template <class Model> void JointEkf<Model>::add_landmark(int robot, const Observation& obs) {
   const int r = 3 * robot, l = n_;
   reserve(n_ + kD);
-  const auto inv = Model::inverse(pose_vector(robot), Model::measurement(obs));
+  const auto inv = model_.inverse(pose_vector(robot), model_.measurement(obs));
   // P_m,x = J_r P_r,x and P_mm = J_r P_rr J_r^T + J_z R J_z^T (reference 4.1)
   const Eigen::Matrix<double, kD, Eigen::Dynamic> cross = inv.j_r * P_.block(r, 0, 3, n_);
   n_ += kD;
   P_.block(l, 0, kD, l) = cross;
   P_.block(0, l, l, kD) = cross.transpose();
   LandmarkCovariance pmm = cross.template block<kD, 3>(0, r) * inv.j_r.transpose() +
-                           inv.j_z * Model::covariance(obs) * inv.j_z.transpose();
+                           inv.j_z * model_.covariance(obs) * inv.j_z.transpose();
   P_.template block<kD, kD>(l, l) = 0.5 * (pmm + pmm.transpose());
   x_.template segment<kD>(l) = inv.m;
   by_true_id_.emplace(Model::landmark_id(obs), landmarks());
-  landmarks_.push_back({Model::landmark_id(obs), 1});
+  const Descriptor* d = Model::descriptor(obs);
+  landmarks_.push_back({Model::landmark_id(obs), 1, inv.m, d ? *d : Descriptor(), d ? 1 : 0});
 }
 
 template <class Model> std::string JointEkf<Model>::health_problem() const {
@@ -437,7 +527,7 @@ template <class Model> std::string JointEkf<Model>::health_problem() const {
 
 // Both models are instantiated once, in joint_ekf.cpp: each file that uses the filter would
 // otherwise compile all of it again.
-extern template class JointEkf<StereoPointModel>;
+extern template class JointEkf<StereoModel>;
 extern template class JointEkf<RangeBearingModel>;
 
 }  // namespace explora

@@ -1,4 +1,5 @@
-// Landmark measurement models for the joint EKF (reference 4.1). A model gives, for a planar robot
+// Landmark measurement models for the joint EKF and the particle filter (reference 4.1). A model
+// is a value the filter holds (it may carry sensor parameters); it gives, for a planar robot
 // pose x_r = (x, y, theta) and a landmark m, the predicted measurement h and its Jacobians
 // H_r = dh/dx_r and H_m = dh/dm, the inverse model m = g(x_r, z) with J_r = dg/dx_r and
 // J_z = dg/dz, and the innovation z - h (which wraps angles where the model has them). The filter
@@ -6,6 +7,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <string>
 
 #include "explora/geometry.h"
 #include "explora/stereo_camera.h"
@@ -20,20 +22,33 @@ struct RangeBearingObservation {
   Eigen::Matrix2d covariance = Eigen::Matrix2d::Identity();  // (range, bearing)
 };
 
-/// A 3D point in the robot frame (x forward, y left, z up; the stereo camera's offset already
-/// added back), landmark = 3D world point. k = d = 3.
-struct StereoPointModel {
+/// A stereo landmark: a 3D world point. Two measurement spaces (k = d = 3):
+///  - kPoint: the back-projected 3D point in the robot frame (x forward, y left, z up; the
+///    camera's offset added back) with the covariance the camera linearised at the noisy pixels
+///    (the original tool's filter, reference 4.1);
+///  - kPixel: the (column, row, disparity) pixels themselves with the pixel noise the camera
+///    draws, so the noise is the Gaussian the simulator adds and the depth's nonlinearity is
+///    linearised at the estimate rather than at the noisy measurement (reference 4.1, end).
+/// A default-constructed model is the point model.
+struct StereoModel {
   static constexpr int kMeasurement = 3;  // k
   static constexpr int kLandmark = 3;     // d
   using Observation = StereoObservation;
   using Measurement = Eigen::Vector3d;
   using MeasurementCovariance = Eigen::Matrix3d;
   using LandmarkVector = Eigen::Vector3d;
+  enum class Space { kPoint, kPixel };
+
+  StereoModel() = default;
+  /// The pixel noise is that of the camera's draws: the variance of a normal truncated at
+  /// camera.truncate_sigmas.
+  StereoModel(Space space, const CameraConfig& camera);
 
   struct Prediction {
     Measurement h;
     Eigen::Matrix<double, 3, 3> h_r;  // dh/dx_r
     Eigen::Matrix<double, 3, 3> h_m;  // dh/dm
+    bool valid = true;                // false when the point lies behind the camera (pixel space)
   };
   struct Inverse {
     LandmarkVector m;
@@ -41,17 +56,38 @@ struct StereoPointModel {
     Eigen::Matrix<double, 3, 3> j_z;  // dm/dz
   };
 
-  static Prediction predict(const Eigen::Vector3d& pose, const LandmarkVector& m);
-  static Inverse inverse(const Eigen::Vector3d& pose, const Measurement& z);
+  Prediction predict(const Eigen::Vector3d& pose, const LandmarkVector& m) const;
+  /// h at (pose, m), the Jacobians of the robot-frame point at the linearisation point
+  /// (pose_lin, m_lin) (first-estimate Jacobians, Huang, Mourikis and Roumeliotis 2008), times the
+  /// projection's Jacobian at (pose, m), which leaves the observability of the heading alone.
+  Prediction predict_linearised(const Eigen::Vector3d& pose, const LandmarkVector& m, const Eigen::Vector3d& pose_lin,
+                                const LandmarkVector& m_lin) const;
+  Inverse inverse(const Eigen::Vector3d& pose, const Measurement& z) const;
   static Measurement innovation(const Measurement& z, const Measurement& h) { return z - h; }
 
   static int landmark_id(const Observation& o) { return o.landmark_id; }
-  static Measurement measurement(const Observation& o) { return o.point; }
-  static MeasurementCovariance covariance(const Observation& o) { return o.covariance; }
+  static const Descriptor* descriptor(const Observation& o) { return o.descriptor.size() ? &o.descriptor : nullptr; }
+  /// How far ahead the observed point lies (m): its back-projected forward distance.
+  static double depth(const Observation& o) { return o.point.x(); }
+  Measurement measurement(const Observation& o) const { return space == Space::kPixel ? o.pixel : o.point; }
+  MeasurementCovariance covariance(const Observation& o) const {
+    return space == Space::kPixel ? pixel_covariance : o.covariance;
+  }
   /// The landmark as a 3D point (for the team estimate).
   static Eigen::Vector3d to_point(const LandmarkVector& m) { return m; }
   static Eigen::Matrix3d to_point_covariance(const Eigen::Matrix3d& c) { return c; }
+
+  Space space = Space::kPoint;
+  CameraConfig camera;
+  Eigen::Matrix3d pixel_covariance = Eigen::Matrix3d::Identity();
+
+ private:
+  Prediction project(const Eigen::Vector3d& pose, const LandmarkVector& m, const Eigen::Matrix3d& point_h_r,
+                     const Eigen::Matrix3d& point_h_m) const;
 };
+
+/// The stereo model of a configured measurement space ("pixel" or "point", validated) and camera.
+StereoModel stereo_model(const std::string& measurement_space, const CameraConfig& camera);
 
 /// Range and bearing of a 2D landmark from the robot centre; landmark = world (x, y). k = d = 2.
 struct RangeBearingModel {
@@ -66,6 +102,7 @@ struct RangeBearingModel {
     Measurement h;
     Eigen::Matrix<double, 2, 3> h_r;
     Eigen::Matrix<double, 2, 2> h_m;
+    bool valid = true;
   };
   struct Inverse {
     LandmarkVector m;
@@ -74,12 +111,17 @@ struct RangeBearingModel {
   };
 
   static Prediction predict(const Eigen::Vector3d& pose, const LandmarkVector& m);
+  /// h at (pose, m), both Jacobians at (pose_lin, m_lin) (first-estimate Jacobians)
+  static Prediction predict_linearised(const Eigen::Vector3d& pose, const LandmarkVector& m,
+                                       const Eigen::Vector3d& pose_lin, const LandmarkVector& m_lin);
   static Inverse inverse(const Eigen::Vector3d& pose, const Measurement& z);
   static Measurement innovation(const Measurement& z, const Measurement& h) {
     return {z.x() - h.x(), wrap_angle(z.y() - h.y())};
   }
 
   static int landmark_id(const Observation& o) { return o.landmark_id; }
+  static const Descriptor* descriptor(const Observation&) { return nullptr; }  // barcodes are ids
+  static double depth(const Observation& o) { return o.range; }
   static Measurement measurement(const Observation& o) { return {o.range, o.bearing}; }
   static MeasurementCovariance covariance(const Observation& o) { return o.covariance; }
   /// The landmark on the floor (z = 0), with zero height variance.

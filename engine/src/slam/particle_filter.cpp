@@ -4,7 +4,7 @@
 
 namespace explora {
 
-template class FastSlam<StereoPointModel>;
+template class FastSlam<StereoModel>;
 template class FastSlam<RangeBearingModel>;
 
 }  // namespace explora

@@ -23,6 +23,7 @@
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
+#include <utility>
 #include <vector>
 
 #include "explora/geometry.h"
@@ -49,6 +50,8 @@ struct FastSlamOptions {
   double gate_quantile = 0.99;            // matching gate on the squared Mahalanobis distance
   double new_landmark_quantile = 0.9999;  // farther than this from every landmark: a new one
   PfEstimate estimate = PfEstimate::kMean;
+  double proposal_inflation = 1.0;  // factor on the motion noise covariance the proposal draws from
+  double roughening = 0.0;          // jitter after resampling, in standard deviations of the cloud
 };
 
 /// A draw from N(mean, covariance) for a positive semi-definite 3 x 3 covariance (a Cholesky
@@ -83,7 +86,8 @@ template <class Model> class FastSlam {
   using LandmarkVector = Eigen::Matrix<double, kD, 1>;
   using LandmarkCovariance = Eigen::Matrix<double, kD, kD>;
 
-  FastSlam(FastSlamOptions options, std::uint64_t seed) : options_(options), rng_(seed) {}
+  FastSlam(FastSlamOptions options, std::uint64_t seed, Model model = {})
+      : options_(options), model_(std::move(model)), rng_(seed) {}
 
   /// Every particle at the known start poses with no pose uncertainty (this fixes the global
   /// frame), empty maps, uniform weights.
@@ -157,6 +161,7 @@ template <class Model> class FastSlam {
   Eigen::Vector3d centre(int robot) const;
 
   FastSlamOptions options_;
+  Model model_;
   Rng rng_;
   int robots_ = 0;
   std::vector<Eigen::Vector3d> pose_;     // particles x robots: the pose (or pending mean)
@@ -183,6 +188,8 @@ template <class Model> class FastSlam {
   std::vector<Map> maps_next_;
   std::vector<double> score_next_;
   double gate_ = 0.0, new_gate_ = 0.0;
+
+  void roughen();
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -223,7 +230,7 @@ void FastSlam<Model>::predict(int robot, const OdometryIncrement& inc, const Odo
     // d(pose)/d(rot1, trans, rot2)
     Eigen::Matrix3d g;
     g << -t * sn, c, 0.0, t * c, sn, 0.0, 1.0, 0.0, 1.0;
-    const Eigen::Matrix3d q = g * var.asDiagonal() * g.transpose();
+    const Eigen::Matrix3d q = options_.proposal_inflation * (g * var.asDiagonal() * g.transpose());
     s = f * s * f.transpose() + q;
     x << x.x() + t * c, x.y() + t * sn, wrap_angle(x.z() + inc.rot1 + inc.rot2);
   }
@@ -239,7 +246,7 @@ void FastSlam<Model>::predict_velocity(int robot, double v, double w, double dt,
     f << 1.0, 0.0, -v * dt * sn, 0.0, 1.0, v * dt * c, 0.0, 0.0, 1.0;
     Eigen::Matrix<double, 3, 2> g;
     g << dt * c, -0.5 * v * dt * dt * sn, dt * sn, 0.5 * v * dt * dt * c, 0.0, dt;
-    s = f * s * f.transpose() + g * vw_covariance * g.transpose();
+    s = f * s * f.transpose() + options_.proposal_inflation * (g * vw_covariance * g.transpose());
     const Pose2 next = unicycle_step({x.x(), x.y(), x.z()}, v, w, dt);
     x << next.x, next.y, next.theta;
   }
@@ -252,7 +259,7 @@ int FastSlam<Model>::match_ml(const Map& m, const Eigen::Vector3d& x, const Eige
   if (m.size() == 0) return -1;
   // first-order world-frame spread of the observed point; candidates more than sqrt(2) times the
   // larger gate's distance away (in that metric) are skipped without the exact distance
-  const auto inv = Model::inverse(x, z_[i]);
+  const auto inv = model_.inverse(x, z_[i]);
   const double spread = (inv.j_r * sx * inv.j_r.transpose()).trace() + (inv.j_z * r_[i] * inv.j_z.transpose()).trace();
   const double bound = 2.0 * std::max(gate_, new_gate_);
   int best = -1;
@@ -267,11 +274,12 @@ int FastSlam<Model>::match_ml(const Map& m, const Eigen::Vector3d& x, const Eige
       const int j = b * Map::kBlock + k;
       bool used = false;
       for (const Pairing& pr : pairs_) used = used || pr.landmark == j;
-      const auto pred = Model::predict(x, l.mean);
+      const auto pred = model_.predict(x, l.mean);
+      if (!pred.valid) continue;
       const Eigen::Matrix<double, kK, kK> s =
           pred.h_r * sx * pred.h_r.transpose() + pred.h_m * l.covariance * pred.h_m.transpose() + r_[i];
       const Eigen::LLT<Eigen::Matrix<double, kK, kK>> llt(s);
-      const auto nu = Model::innovation(z_[i], pred.h);
+      const auto nu = model_.innovation(z_[i], pred.h);
       const double d2 = nu.dot(llt.solve(nu));
       min_d2 = std::min(min_d2, d2);
       if (used || d2 >= gate_) continue;
@@ -313,6 +321,8 @@ void FastSlam<Model>::update_particle(int p, int robot, const std::vector<Observ
       j = match_ml(map, x, sx, i, min_d2);
       is_new = j < 0 && min_d2 > new_gate_;
     }
+    // a landmark behind the camera (pixel space) cannot explain the observation
+    if (j >= 0 && !model_.predict(x, map[j].mean).valid) j = -1;
     if (j < 0) {
       // an unexplained observation has the density at the new-landmark gate
       lw += log_p0_[i];
@@ -323,11 +333,11 @@ void FastSlam<Model>::update_particle(int p, int robot, const std::vector<Observ
       continue;
     }
     const MapLandmark<kD>& l = map[j];
-    const auto pred = Model::predict(x, l.mean);
+    const auto pred = model_.predict(x, l.mean);
     const Eigen::Matrix<double, kK, kK> s =
         pred.h_r * sx * pred.h_r.transpose() + pred.h_m * l.covariance * pred.h_m.transpose() + r_[i];
     const Eigen::LLT<Eigen::Matrix<double, kK, kK>> llt(s);
-    const Eigen::Matrix<double, kK, 1> nu = Model::innovation(z_[i], pred.h);
+    const Eigen::Matrix<double, kK, 1> nu = model_.innovation(z_[i], pred.h);
     const double d2 = nu.dot(llt.solve(nu));
     double log_det = 0.0;
     for (int a = 0; a < kK; ++a) log_det += 2.0 * std::log(llt.matrixL()(a, a));
@@ -349,12 +359,12 @@ void FastSlam<Model>::update_particle(int p, int robot, const std::vector<Observ
   // the landmark EKFs, at the drawn pose
   for (const Pairing& pr : pairs_) {
     const MapLandmark<kD>& l = map[pr.landmark];
-    const auto pred = Model::predict(x, l.mean);
+    const auto pred = model_.predict(x, l.mean);
     const Eigen::Matrix<double, kD, kK> b = l.covariance * pred.h_m.transpose();
     const Eigen::Matrix<double, kK, kK> s = pred.h_m * b + r_[pr.observation];
     const Eigen::LLT<Eigen::Matrix<double, kK, kK>> llt(s);
     const Eigen::Matrix<double, kD, kK> k = llt.solve(b.transpose()).transpose();
-    const LandmarkVector mean = l.mean + k * Model::innovation(z_[pr.observation], pred.h);
+    const LandmarkVector mean = l.mean + k * model_.innovation(z_[pr.observation], pred.h);
     const LandmarkCovariance updated = l.covariance - k * b.transpose();
     const LandmarkCovariance cov = 0.5 * (updated + updated.transpose());  // not in place: that would alias
     if (problem_.empty())
@@ -363,7 +373,7 @@ void FastSlam<Model>::update_particle(int p, int robot, const std::vector<Observ
     map.set(pr.landmark, mean, cov);
   }
   for (int i : new_obs_) {
-    const auto inv = Model::inverse(x, z_[i]);
+    const auto inv = model_.inverse(x, z_[i]);
     MapLandmark<kD> l;
     l.mean = inv.m;
     const LandmarkCovariance c = inv.j_z * r_[i] * inv.j_z.transpose();
@@ -385,8 +395,8 @@ SlamStepStats FastSlam<Model>::update(int robot, const std::vector<Observation>&
   r_.resize(q);
   log_p0_.resize(q);
   for (int i = 0; i < q; ++i) {
-    z_[i] = Model::measurement(obs[i]);
-    r_[i] = Model::covariance(obs[i]);
+    z_[i] = model_.measurement(obs[i]);
+    r_[i] = model_.covariance(obs[i]);
     const Eigen::LLT<typename Model::MeasurementCovariance> llt(r_[i]);
     double log_det = 0.0;
     for (int a = 0; a < kK; ++a) log_det += 2.0 * std::log(llt.matrixL()(a, a));
@@ -454,8 +464,36 @@ template <class Model> bool FastSlam<Model>::resample_if_needed() {
   for (Map& old : maps_next_) old.clear();
   std::fill(log_w_.begin(), log_w_.end(), 0.0);
   std::fill(weights_.begin(), weights_.end(), 1.0 / m);
+  if (options_.roughening > 0.0) roughen();
   ++resamplings_;
   return true;
+}
+
+template <class Model> void FastSlam<Model>::roughen() {
+  // resampling copies poses, so the cloud loses spread; a jitter of a fraction of each axis'
+  // spread (Gordon, Salmond and Smith 1993) gives some back
+  const int m = options_.particles;
+  for (int r = 0; r < robots_; ++r) {
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    const Eigen::Vector3d ref = pose_[index(0, r)];
+    for (int p = 0; p < m; ++p) {
+      Eigen::Vector3d d = pose_[index(p, r)] - ref;
+      d.z() = wrap_angle(d.z());
+      mean += d / m;
+    }
+    Eigen::Vector3d var = Eigen::Vector3d::Zero();
+    for (int p = 0; p < m; ++p) {
+      Eigen::Vector3d d = pose_[index(p, r)] - ref - mean;
+      d.z() = wrap_angle(d.z());
+      var += d.cwiseAbs2() / m;
+    }
+    const Eigen::Vector3d sd = options_.roughening * var.cwiseSqrt();
+    for (int p = 0; p < m; ++p) {
+      Eigen::Vector3d& x = pose_[index(p, r)];
+      x += Eigen::Vector3d(sd.x() * rng_.normal(), sd.y() * rng_.normal(), sd.z() * rng_.normal());
+      x.z() = wrap_angle(x.z());
+    }
+  }
 }
 
 template <class Model> int FastSlam<Model>::best_particle() const {
@@ -543,7 +581,7 @@ template <class Model> std::size_t FastSlam<Model>::memory_bytes() const {
 }
 
 // Both models are instantiated once, in particle_filter.cpp (see joint_ekf.h).
-extern template class FastSlam<StereoPointModel>;
+extern template class FastSlam<StereoModel>;
 extern template class FastSlam<RangeBearingModel>;
 
 }  // namespace explora

@@ -35,10 +35,29 @@ TEST(DataAssociation, NearestNeighbourPairsEachSideOnce) {
   EXPECT_EQ(m, (std::vector<int>{1, 0, -1}));
 }
 
+TEST(DataAssociation, AppearanceNeedsBothTheGateAndTheDescriptor) {
+  const double inf = std::numeric_limits<double>::infinity();
+  Eigen::MatrixXd d2(3, 3), dd(3, 3);
+  d2 << 0.5, 2.0, inf,  //
+      1.0, 9.0, inf,    //
+      inf, 30.0, 0.1;
+  dd << 0.9, 0.1, inf,  //
+      0.0, 0.3, inf,    //
+      inf, 0.0, 0.7;
+  // by descriptor: obs 1 takes landmark 0 (0.0), obs 0 takes landmark 1 (0.1); obs 2's only
+  // gated candidate looks different (0.7 >= 0.5) and landmark 1 is outside its gate
+  EXPECT_EQ(associate_appearance(d2, dd, 11.345, 0.5, true), (std::vector<int>{1, 0, -1}));
+  // by Mahalanobis distance among the look-alikes: obs 0 takes landmark 1 only if 0 is not
+  // a candidate; 0 looks different (0.9), so the result is the same
+  EXPECT_EQ(associate_appearance(d2, dd, 11.345, 0.5, false), (std::vector<int>{1, 0, -1}));
+  // a loose descriptor threshold lets the geometry decide
+  EXPECT_EQ(associate_appearance(d2, dd, 11.345, 1.0, false), (std::vector<int>{0, 1, 2}));
+}
+
 // a robot whose lateral position is uncertain sees two close, well-known landmarks; its true
 // pose is 0.3 m to the right of the estimate, so both observations shift by +0.3 m in y
 struct Ambiguity {
-  JointEkf<StereoPointModel> ekf;
+  JointEkf<StereoModel> ekf;
   std::vector<StereoObservation> obs;
   explicit Ambiguity(Association a) : ekf(JointEkfOptions{a, 0.99, 0.9999, 1, 100, true}) {
     ekf.initialize({Pose2{0, 0, 0}});

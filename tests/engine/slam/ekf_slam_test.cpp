@@ -34,7 +34,7 @@ template <int Cols, class F> Eigen::Matrix<double, 3, Cols> numeric_jacobian(F f
 
 TEST(EkfSlam, PredictionPropagatesWithTheMotionJacobians) {
   OdometryConfig noise;
-  JointEkf<StereoPointModel> ekf;
+  JointEkf<StereoModel> ekf;
   ekf.initialize({Pose2{0.5, -1.0, 0.3}});
   const OdometryIncrement a{0.2, 0.5, -0.1}, b{-0.4, 0.3, 0.25};
   ekf.predict(0, a, noise);
@@ -70,7 +70,7 @@ TEST(EkfSlam, OneLandmarkUpdateMatchesHandComputation) {
   noise.alpha2 = 0.1;
   noise.alpha3 = 0.2;
   noise.alpha4 = 0.0;
-  JointEkf<StereoPointModel> ekf(JointEkfOptions{Association::kKnown, 0.99, 0.9999, 1, 10, true});
+  JointEkf<StereoModel> ekf(JointEkfOptions{Association::kKnown, 0.99, 0.9999, 1, 10, true});
   ekf.initialize({Pose2{0, 0, 0}});
   // 1 m straight ahead: sd = (0.1, 0.2, 0.1), G = [0 1 0; 1 0 0; 1 0 1], so P_rr = G Q G^T
   ekf.predict(0, OdometryIncrement{0.0, 1.0, 0.0}, noise);
@@ -137,7 +137,7 @@ struct LoopSim {
     const Eigen::Matrix3d l = r.llt().matrixL();
     std::vector<StereoObservation> out;
     for (int i = 0; i < static_cast<int>(landmarks.size()); ++i) {
-      const auto p = StereoPointModel::predict(vec(truth), landmarks[i]).h;
+      const auto p = StereoModel{}.predict(vec(truth), landmarks[i]).h;
       if (p.head<2>().norm() > 5.0) continue;
       out.push_back({i, p + l * Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal()), r});
     }
@@ -155,7 +155,7 @@ TEST(EkfSlam, AveragePoseNeesInsideChiSquareBounds) {
   for (int run = 0; run < kRuns; ++run) {
     Rng odo = Rng::stream(1000 + run, StreamKind::kOdometry, 0);
     Rng cam = Rng::stream(1000 + run, StreamKind::kCamera, 0);
-    JointEkf<StereoPointModel> ekf(JointEkfOptions{Association::kKnown, 0.99, 0.9999, 1, 100, true});
+    JointEkf<StereoModel> ekf(JointEkfOptions{Association::kKnown, 0.99, 0.9999, 1, 100, true});
     Pose2 truth{0, 0, 0};
     ekf.initialize({truth});
     for (int k = 0; k < LoopSim::kSteps; ++k) {
@@ -237,7 +237,7 @@ TEST(EkfSlam, TentativeLandmarksAreNotExported) {
 }
 
 TEST(EkfSlam, AmbiguousObservationsAreRejected) {
-  JointEkf<StereoPointModel> ekf;
+  JointEkf<StereoModel> ekf;
   ekf.initialize({Pose2{0, 0, 0}});
   const Eigen::Matrix3d r = 0.01 * Eigen::Matrix3d::Identity();
   ekf.update(0, {{0, {2.0, 0.0, 0.5}, r}});

@@ -53,12 +53,12 @@ TEST_P(LinearGaussian, CloudConvergesToTheKalmanPosterior) {
   scene.landmarks = {{2, 1, 1}, {3, -1, 0.5}, {1, 2.5, 1.5}, {4, 0.5, 1}};
   JointEkfOptions eo;
   eo.association = Association::kKnown;
-  JointEkf<StereoPointModel> ekf(eo);
+  JointEkf<StereoModel> ekf(eo);
   FastSlamOptions po;
   po.particles = kParticles;
   po.proposal = GetParam();
   po.association = PfAssociation::kKnown;
-  FastSlam<StereoPointModel> pf(po, 7);
+  FastSlam<StereoModel> pf(po, 7);
   ekf.initialize({scene.truth});
   pf.initialize({scene.truth});
   Rng odo(3);
@@ -124,7 +124,7 @@ TEST(FastSlam, InformedProposalKeepsMoreEffectiveParticles) {
     po.particles = 500;
     po.proposal = v == 0 ? PfProposal::kFastSlam1 : PfProposal::kFastSlam2;
     po.association = PfAssociation::kKnown;
-    FastSlam<StereoPointModel> pf(po, 9);
+    FastSlam<StereoModel> pf(po, 9);
     pf.initialize({scene.truth});
     pf.update(0, {scene.observe(0, r), scene.observe(1, r)});
     pf.predict(0, {0.0, 0.5, 0.0}, noise);
@@ -144,7 +144,7 @@ TEST(FastSlam, MaximumLikelihoodFindsTheKnownMap) {
   for (int i = 0; i < 12; ++i) scene.landmarks.emplace_back(2.0 * (i % 4), 2.0 * (i / 4) - 2.0, 1.0);
   FastSlamOptions po;
   po.particles = 50;
-  FastSlam<StereoPointModel> pf(po, 4);
+  FastSlam<StereoModel> pf(po, 4);
   pf.initialize({scene.truth});
   for (int k = 0; k < 20; ++k) {
     const OdometryIncrement inc{0.05, 0.3, 0.0};
@@ -175,7 +175,7 @@ TEST(FastSlam, ResampledSiblingsShareMapBlocksUntilWritten) {
   po.proposal = PfProposal::kFastSlam1;  // the drawn poses differ, so the weights do
   po.association = PfAssociation::kKnown;
   po.resample_threshold = 1.0;  // resample whenever ESS < M
-  FastSlam<StereoPointModel> pf(po, 2);
+  FastSlam<StereoModel> pf(po, 2);
   Scene scene;
   for (int i = 0; i < 64; ++i) scene.landmarks.emplace_back(1.0 + 0.1 * i, 0.05 * i, 1.0);
   const Eigen::Matrix3d sharp = 1e-4 * Eigen::Matrix3d::Identity();
