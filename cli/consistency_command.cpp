@@ -49,6 +49,8 @@ int run(const ConsistencyCommandOptions& o) {
     j["steps"] = r.steps;
     j["band"] = {r.band_lo, r.band_hi};
     j["fraction_in_band"] = r.fraction_in_band;
+    j["fraction_above_band"] = r.fraction_above_band;
+    j["fraction_below_band"] = r.fraction_below_band;
     j["nees_mean"] = r.nees_mean;
     j["single_run_in_bounds"] = r.single_run_in_bounds;
     j["normalised_error_mean"] = {r.normalised_error_mean.x(), r.normalised_error_mean.y(), r.normalised_error_mean.z()};
@@ -60,8 +62,10 @@ int run(const ConsistencyCommandOptions& o) {
   } else {
     std::cout << fmt::format("{} robot(s) on {}, slam {}, {} runs of {} steps ({:.0f} s simulated)\n", r.robots,
                              scenario.name, config.slam.backend, r.runs, r.steps, r.steps * config.simulation.dt);
-    std::cout << fmt::format("  run-averaged pose NEES in its 95 % band [{:.3f}, {:.3f}] on {:.1f} % of robot-steps\n",
-                             r.band_lo, r.band_hi, 100.0 * r.fraction_in_band);
+    std::cout << fmt::format("  run-averaged pose NEES in its 95 % band [{:.3f}, {:.3f}] on {:.1f} % of robot-steps "
+                             "({:.1f} % above: overconfident, {:.1f} % below)\n",
+                             r.band_lo, r.band_hi, 100.0 * r.fraction_in_band, 100.0 * r.fraction_above_band,
+                             100.0 * r.fraction_below_band);
     std::cout << fmt::format("  mean pose NEES {:.3f} (3 when consistent); single runs in the chi2(3) bounds {:.1f} %\n",
                              r.nees_mean, 100.0 * r.single_run_in_bounds);
     std::cout << fmt::format("  error / sigma (x, y, theta): mean {:+.2f} {:+.2f} {:+.2f}, rms {:.2f} {:.2f} {:.2f}\n",

@@ -40,6 +40,11 @@ void print_summary(const TrialInfo& info, const TrialResult& result, const std::
     std::cout << fmt::format("  map error       rms {} m, mean {} m, mrxt {}; ATE rms {} m; landmarks {}\n",
                              number(m.map_error_rms_m), number(m.map_error_mean_m), number(m.map_error_mrxt),
                              number(m.ate_rms_m), m.landmarks_mapped);
+  if (info.slam != "none")
+    std::cout << fmt::format("  consistency     pose NEES mean {} (3 when consistent), {} of robot-steps in the 95 % bounds; "
+                             "association precision {}, recall {}\n",
+                             number(m.nees_mean), number(m.nees_in_bounds_fraction), number(m.association_precision),
+                             number(m.association_recall));
 }
 
 int run(const RunOptions& o) {
@@ -74,11 +79,19 @@ int run(const RunOptions& o) {
     result.metrics.map_error_mrxt = num("map_error_mrxt");
     result.metrics.ate_rms_m = num("ate_rms_m");
     result.metrics.landmarks_mapped = static_cast<int>(num("landmarks_mapped"));
+    if (j.contains("landmarks_rejected_full")) result.metrics.landmarks_rejected_full = j["landmarks_rejected_full"].get<long>();
+    result.metrics.nees_mean = num("nees_mean");
+    result.metrics.nees_in_bounds_fraction = num("nees_in_bounds_fraction");
+    result.metrics.association_precision = num("association_precision");
+    result.metrics.association_recall = num("association_recall");
     from_store = true;
   } else {
     auto recorder = store->make_recorder();
     result = trial.run(recorder.get());
   }
+  if (result.metrics.landmarks_rejected_full > 0)
+    std::cerr << fmt::format("warning: the map was full: {} new landmarks were refused (slam.{}.max_landmarks)\n",
+                             result.metrics.landmarks_rejected_full, info.slam);
   if (o.json) {
     nlohmann::ordered_json j;
     j["trial_id"] = info.trial_id;

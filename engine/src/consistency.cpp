@@ -214,14 +214,19 @@ ConsistencyResult run_consistency(const Scenario& scenario, const TrialConfig& c
     landmark_sum += run.landmark_nees_sum;
     landmark_count += run.landmark_count;
   }
-  long defined = 0, inside = 0;
+  long defined = 0, inside = 0, above = 0;
   for (double& v : res.mean_nees) {
     v /= options.runs;  // NaN stays NaN: a step some run could not score is not scored
     if (std::isnan(v)) continue;
     ++defined;
     inside += v >= res.band_lo && v <= res.band_hi;
+    above += v > res.band_hi;
   }
-  res.fraction_in_band = defined ? static_cast<double>(inside) / static_cast<double>(defined) : 0.0;
+  if (defined) {
+    res.fraction_in_band = static_cast<double>(inside) / static_cast<double>(defined);
+    res.fraction_above_band = static_cast<double>(above) / static_cast<double>(defined);
+    res.fraction_below_band = 1.0 - res.fraction_in_band - res.fraction_above_band;
+  }
   res.nees_mean = nees_count ? nees_sum / static_cast<double>(nees_count) : 0.0;
   res.single_run_in_bounds = nees_count ? static_cast<double>(in_bounds) / static_cast<double>(nees_count) : 0.0;
   if (nees_count) {

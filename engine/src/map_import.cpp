@@ -190,7 +190,12 @@ MapImport import_map_text(const std::string& text, const std::string& path) {
                      num(w.numbers[3]), w.key);
   }
   if (!feats.empty()) {
-    // the descriptor is the tool's landmark identity; the listed order gives explora's ids
+    // the descriptor is the tool's landmark identity; the listed order gives explora's ids, and
+    // appearance.descriptors=index makes each landmark's descriptor its id, as the tool does
+    if (descriptor > 0)
+      out.warnings.push_back(fmt::format(
+          "{}: the {} FEAT descriptor(s) are replaced by each landmark's index (appearance.descriptors=index), as the "
+          "original tool does on loading; the values stay in comments", path, feats.size()));
     y += "landmarks:\n  points:\n";
     for (const Entry& f : feats) {
       std::string d;

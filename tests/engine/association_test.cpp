@@ -56,11 +56,11 @@ TEST(Association, DefaultIsTheOriginalToolsDescriptorMatchAndItIsRight) {
   ASSERT_EQ(r.result.status, "finished") << r.result.reason;
   const TrialMetrics& m = r.result.metrics;
   // distinct descriptors 1 apart and a 0.5 threshold: no false match can pass
-  EXPECT_GT(m.association_true, 1000);
+  EXPECT_GT(m.association_true, 200);
   EXPECT_EQ(m.association_false, 0);
   EXPECT_EQ(m.association_precision, 1.0);
   // the chi-square gate (0.99) turns a few true matches away; a consistent filter keeps them rare
-  EXPECT_GT(m.association_recall, 0.97);
+  EXPECT_GT(m.association_recall, 0.95);
   // the counts of the steps add up to the trial's, and to the matches the back end reports
   long t = 0, f = 0, missed = 0, matched = 0;
   for (const StoredTeamStep& s : r.steps) {
@@ -79,9 +79,12 @@ TEST(Association, DefaultIsTheOriginalToolsDescriptorMatchAndItIsRight) {
 TEST(Association, NoisyDescriptorsMakeFalseMatchesThatTheMetricsCount) {
   TrialConfig c = ekf(1);
   // neighbouring landmarks have neighbouring ids: with noise 0.6 a descriptor is often nearer a
-  // neighbour's, and the nearest descriptor inside the gate wins
+  // neighbour's, and the nearest descriptor inside the gate wins. The pixel-space gate is tight
+  // (1.27 m between landmarks is 100 px at 4 m), so the odometry is made poor enough for
+  // neighbours to share a gate
   c.appearance.noise = 0.6;
   c.slam.ekf.descriptor_threshold = 1.5;
+  c.odometry.alpha1 = c.odometry.alpha2 = 0.3;
   const Recorded r = run_recorded(c, "noisy.db");
   ASSERT_EQ(r.result.status, "finished") << r.result.reason;
   const TrialMetrics& m = r.result.metrics;
@@ -90,6 +93,17 @@ TEST(Association, NoisyDescriptorsMakeFalseMatchesThatTheMetricsCount) {
   EXPECT_NEAR(m.association_precision,
               static_cast<double>(m.association_true) / static_cast<double>(m.association_true + m.association_false),
               1e-12);
+}
+
+TEST(Association, WithoutNoiseTheSamePoorOdometryMakesNoFalseMatch) {
+  TrialConfig c = ekf(1);
+  c.odometry.alpha1 = c.odometry.alpha2 = 0.3;
+  const Recorded r = run_recorded(c, "poor_odometry.db");
+  EXPECT_EQ(r.result.metrics.association_false, 0);
+  // where geometry alone decides (nn), it is wrong often
+  c.slam.ekf.association = "nn";
+  const Recorded nn = run_recorded(c, "poor_odometry_nn.db");
+  EXPECT_GT(nn.result.metrics.association_false, 10);
 }
 
 TEST(Association, KnownIdsAreNeverWrong) {

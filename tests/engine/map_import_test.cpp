@@ -49,6 +49,8 @@ TEST(MapImport, WallsFeaturesStartsAndCountsAreHonoured) {
   EXPECT_TRUE(warned("1 FEAT line(s) beyond NUMFEATURES = 4"));
   EXPECT_TRUE(warned("'BOGUS'"));
   EXPECT_TRUE(warned("'GRIDMAP'"));
+  // the original tool reads descriptors as identities; the import says it does the same
+  EXPECT_TRUE(warned("descriptor(s) are replaced by each landmark's index"));
 }
 
 TEST(MapImport, SettingsBecomeScenarioDefaults) {

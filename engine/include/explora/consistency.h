@@ -40,6 +40,8 @@ struct ConsistencyResult {
   // NaN where some run had no invertible covariance (the known start)
   std::vector<double> mean_nees;
   double fraction_in_band = 0;  // of the robot-steps with a defined average
+  double fraction_above_band = 0;  // overconfident steps: the average above the band
+  double fraction_below_band = 0;  // underconfident steps: below the band
   double nees_mean = 0;         // over every run, robot and step
   double single_run_in_bounds = 0;  // fraction of run-robot-steps inside the 95 % chi2(3) bounds
   // the error of each pose axis divided by its standard deviation, over every run, robot and step:

@@ -53,6 +53,11 @@ struct CameraConfig {
 /// they back-project to in the ROBOT frame (x forward, y left, z up, origin at the robot centre
 /// on the floor) with its covariance from the back-projection Jacobian at those pixels.
 struct StereoObservation {
+  StereoObservation() = default;
+  /// A point observation alone (no pixels, no descriptor), as hand-made data has it.
+  StereoObservation(int id, const Eigen::Vector3d& point_in, const Eigen::Matrix3d& covariance_in)
+      : landmark_id(id), point(point_in), covariance(covariance_in) {}
+
   int landmark_id = -1;  // true identity, for back ends that use known association and for metrics
   Eigen::Vector3d point = Eigen::Vector3d::Zero();
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();

@@ -492,7 +492,13 @@ template <class Model> void JointEkf<Model>::mirror_lower() {
 template <class Model> void JointEkf<Model>::add_landmark(int robot, const Observation& obs) {
   const int r = 3 * robot, l = n_;
   reserve(n_ + kD);
-  const auto inv = model_.inverse(pose_vector(robot), model_.measurement(obs));
+  auto inv = model_.inverse(pose_vector(robot), model_.measurement(obs));
+  if (options_.first_estimate_jacobians) {
+    // the heading column at the propagated pose, as the later first-estimate Jacobians of this
+    // landmark will have it, so the unobservable heading stays unobservable through the augmentation
+    inv.j_r(0, 2) = -(inv.m.y() - propagated_[robot].y());
+    inv.j_r(1, 2) = inv.m.x() - propagated_[robot].x();
+  }
   // P_m,x = J_r P_r,x and P_mm = J_r P_rr J_r^T + J_z R J_z^T (reference 4.1)
   const Eigen::Matrix<double, kD, Eigen::Dynamic> cross = inv.j_r * P_.block(r, 0, 3, n_);
   n_ += kD;

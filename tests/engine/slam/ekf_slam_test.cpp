@@ -185,7 +185,9 @@ TEST(EkfSlam, CovarianceStaysSymmetricPositiveSemidefinite) {
   const LoopSim sim;
   // two robots on the same circle, half a turn apart, with nearest-neighbour association
   EkfConfig config;
-  EkfSlam slam(config, sim.noise);
+  config.association = "nn";
+  config.measurement_space = "point";  // the simulation below draws points, not pixels
+  EkfSlam slam(config, sim.noise, CameraConfig{});
   std::vector<Pose2> truth = {{0, 0, 0}, apply_increment({0, 0, 0}, {0, 0, 0})};
   for (int k = 0; k < 31; ++k) truth[1] = apply_increment(truth[1], {0.05, 0.2, 0.05});
   slam.initialize(truth);
@@ -219,7 +221,8 @@ TEST(EkfSlam, TentativeLandmarksAreNotExported) {
   EkfConfig config;
   config.association = "known";
   config.confirm_after = 2;
-  EkfSlam slam(config, OdometryConfig{});
+  config.measurement_space = "point";  // hand-made points
+  EkfSlam slam(config, OdometryConfig{}, CameraConfig{});
   slam.initialize({Pose2{0, 0, 0}});
   const Eigen::Matrix3d r = 0.01 * Eigen::Matrix3d::Identity();
   SlamStepInput in;
@@ -258,7 +261,7 @@ TEST(EkfSlam, RegisteredFactoryTakesTheTrialConfig) {
 }
 
 TEST(EkfSlam, NonFiniteInputFailsTheTrial) {
-  EkfSlam slam(EkfConfig{}, OdometryConfig{});
+  EkfSlam slam(EkfConfig{}, OdometryConfig{}, CameraConfig{});
   slam.initialize({Pose2{0, 0, 0}});
   SlamStepInput in;
   in.step = 12;
