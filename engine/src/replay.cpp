@@ -18,6 +18,7 @@
 #include "explora/robot.h"
 #include "explora/scenario.h"
 #include "explora/version.h"
+#include "association_metrics.h"
 #include "slam/data_association.h"
 #include "slam/ekf_slam.h"
 #include "slam/fastslam.h"
@@ -536,6 +537,12 @@ ReplayResult replay_mrclam(const MrclamDataset& data, const ReplayConfig& config
       step_stats.rejected += s.rejected + outliers;
       step_stats.nis += s.nis;
       step_stats.nis_dof += s.nis_dof;
+      step_stats.true_matches += s.true_matches;
+      step_stats.false_matches += s.false_matches;
+      step_stats.missed_matches += s.missed_matches;
+      step_stats.duplicates += s.duplicates;
+      step_stats.capacity_rejected += s.capacity_rejected;
+      add_association(m, s);
       nis_sum += s.nis;
       nis_dof += s.nis_dof;
       if (const std::string problem = filter->health_problem(); !problem.empty())
@@ -606,6 +613,7 @@ ReplayResult replay_mrclam(const MrclamDataset& data, const ReplayConfig& config
     m.nees_in_bounds_fraction = static_cast<double>(in_bounds) / static_cast<double>(nees_samples);
   }
   if (nis_dof > 0) m.nis_mean = nis_sum / static_cast<double>(nis_dof);
+  finish_association(m);
   if (recorder) {
     recorder->record_landmarks(landmarks);
     recorder->finish(result);

@@ -14,6 +14,7 @@
 #include "explora/rng.h"
 #include "explora/stereo_camera.h"
 #include "explora/version.h"
+#include "association_metrics.h"
 #include "bumper.h"
 #include "slam/covariance_check.h"
 #include "slam/data_association.h"
@@ -253,12 +254,7 @@ bool Trial::step(TrialRecorder* recorder) {
   rec.team.slam = s.slam->last_step_stats();
   {
     const SlamStepStats& st = rec.team.slam;
-    TrialMetrics& m = s.result.metrics;
-    m.association_true += st.true_matches;
-    m.association_false += st.false_matches;
-    m.association_missed += st.missed_matches;
-    m.association_duplicates += st.duplicates;
-    m.landmarks_rejected_full += st.capacity_rejected;
+    add_association(s.result.metrics, st);
     // a full map silently loses every landmark seen after it: said once, as it happens
     if (st.capacity_rejected > 0 && !s.map_full_reported) {
       s.map_full_reported = true;
@@ -366,12 +362,7 @@ bool Trial::step(TrialRecorder* recorder) {
         m.nees_in_bounds_fraction = static_cast<double>(s.nees_in_bounds) / static_cast<double>(s.nees_samples);
       }
       if (s.nis_dof_sum) m.nis_mean = s.nis_sum / static_cast<double>(s.nis_dof_sum);
-      if (m.association_true + m.association_false > 0)
-        m.association_precision = static_cast<double>(m.association_true) /
-                                  static_cast<double>(m.association_true + m.association_false);
-      if (m.association_true + m.association_missed > 0)
-        m.association_recall = static_cast<double>(m.association_true) /
-                               static_cast<double>(m.association_true + m.association_missed);
+      finish_association(m);
     }
     if (recorder && c.recording.landmarks && !est.landmarks.empty()) recorder->record_landmarks(est.landmarks);
     if (recorder) recorder->finish(s.result);
