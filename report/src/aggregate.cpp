@@ -70,6 +70,17 @@ const std::vector<MetricInfo>& metric_infos() {
       {"nees_mean", "NEES mean", "", false, &TrialRow::nees_mean, &GroupAggregate::nees_mean},
       {"nees_in_bounds_fraction", "NEES in 95% bounds", "", true, &TrialRow::nees_in_bounds_fraction,
        &GroupAggregate::nees_in_bounds_fraction},
+      {"association_precision", "association precision", "", true, &TrialRow::association_precision,
+       &GroupAggregate::association_precision},
+      {"association_recall", "association recall", "", true, &TrialRow::association_recall,
+       &GroupAggregate::association_recall},
+      {"association_true", "true matches", "", false, &TrialRow::association_true, &GroupAggregate::association_true},
+      {"association_false", "false matches", "", false, &TrialRow::association_false, &GroupAggregate::association_false},
+      {"association_missed", "missed matches", "", false, &TrialRow::association_missed, &GroupAggregate::association_missed},
+      {"association_duplicates", "duplicate landmarks started", "", false, &TrialRow::association_duplicates,
+       &GroupAggregate::association_duplicates},
+      {"landmarks_rejected_full", "landmarks rejected (map full)", "", false, &TrialRow::landmarks_rejected_full,
+       &GroupAggregate::landmarks_rejected_full},
   };
   return infos;
 }
@@ -114,6 +125,7 @@ std::vector<GroupAggregate> aggregate(const Dataset& data) {
     g.reached_90 = g.time_to_90_s.n;
     g.reached_99 = g.time_to_99_s.n;
     g.explored_band = explored_band(data, g.finished_rows);
+    g.nees_over_time = nees_over_time(data, g.finished_rows);
     out.push_back(std::move(g));
   }
   return out;

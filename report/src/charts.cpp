@@ -45,8 +45,9 @@ void text(cairo_t* cr, double x, double y, const std::string& s, double size, do
 }
 
 struct Axis {
-  double lo = 0, hi = 1;
-  std::vector<double> ticks;
+  double lo = 0, hi = 1;  // on a log axis: log10 of the ends
+  std::vector<double> ticks;  // in data units
+  bool log = false;
 };
 
 // ticks at 1, 2 or 5 times a power of ten, about five of them, covering [lo, hi]
@@ -68,7 +69,25 @@ Axis nice_axis(double lo, double hi, bool include_zero) {
   return a;
 }
 
+// a log10 axis over [lo, hi] (both > 0): whole decades, with 2 and 5 between them when the
+// range spans at most two decades
+Axis log_axis(double lo, double hi) {
+  if (!(lo > 0) || !std::isfinite(hi) || !(hi >= lo)) lo = 1, hi = 10;
+  Axis a;
+  a.log = true;
+  a.lo = std::floor(std::log10(lo) + 1e-9);
+  a.hi = std::max(a.lo + 1, std::ceil(std::log10(hi) - 1e-9));
+  const bool fine = a.hi - a.lo <= 2;
+  for (double e = a.lo; e <= a.hi + 1e-9; ++e)
+    for (double m : fine ? std::vector<double>{1, 2, 5} : std::vector<double>{1}) {
+      const double t = m * std::pow(10.0, e);
+      if (std::log10(t) <= a.hi + 1e-9) a.ticks.push_back(t);
+    }
+  return a;
+}
+
 std::string tick_label(double v, const Axis& a, bool percent) {
+  if (a.log) return fmt::format("{:g}", v);
   const double step = a.ticks.size() > 1 ? a.ticks[1] - a.ticks[0] : 1.0;
   const double shown = percent ? 100.0 * v : v;
   const double shown_step = percent ? 100.0 * step : step;
@@ -81,7 +100,12 @@ struct Plot {
   double x = 0, y = 0, w = 0, h = 0;
   Axis ax, ay;
   double px(double v) const { return x + (v - ax.lo) / (ax.hi - ax.lo) * w; }
-  double py(double v) const { return y + h - (v - ay.lo) / (ay.hi - ay.lo) * h; }
+  double py(double v) const {
+    const double u = ay.log ? std::log10(v) : v;
+    return y + h - (u - ay.lo) / (ay.hi - ay.lo) * h;
+  }
+  // a y value this plot can place (log axes have no place for values <= 0)
+  bool shows_y(double v) const { return std::isfinite(v) && (!ay.log || v > 0); }
 };
 
 struct LegendEntry {
@@ -277,16 +301,22 @@ void draw(cairo_t* cr, const BoxChart& c, double width, double height) {
 void draw(cairo_t* cr, const BandChart& c, double width, double height) {
   std::vector<std::string> names;
   for (const auto& s : c.series) names.push_back(s.name);
-  Plot p = frame(cr, width, height, c.title, legend_of(names), 50);
+  std::vector<LegendEntry> legend = legend_of(names);
+  const bool has_reference = std::isfinite(c.reference) && (!c.log_y || c.reference > 0);
+  if (has_reference) legend.push_back({c.reference_label, 0x111111, true});
+  Plot p = frame(cr, width, height, c.title, legend, 50);
   double x_hi = 0, y_lo = INFINITY, y_hi = -INFINITY;
+  auto extend_y = [&](double v) {
+    if (std::isfinite(v) && (!c.log_y || v > 0)) y_lo = std::min(y_lo, v), y_hi = std::max(y_hi, v);
+  };
   for (const auto& s : c.series)
     for (std::size_t k = 0; k < s.x.size(); ++k) {
       x_hi = std::max(x_hi, s.x[k]);
-      for (double v : {s.y[k], s.low[k], s.high[k]})
-        if (std::isfinite(v)) y_lo = std::min(y_lo, v), y_hi = std::max(y_hi, v);
+      for (double v : {s.y[k], s.low[k], s.high[k]}) extend_y(v);
     }
+  if (has_reference) extend_y(c.reference);
   p.ax = nice_axis(0, x_hi > 0 ? x_hi : 1.0, true);
-  p.ay = c.percent ? nice_axis(0, 1, true) : nice_axis(y_lo, y_hi, false);
+  p.ay = c.percent ? nice_axis(0, 1, true) : c.log_y ? log_axis(y_lo, y_hi) : nice_axis(y_lo, y_hi, false);
   axes(cr, p, c.y_label, c.x_label, c.percent, true);
   for (std::size_t s = 0; s < c.series.size(); ++s) {
     const BandSeries& b = c.series[s];
@@ -294,23 +324,33 @@ void draw(cairo_t* cr, const BandChart& c, double width, double height) {
     set_rgb(cr, series_colour(s), 0.18);
     bool open = false;
     for (std::size_t k = 0; k < b.x.size(); ++k) {
-      if (!std::isfinite(b.high[k])) continue;
+      if (!p.shows_y(b.high[k])) continue;
       open ? cairo_line_to(cr, p.px(b.x[k]), p.py(b.high[k])) : cairo_move_to(cr, p.px(b.x[k]), p.py(b.high[k]));
       open = true;
     }
     for (std::size_t k = b.x.size(); k-- > 0;)
-      if (std::isfinite(b.low[k])) cairo_line_to(cr, p.px(b.x[k]), p.py(b.low[k]));
+      if (p.shows_y(b.low[k])) cairo_line_to(cr, p.px(b.x[k]), p.py(b.low[k]));
     cairo_close_path(cr);
     cairo_fill(cr);
     set_rgb(cr, series_colour(s));
     cairo_set_line_width(cr, 2.0);
     open = false;
     for (std::size_t k = 0; k < b.x.size(); ++k) {
-      if (!std::isfinite(b.y[k])) continue;
+      if (!p.shows_y(b.y[k])) continue;
       open ? cairo_line_to(cr, p.px(b.x[k]), p.py(b.y[k])) : cairo_move_to(cr, p.px(b.x[k]), p.py(b.y[k]));
       open = true;
     }
     cairo_stroke(cr);
+  }
+  if (has_reference) {
+    set_rgb(cr, 0x111111);
+    cairo_set_line_width(cr, 1.5);
+    const double dash = 4;
+    cairo_set_dash(cr, &dash, 1, 0);
+    cairo_move_to(cr, p.x, p.py(c.reference));
+    cairo_line_to(cr, p.x + p.w, p.py(c.reference));
+    cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0);
   }
 }
 

@@ -10,6 +10,7 @@
 
 #include "explora/error.h"
 #include "explora/laser.h"
+#include "explora/report/chi_square.h"
 #include "explora/store.h"
 
 namespace explora::report {
@@ -154,6 +155,13 @@ Dataset load_dataset(const std::vector<std::string>& databases, const LoadOption
       row.landmarks_mapped = metric(m, "landmarks_mapped");
       row.nees_mean = metric(m, "nees_mean");
       row.nees_in_bounds_fraction = metric(m, "nees_in_bounds_fraction");
+      row.association_precision = metric(m, "association_precision");
+      row.association_recall = metric(m, "association_recall");
+      row.association_true = metric(m, "association_true");
+      row.association_false = metric(m, "association_false");
+      row.association_missed = metric(m, "association_missed");
+      row.association_duplicates = metric(m, "association_duplicates");
+      row.landmarks_rejected_full = metric(m, "landmarks_rejected_full");
 
       const std::vector<StoredTeamStep> team = store->team_steps(t.trial_id);
       row.time_to_90_s = row.time_to_99_s = kNaN;
@@ -166,6 +174,9 @@ Dataset load_dataset(const std::vector<std::string>& databases, const LoadOption
       for (std::size_t i = 0; i < team.size(); ++i)
         if (i % stride == 0 || i + 1 == team.size())
           row.explored_curve.emplace_back(team[i].record.time, team[i].record.explored_fraction);
+      for (const StoredTeamStep& s : team)
+        if (s.record.nees_dof >= kPoseDof)
+          row.nees_steps.push_back({s.record.time, s.record.nees, s.record.nees_dof / kPoseDof});
 
       row.overlap_fraction = kNaN;
       if (options.overlap && t.robots > 1) {

@@ -9,6 +9,9 @@
 #include <set>
 #include <tuple>
 
+#include "explora/report/chi_square.h"
+#include "explora/report/format.h"
+
 namespace explora::report {
 
 namespace {
@@ -41,6 +44,35 @@ BarChart bars(const std::vector<const GroupAggregate*>& groups, const std::vecto
     c.series.push_back(std::move(s));
   }
   return c;
+}
+
+// the pose NEES of each strategy at team size n over time, or no series when none has a NEES
+BandChart nees_chart(const std::vector<const GroupAggregate*>& members, int n, const std::string& section) {
+  BandChart c;
+  c.title = fmt::format("Pose NEES over time, {} ({})", format_robots(n), section);
+  c.x_label = "simulated time [s]";
+  c.y_label = "pose NEES, mean over trials and robots (log)";
+  c.log_y = true;
+  c.reference = kPoseDof;
+  c.reference_label = fmt::format("consistent: {}", kPoseDof);
+  for (const GroupAggregate* g : members) {
+    const NeesOverTime& e = g->nees_over_time;
+    if (g->key.robots != n || e.empty()) continue;
+    c.series.push_back({g->key.planner, e.time_s, e.mean, e.low, e.high});
+  }
+  return c;
+}
+
+std::string nees_caption() {
+  const Interval one = nees_band(1);
+  return fmt::format(
+      "Pose NEES (x, y, heading) over simulated time: at each of {} times the mean over the finished trials' robots of "
+      "each trial's latest step at or before it (trials that have ended leave the mean); band: the two-sided 95% "
+      "chi-square band of a mean of K independent 3-dof NEES values, [chi2_3K(0.025) / K, chi2_3K(0.975) / K], K the "
+      "robot NEES values averaged at that time ({:.3g} to {:.3g} for K = 1); dashed: {}, the mean of a consistent "
+      "filter. The trials share no trajectory, so this checks the average time by time; it is not the Monte-Carlo "
+      "test of `explora consistency`, which reruns one trajectory with fresh noise.",
+      kNeesPoints + 1, one.low, one.high, kPoseDof);
 }
 
 }  // namespace
@@ -125,6 +157,8 @@ std::vector<Figure> make_figures(const Dataset& data, const std::vector<GroupAgg
           "Explored fraction of the reachable free space over simulated time: median over the finished trials, band "
           "from the first to the third quartile (a trial that has ended holds its last value).",
           band);
+      if (BandChart nees = nees_chart(members, n, section); !nees.series.empty())
+        add(fmt::format("nees{}", n), key, section, nees_caption(), std::move(nees));
     }
   }
   return out;

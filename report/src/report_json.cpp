@@ -17,6 +17,18 @@ nlohmann::ordered_json key(const GroupKey& k) {
   return {{"scenario", k.scenario}, {"slam", k.slam}, {"planner", k.planner}, {"robots", k.robots}};
 }
 
+// the pose NEES over time with its chi-square band (nees_over_time.h); empty arrays without SLAM
+nlohmann::ordered_json nees(const NeesOverTime& n) {
+  nlohmann::ordered_json mean = nlohmann::ordered_json::array(), low = mean, high = mean;
+  for (std::size_t k = 0; k < n.time_s.size(); ++k) {
+    mean.push_back(number(n.mean[k]));
+    low.push_back(number(n.low[k]));
+    high.push_back(number(n.high[k]));
+  }
+  return {{"time_s", n.time_s}, {"mean", std::move(mean)}, {"low", std::move(low)}, {"high", std::move(high)},
+          {"count", n.count}};
+}
+
 nlohmann::ordered_json groups(const std::vector<GroupAggregate>& gs) {
   nlohmann::ordered_json out = nlohmann::ordered_json::array();
   for (const GroupAggregate& g : gs) {
@@ -32,6 +44,7 @@ nlohmann::ordered_json groups(const std::vector<GroupAggregate>& gs) {
     nlohmann::ordered_json metrics;
     for (const MetricInfo& m : metric_infos()) metrics[m.name] = summary(g.*m.group_field);
     j["metrics"] = std::move(metrics);
+    j["nees_over_time"] = nees(g.nees_over_time);
     out.push_back(std::move(j));
   }
   return out;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "explora/report/dataset.h"
+#include "explora/report/nees_over_time.h"
 #include "explora/report/statistics.h"
 
 namespace explora::report {
@@ -39,6 +40,11 @@ struct GroupAggregate {
   int reached_90 = 0, reached_99 = 0;
   Summary overlap_fraction;  // dataset.h: overlap_fraction()
   Summary nees_mean, nees_in_bounds_fraction;  // when the back end reports them
+  // data association (trials where it is defined); counts are per trial, summed over its steps
+  Summary association_precision, association_recall;
+  Summary association_true, association_false, association_missed, association_duplicates;
+  Summary landmarks_rejected_full;
+  NeesOverTime nees_over_time;  // empty without SLAM
   ExploredBand explored_band;
   std::vector<std::size_t> rows;           // indices into Dataset::trials, all of the group
   std::vector<std::size_t> finished_rows;  // those with status finished

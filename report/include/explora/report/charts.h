@@ -5,6 +5,7 @@
 
 #include <cairo.h>
 
+#include <cmath>
 #include <string>
 #include <variant>
 #include <vector>
@@ -35,7 +36,8 @@ struct BoxChart {
   std::vector<BoxItem> boxes;
 };
 
-/// Lines with a shaded band (explored fraction over time: median and interquartile range).
+/// Lines with a shaded band (explored fraction over time: median and interquartile range; pose
+/// NEES over time: the mean and its chi-square band).
 struct BandSeries {
   std::string name;
   std::vector<double> x, y, low, high;
@@ -44,6 +46,9 @@ struct BandChart {
   std::string title, x_label, y_label;
   std::vector<BandSeries> series;
   bool percent = false;  // y values are fractions shown as 0-100%
+  bool log_y = false;    // logarithmic y axis (NEES spans decades); values <= 0 are left out
+  double reference = NAN;       // a dashed horizontal line (the expected value) when finite
+  std::string reference_label;  // its legend entry
 };
 
 /// Points coloured by series with the Pareto front (lowest x and lowest y) drawn through them.

@@ -14,6 +14,14 @@ namespace explora::report {
 /// Explored-fraction thresholds whose first crossing time is reported.
 inline constexpr double kExploredThresholds[2] = {0.90, 0.99};
 
+/// One team step's pose NEES: the sum over the robots whose covariance was invertible, and how
+/// many they were (team_steps.nees, nees_dof / 3).
+struct NeesSample {
+  double time = 0;  // s, simulated
+  double nees = 0;  // sum over `robots` robots, 3 dof each
+  int robots = 0;
+};
+
 struct TrialRow {
   std::string source;  // the database it was read from
   std::string trial_id, scenario, slam, planner;
@@ -27,12 +35,20 @@ struct TrialRow {
   double exploration_time_s = 0, explored_fraction = 0, occupancy_accuracy = 0, path_length_m = 0;
   double collisions = 0, map_error_rms_m = 0, map_error_mean_m = 0, map_error_mrxt = 0, ate_rms_m = 0;
   double landmarks_mapped = 0, nees_mean = 0, nees_in_bounds_fraction = 0;
+  // data association against the true ids (NaN when undefined, e.g. nothing matched); the
+  // counts are summed over the trial's steps
+  double association_precision = 0, association_recall = 0;
+  double association_true = 0, association_false = 0, association_missed = 0, association_duplicates = 0;
+  double landmarks_rejected_full = 0;  // new landmarks refused because the map was full
   // from team_steps: first simulated time with explored_fraction >= 0.90 / 0.99; NaN if never
   double time_to_90_s = 0, time_to_99_s = 0;
   // from the robots' true trajectories (see overlap_fraction()); NaN with one robot
   double overlap_fraction = 0;
   // (time s, explored fraction) of every team step, thinned to at most kCurvePoints points
   std::vector<std::pair<double, double>> explored_curve;
+  // every team step with a pose NEES (none without SLAM), in time order; not thinned, so that
+  // the NEES over time reads the very steps SQL would
+  std::vector<NeesSample> nees_steps;
 
   bool completed() const { return status == "finished" && termination == "done"; }
 };

@@ -1,7 +1,8 @@
 // Which charts a report shows, built from the aggregates: per scenario and SLAM back end the
 // exploration time against team size (the seed paper's Fig. 5), the map error likewise (Fig. 6,
 // when there are map errors), box plots of exploration time, time against error with the Pareto
-// front, and per team size the explored fraction over time.
+// front, and per team size the explored fraction over time and, with a SLAM back end, the pose
+// NEES over time with its chi-square band (nees_over_time.h).
 #pragma once
 
 #include <string>
