@@ -65,6 +65,7 @@ std::string html_report(const Report& r) {
 
   out += "<nav><h2>Contents</h2><ul>\n<li><a href=\"#findings\">Findings</a></li>\n<li><a href=\"#ranking\">Ranking</a></li>\n"
          "<li><a href=\"#exploration\">Aggregates: exploration</a></li>\n<li><a href=\"#mapping\">Aggregates: mapping</a></li>\n"
+         "<li><a href=\"#consistency\">Aggregates: consistency and data association</a></li>\n"
          "<li><a href=\"#charts\">Charts</a></li>\n<li><a href=\"#pictures\">Pictures</a></li>\n";
   if (r.baseline_data) out += "<li><a href=\"#baseline\">Changes against the baseline</a></li>\n";
   out += "<li><a href=\"#tests\">Pairwise tests</a></li>\n<li><a href=\"#failed\">Failed trials</a></li>\n"
@@ -89,6 +90,7 @@ std::string html_report(const Report& r) {
   out += table_html(ranking_table(r));
   out += table_html(exploration_table(r));
   out += table_html(mapping_table(r));
+  out += table_html(consistency_table(r));
 
   out += "<h2 id=\"charts\">Charts</h2>\n";
   std::string section;

@@ -231,7 +231,7 @@ std::vector<std::string> write_pdf_report(const Report& r, const std::string& pa
     pdf.paragraph(f.sentence + ".", 9.5, f.clear, 12);
   }
 
-  for (const Table& t : {ranking_table(r), exploration_table(r), mapping_table(r)}) {
+  for (const Table& t : {ranking_table(r), exploration_table(r), mapping_table(r), consistency_table(r)}) {
     pdf.page(t.title);
     if (!t.note.empty()) pdf.paragraph(t.note, 8.5, false, 0, 0x444444);
     pdf.table(t);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "explora/report/chi_square.h"
 #include "explora/report/format.h"
 
 namespace explora::report {
@@ -68,11 +69,11 @@ Table mapping_table(const Report& report) {
   t.id = "mapping";
   t.title = "Aggregates: mapping and estimation";
   t.note = "Means over the finished trials; an en dash where the back end reports no value (SLAM none has no "
-           "landmark map). mrxt: the original tool's map error, sqrt(mean |e|). NEES in bounds: the robot-steps whose "
-           "pose NEES lies inside the two-sided 95% chi-square(3) bounds.";
+           "landmark map). mrxt: the original tool's map error, sqrt(mean |e|). The filter's consistency (NEES) and "
+           "its data association are in the next table.";
   t.header = {"scenario", "slam", "strategy", "N", "map RMS [m]", "95% CI", "map mean [m]", "mrxt", "ATE RMS [m]",
-              "occupancy acc.", "NEES mean", "NEES in bounds"};
-  t.numeric = {false, false, false, true, true, true, true, true, true, true, true, true};
+              "occupancy acc."};
+  t.numeric = {false, false, false, true, true, true, true, true, true, true};
   for (const GroupAggregate& g : report.groups) {
     const MetricInfo& rms = metric_info("map_error_rms_m");
     t.rows.push_back({g.key.scenario, g.key.slam, g.key.planner, std::to_string(g.key.robots),
@@ -80,9 +81,49 @@ Table mapping_table(const Report& report) {
                       format_number(g.map_error_mean_m.mean, metric_info("map_error_mean_m")),
                       format_number(g.map_error_mrxt.mean, metric_info("map_error_mrxt")),
                       format_number(g.ate_rms_m.mean, metric_info("ate_rms_m")),
-                      format_value(g.occupancy_accuracy.mean, metric_info("occupancy_accuracy")),
-                      format_number(g.nees_mean.mean, metric_info("nees_mean")),
-                      format_value(g.nees_in_bounds_fraction.mean, metric_info("nees_in_bounds_fraction"))});
+                      format_value(g.occupancy_accuracy.mean, metric_info("occupancy_accuracy"))});
+  }
+  return t;
+}
+
+Table consistency_table(const Report& report) {
+  const Interval bound = nees_band(1);
+  const std::string bounds = fmt::format("[{:.3g}, {:.3g}]", bound.low, bound.high);
+  // the map-full column only where some trial hit the cap: elsewhere it would be a column of zeros
+  bool map_full = false;
+  for (const GroupAggregate& g : report.groups) map_full |= g.landmarks_rejected_full.max > 0;
+  Table t;
+  t.id = "consistency";
+  t.title = "Aggregates: consistency and data association";
+  t.note = fmt::format(
+      "Means over the finished trials of the groups with a SLAM back end; an en dash where a value is undefined. NEES "
+      "mean: the pose NEES (x, y, heading: {0} dof) per robot-step; a consistent filter averages {0}. NEES in {1}: the "
+      "robot-steps whose pose NEES lies inside the two-sided 95% chi-square({0}) bounds {1}; a consistent filter has "
+      "95% of them there. Association against the true landmark ids, summed over each trial's steps: precision = true "
+      "/ (true + false matches), recall = true / (true + missed matches)",
+      kPoseDof, bounds);
+  t.note += map_full ? "; map full: new landmarks refused because the state held slam.*.max_landmarks (mean per trial)."
+                     : ".";
+  t.header = {"scenario", "slam", "strategy", "N", fmt::format("NEES mean (consistent: {})", kPoseDof), "95% CI",
+              fmt::format("NEES in {} (consistent: 95%)", bounds), "assoc. precision", "assoc. recall", "false matches",
+              "missed matches"};
+  t.numeric = {false, false, false, true, true, true, true, true, true, true, true};
+  if (map_full) {
+    t.header.push_back("map full");
+    t.numeric.push_back(true);
+  }
+  const MetricInfo& nees = metric_info("nees_mean");
+  for (const GroupAggregate& g : report.groups) {
+    if (g.key.slam == "none") continue;
+    std::vector<std::string> row = {
+        g.key.scenario, g.key.slam, g.key.planner, std::to_string(g.key.robots), format_number(g.nees_mean.mean, nees),
+        ci(g.nees_mean, nees), format_value(g.nees_in_bounds_fraction.mean, metric_info("nees_in_bounds_fraction")),
+        format_value(g.association_precision.mean, metric_info("association_precision")),
+        format_value(g.association_recall.mean, metric_info("association_recall")),
+        format_number(g.association_false.mean, metric_info("association_false")),
+        format_number(g.association_missed.mean, metric_info("association_missed"))};
+    if (map_full) row.push_back(format_number(g.landmarks_rejected_full.mean, metric_info("landmarks_rejected_full")));
+    t.rows.push_back(std::move(row));
   }
   return t;
 }
@@ -194,6 +235,13 @@ std::vector<std::string> method_notes(const Report&) {
       "interval of the difference of means is a percentile bootstrap with 2000 resamples drawn from a fixed seed.",
       "Explored fraction over time: per group the median over its finished trials on 61 common time points, the band "
       "from the first to the third quartile; a trial that has ended holds its last value.",
+      fmt::format("Pose NEES over time: per group and each of {} common times from 0 to the group's last step, every "
+                  "finished trial still running contributes its latest team step at or before that time; the chart "
+                  "shows the mean of those steps' robot NEES values and the two-sided 95% band of a mean of K "
+                  "independent chi-square(3) values, [chi2_3K(0.025) / K, chi2_3K(0.975) / K], K the number of values "
+                  "averaged. The trials do not share a trajectory, so this is a time-wise check of the average, not the "
+                  "Monte-Carlo consistency test of `explora consistency` (one trajectory rerun with fresh noise).",
+                  kNeesPoints + 1),
       "Baseline: a change is flagged when this campaign's mean lies outside the baseline's 95% interval.",
   };
 }

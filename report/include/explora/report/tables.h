@@ -22,6 +22,9 @@ struct Table {
 Table ranking_table(const Report& report);
 Table exploration_table(const Report& report);
 Table mapping_table(const Report& report);
+/// Pose NEES and data association per group with a SLAM back end, the bounds a consistent
+/// filter meets stated in the header; a map-full column only when some trial hit the cap.
+Table consistency_table(const Report& report);
 Table tests_table(const Report& report);
 Table baseline_table(const Report& report);  // empty rows without a baseline
 Table failed_table(const Report& report);    // the failed trials with their reasons
