@@ -20,7 +20,7 @@
 #include "explora/stereo_camera.h"
 #include "explora/trial.h"
 #include "explora/world.h"
-#include "slam/data_association.h"
+#include "explora/chi_square.h"
 
 namespace explora {
 

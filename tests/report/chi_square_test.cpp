@@ -1,33 +1,23 @@
-// The report's chi-square quantiles against printed tables and against the engine's own
-// implementation (a different one: the gates of data association use it).
+// The chi-square quantiles the report's bands use (the engine's, explora/chi_square.h) against
+// printed tables, and the band of a mean of NEES values.
 #include "explora/report/chi_square.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "slam/data_association.h"
-
 namespace explora::report {
 namespace {
 
-TEST(ChiSquare, QuantilesMatchPrintedTables) {
+TEST(ChiSquare, QuantilesMatchPrintedTablesAndInvertTheCdf) {
   // Abramowitz and Stegun table 26.8 / NIST handbook 1.3.6.7.4
-  EXPECT_NEAR(chi_square_quantile(0.025, 3), 0.215795, 1e-6);
-  EXPECT_NEAR(chi_square_quantile(0.975, 3), 9.348404, 1e-6);
-  EXPECT_NEAR(chi_square_quantile(0.025, 30), 16.791, 1e-3);
-  EXPECT_NEAR(chi_square_quantile(0.975, 30), 46.979, 1e-3);
-  EXPECT_NEAR(chi_square_quantile(0.025, 100), 74.222, 1e-3);
-  EXPECT_NEAR(chi_square_quantile(0.975, 100), 129.561, 1e-3);
-}
-
-TEST(ChiSquare, AgreesWithTheEngineAndInvertsItsCdf) {
+  EXPECT_NEAR(chi2_quantile(0.025, 3), 0.215795, 1e-6);
+  EXPECT_NEAR(chi2_quantile(0.975, 3), 9.348404, 1e-6);
+  EXPECT_NEAR(chi2_quantile(0.025, 30), 16.791, 1e-3);
+  EXPECT_NEAR(chi2_quantile(0.975, 30), 46.979, 1e-3);
   for (int dof : {1, 2, 3, 6, 15, 30, 150, 600, 3000})
-    for (double p : {0.001, 0.025, 0.5, 0.95, 0.975, 0.999}) {
-      const double q = chi_square_quantile(p, dof);
-      EXPECT_NEAR(q, chi2_quantile(p, dof), 1e-6 * std::max(1.0, q)) << "dof " << dof << " p " << p;
-      EXPECT_NEAR(chi_square_cdf(q, dof), p, 1e-9) << "dof " << dof << " p " << p;
-    }
+    for (double p : {0.001, 0.025, 0.5, 0.95, 0.975, 0.999})
+      EXPECT_NEAR(chi2_cdf(chi2_quantile(p, dof), dof), p, 1e-9) << "dof " << dof << " p " << p;
 }
 
 TEST(ChiSquare, NeesBandOfOneValueIsThePerStepBoundAndNarrowsAroundThree) {

@@ -7,14 +7,9 @@
 #include <functional>
 #include <vector>
 
-namespace explora {
+#include "explora/chi_square.h"
 
-/// Lower regularised gamma function P(a, x).
-double regularized_gamma_p(double a, double x);
-/// Chi-square cumulative distribution with dof degrees of freedom.
-double chi2_cdf(double x, int dof);
-/// The p-quantile of the chi-square distribution (0 < p < 1, dof >= 1).
-double chi2_quantile(double p, int dof);
+namespace explora {
 
 /// Greedy nearest neighbour on a table d2(observation, landmark) of squared Mahalanobis distances
 /// (+inf where not computed): pairs in ascending distance below `gate`, each observation and each
