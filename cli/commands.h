@@ -25,6 +25,7 @@ Action add_campaign_command(CLI::App& app);
 Action add_db_command(CLI::App& app);
 Action add_replay_command(CLI::App& app);
 Action add_export_command(CLI::App& app);
+Action add_view_command(CLI::App& app);
 
 /// Warns on stderr when `stored` (read back from `db` instead of being run again) was recorded
 /// by another build than this one.

@@ -8,3 +8,20 @@ target_include_directories(explora_render PUBLIC
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 target_link_libraries(explora_render PUBLIC explora::engine PkgConfig::CAIRO
   PRIVATE explora_options PkgConfig::OSMESA PkgConfig::EGL fmt::fmt)
+
+# the viewer page's HTML, script and style, compiled in (render/viewer/, docs/viewer.md)
+set(EXPLORA_VIEWER_ASSETS
+  page_html=${CMAKE_CURRENT_SOURCE_DIR}/viewer/page.html
+  viewer_js=${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer.js
+  viewer_css=${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer.css)
+set(EXPLORA_VIEWER_ASSET_FILES ${EXPLORA_VIEWER_ASSETS})
+list(TRANSFORM EXPLORA_VIEWER_ASSET_FILES REPLACE "^[^=]*=" "")
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cpp
+  COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cpp "-DASSETS=${EXPLORA_VIEWER_ASSETS}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_assets.cmake
+  DEPENDS ${EXPLORA_VIEWER_ASSET_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/embed_assets.cmake
+  COMMENT "Embedding the viewer page assets" VERBATIM)
+target_sources(explora_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cpp)
+target_include_directories(explora_render PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# one long literal per asset, by design
+set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cpp PROPERTIES COMPILE_OPTIONS -Wno-overlength-strings)

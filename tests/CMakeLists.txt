@@ -35,3 +35,23 @@ file(GLOB_RECURSE EXPLORA_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_
 foreach(source ${EXPLORA_TEST_SOURCES})
   explora_add_test(${source})
 endforeach()
+
+# the viewer page in a real browser: Debian's Chromium driven by playwright-core (node, npm; no
+# browser download). The fixture installs tools/viewer-test/node_modules from its lock file when
+# it is missing; without node, npm or Chromium the test fails and says what to install.
+find_program(EXPLORA_NODE node)
+find_program(EXPLORA_NPM npm)
+find_program(EXPLORA_CHROMIUM NAMES chromium chromium-browser)
+set(EXPLORA_VIEWER_TEST_DIR ${PROJECT_SOURCE_DIR}/tools/viewer-test)
+if(EXPLORA_NODE AND EXPLORA_NPM AND EXPLORA_CHROMIUM)
+  add_test(NAME viewer_npm_ci
+    COMMAND sh -c "test -d node_modules/playwright-core || ${EXPLORA_NPM} ci --no-audit --no-fund"
+    WORKING_DIRECTORY ${EXPLORA_VIEWER_TEST_DIR})
+  set_tests_properties(viewer_npm_ci PROPERTIES FIXTURES_SETUP viewer_node TIMEOUT 300)
+  add_test(NAME viewer_browser
+    COMMAND ${EXPLORA_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer_browser_test.mjs
+            --explora $<TARGET_FILE:explora> --workdir ${CMAKE_CURRENT_BINARY_DIR}/viewer_browser --chromium ${EXPLORA_CHROMIUM})
+  set_tests_properties(viewer_browser PROPERTIES FIXTURES_REQUIRED viewer_node TIMEOUT 600)
+else()
+  add_test(NAME viewer_browser COMMAND sh -c "echo 'viewer_browser needs node, npm and chromium (found: node=${EXPLORA_NODE} npm=${EXPLORA_NPM} chromium=${EXPLORA_CHROMIUM}); run tools/install-deps.sh' >&2; exit 1")
+endif()

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <map>
 
 #include "explora/report/format.h"
@@ -99,16 +100,26 @@ std::string html_report(const Report& r) {
                        html_escape(f.id), kChartWidth, kChartHeight, html_escape(chart_title(f.chart)), html_escape(f.caption));
   }
 
-  out += "<h2 id=\"pictures\">Pictures</h2>\n<p class=\"note\">Final estimated map of a representative trial per strategy "
-         "(the finished trial closest to its group's median exploration time).</p>\n<div class=\"thumbs\">\n";
+  const bool viewers = std::any_of(r.pictures.begin(), r.pictures.end(), [](const Picture& p) { return !p.viewer.empty(); });
+  out += fmt::format("<h2 id=\"pictures\">Pictures</h2>\n<p class=\"note\">Final estimated map of a representative trial per "
+                     "strategy (the finished trial closest to its group's median exploration time).{}</p>\n<div class=\"thumbs\">\n",
+                     viewers ? " Each links to its viewer page, which replays the trial step by step in the browser, offline." : "");
   const MetricInfo& time = metric_info("exploration_time_s");
   for (const Picture& p : r.pictures) {
     const std::string caption = fmt::format("{}: trial {}, {}", p.key.label(), p.trial_id, format_value(p.exploration_time_s, time));
-    if (!p.thumbnail.empty())
-      out += fmt::format("<figure><img src=\"{}\" width=\"400\" height=\"250\" alt=\"final map of trial {}\"><figcaption>{}</figcaption></figure>\n",
-                         html_escape(p.thumbnail), html_escape(p.trial_id), html_escape(caption));
-    else
-      out += fmt::format("<figure><figcaption>{} ({})</figcaption></figure>\n", html_escape(caption), html_escape(p.note));
+    // the viewer page replays the trial step by step (it holds JavaScript; this page does not)
+    const std::string replay =
+        p.viewer.empty() ? "" : fmt::format(" <a class=\"viewer\" href=\"{}\">Replay in the viewer</a>", html_escape(p.viewer));
+    if (!p.thumbnail.empty()) {
+      const std::string img = fmt::format("<img src=\"{}\" width=\"400\" height=\"250\" alt=\"final map of trial {}\">",
+                                          html_escape(p.thumbnail), html_escape(p.trial_id));
+      out += fmt::format("<figure>{}<figcaption>{}.{}</figcaption></figure>\n",
+                         p.viewer.empty() ? img : fmt::format("<a href=\"{}\">{}</a>", html_escape(p.viewer), img),
+                         html_escape(caption), replay);
+    } else {
+      out += fmt::format("<figure><figcaption>{} ({}).{}</figcaption></figure>\n", html_escape(caption),
+                         html_escape(p.note.empty() ? "no thumbnail" : p.note), replay);
+    }
   }
   out += "</div>\n";
   if (!r.video.path.empty())

@@ -12,6 +12,7 @@
 #include "explora/render/style.h"
 #include "explora/render/trial_frames.h"
 #include "explora/render/video.h"
+#include "explora/render/viewer_page.h"
 #include "explora/store.h"
 
 namespace explora::report {
@@ -52,7 +53,7 @@ Video draw_pictures(std::vector<Picture>& pictures, const std::string& dir, cons
   const render::Style style = render::default_style();
   for (std::size_t i = 0; i < pictures.size(); ++i) {
     Picture& p = pictures[i];
-    if (!options.thumbnails && !(options.video && i == 0)) continue;
+    if (!options.thumbnails && !options.viewer && !(options.video && i == 0)) continue;
     try {
       const auto store = Store::open(p.source, OpenMode::kReadOnly);
       const auto frames = render::TrialFrames::load(*store, p.trial_id);
@@ -62,6 +63,11 @@ Video draw_pictures(std::vector<Picture>& pictures, const std::string& dir, cons
         view.write(frames->frame(frames->last_step()), render::ImageFormat::kPng, (std::filesystem::path(dir) / name).string(),
                    options.thumbnail_width, options.thumbnail_height);
         p.thumbnail = name;
+      }
+      if (options.viewer) {
+        const std::string name = fmt::format("viewer/{}/index.html", p.trial_id);
+        render::write_viewer_page(*store, *frames, (std::filesystem::path(dir) / "viewer" / p.trial_id).string());
+        p.viewer = name;
       }
       if (options.video && i == 0) {
         video.trial_id = p.trial_id;

@@ -49,7 +49,8 @@ ReportFiles write_report(Report& report, const std::string& dir, const PictureOp
   }
   report.video = draw_pictures(report.pictures, dir, pictures);
   for (const Picture& p : report.pictures)
-    if (!p.thumbnail.empty()) files.assets.push_back(p.thumbnail);
+    for (const std::string* f : {&p.thumbnail, &p.viewer})
+      if (!f->empty()) files.assets.push_back(*f);
   if (!report.video.path.empty()) files.assets.push_back(report.video.path);
   report.pdf_pages = write_pdf_report(report, (fs::path(dir) / files.pdf).string(), dir);
   write_text(fs::path(dir) / files.html, html_report(report));

@@ -126,6 +126,7 @@ nlohmann::ordered_json report_to_json(const Report& r) {
     x["source"] = p.source;
     x["exploration_time_s"] = number(p.exploration_time_s);
     x["thumbnail"] = p.thumbnail;
+    x["viewer"] = p.viewer;
     x["note"] = p.note;
     pictures.push_back(std::move(x));
   }

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -59,6 +60,37 @@ TEST(ReportCommand, WritesHtmlPdfAndJson) {
   EXPECT_EQ(j["groups"].size(), 1u);
   EXPECT_EQ(j["video"]["file"], "");  // --no-video
   EXPECT_EQ(j["baseline"], nullptr);
+}
+
+TEST(ReportCommand, LinksAViewerPagePerRepresentativeTrialUnlessToldNot) {
+  TempDir dir;
+  const std::string db = (dir.path / "v.db").string();
+  for (const char* planner : {"nearest-frontier", "reactive"}) {
+    std::string out;
+    ASSERT_EQ(shell(kExplora + " run small --planner " + planner + " --robots 1 --db " + db + " --json", &out), 0) << out;
+  }
+  const fs::path with = dir.path / "with", without = dir.path / "without";
+  std::string out;
+  ASSERT_EQ(shell(kExplora + " report " + db + " -o " + with.string() + " --no-video", &out), 0) << out;
+  EXPECT_NE(out.find("2 viewer pages"), std::string::npos) << out;
+  std::ifstream in(with / "report.json");
+  const auto j = nlohmann::json::parse(in);
+  ASSERT_EQ(j["pictures"].size(), 2u);
+  std::ifstream html_in(with / "index.html");
+  const std::string html((std::istreambuf_iterator<char>(html_in)), std::istreambuf_iterator<char>());
+  for (const auto& p : j["pictures"]) {
+    const std::string page = p["viewer"];
+    EXPECT_EQ(page, "viewer/" + p["trial_id"].get<std::string>() + "/index.html");
+    ASSERT_TRUE(fs::exists(with / page)) << page;
+    EXPECT_GT(fs::file_size(with / page), 10000u);
+    EXPECT_NE(html.find("href=\"" + page + "\""), std::string::npos) << page;
+  }
+  ASSERT_EQ(shell(kExplora + " report " + db + " -o " + without.string() + " --no-video --no-viewer", &out), 0) << out;
+  EXPECT_FALSE(fs::exists(without / "viewer"));
+  std::ifstream html2(without / "index.html");
+  const std::string plain((std::istreambuf_iterator<char>(html2)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(plain.find("viewer/"), std::string::npos);
+  EXPECT_TRUE(fs::exists(without / "pictures"));  // the thumbnails stay
 }
 
 TEST(ReportCommand, BadInputExitsWithTwoNamingTheFile) {
