@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <map>
 
 #include "explora/error.h"
@@ -17,11 +18,11 @@ using nlohmann::json;
 // lengths and angles to 1e-4 (0.1 mm, 0.1 mrad): the JSON writer prints the shortest text that
 // reads back as the same double, so a rounded value costs at most its digits
 double q(double v) { return std::isfinite(v) ? std::round(v * 1e4) / 1e4 : v; }
-// covariances span many decades: four significant digits
+// covariances span many decades: four significant digits, through text, so that the double is
+// the one nearest the 4-digit decimal and prints as such
 double sig4(double v) {
   if (!std::isfinite(v) || v == 0.0) return v;
-  const double p = std::pow(10.0, std::floor(std::log10(std::fabs(v))) - 3);
-  return std::round(v / p) * p;
+  return std::strtod(fmt::format("{:.4g}", v).c_str(), nullptr);
 }
 
 std::string css(const Rgb& c) {

@@ -164,29 +164,18 @@
     return out;
   }
 
-  // ---- drawing one frame
-  function draw() {
-    fitCanvas(map);
-    const w = map.width, h = map.height, ctx = mctx, scale = Math.max(h, 1) / 720;
-    const lw = S.line_width * scale * 1.4, count = {};
-    for (const [name] of layerDefs) count[name] = 0;
-    T = transformFor(w, h);
-    ctx.setTransform(1, 0, 0, 1, 0, 0);
-    ctx.fillStyle = S.background;
-    ctx.fillRect(0, 0, w, h);
+  const trueLm = new Map(D.world.landmarks.map((l) => [l[0], l]));
+  let staticLayer = null, background = null;
+  function offscreen(w, h, key) {
+    const canvas = document.createElement('canvas');
+    canvas.width = w; canvas.height = h;
+    const ctx = canvas.getContext('2d');
     ctx.lineCap = ctx.lineJoin = 'round';
-    const stroke = (colour, width, dash) => {
-      ctx.strokeStyle = colour; ctx.lineWidth = width; ctx.setLineDash(dash || []); ctx.stroke(); ctx.setLineDash([]);
-    };
-
-    const g = steps.grid[index];
-    if (g >= 0 && (layers.grid || layers.frontiers)) {
-      const im = gridImages(g), G = im.G, top = G.origin[1] + G.height * G.resolution;
-      ctx.imageSmoothingEnabled = false;
-      const args = [X(G.origin[0]), Y(top), G.width * G.resolution * T.ppm, G.height * G.resolution * T.ppm];
-      if (layers.grid) { ctx.drawImage(im.cells, ...args); count.grid = 1; }
-      if (layers.frontiers) { ctx.drawImage(im.front, ...args); count.frontiers = im.frontierCount; }
-    }
+    return { key, canvas, ctx, counts: {} };
+  }
+  function drawStatic(ctx, count, scale, lw) {
+    const stroke = strokeOn(ctx);
+    for (const name of ['walls', 'true_landmarks', 'association', 'estimated_landmarks']) count[name] = 0;
     if (layers.walls) {
       ctx.beginPath();
       for (const p of D.world.polygons) {
@@ -207,7 +196,6 @@
       count.true_landmarks = D.world.landmarks.length;
     }
 
-    const trueLm = new Map(D.world.landmarks.map((l) => [l[0], l]));
     if (layers.association) {
       // each estimate joined to the true landmark it was created from; a wrong one ringed in red
       ctx.beginPath();
@@ -236,6 +224,68 @@
       stroke(S.estimated_landmark, Math.max(1, 0.8 * lw));
       count.estimated_landmarks = D.landmark_estimates.length;
     }
+  }
+  function strokeOn(ctx) {
+    return (colour, width, dash) => {
+      ctx.strokeStyle = colour; ctx.lineWidth = width; ctx.setLineDash(dash || []); ctx.stroke(); ctx.setLineDash([]);
+    };
+  }
+
+  // ---- drawing one frame
+  // the canvases' sizes follow the layout only on resize: reading it every frame would force a
+  // layout per frame while scrubbing
+  let sizeDirty = true;
+  function draw() {
+    if (sizeDirty) {
+      fitCanvas(map);
+      fitCanvas(curves);
+      curveImage = null;
+      sizeDirty = false;
+    }
+    const w = map.width, h = map.height, ctx = mctx, scale = Math.max(h, 1) / 720;
+    const lw = S.line_width * scale * 1.4, count = {};
+    for (const [name] of layerDefs) count[name] = 0;
+    T = transformFor(w, h);
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.fillStyle = S.background;
+    ctx.fillRect(0, 0, w, h);
+    ctx.lineCap = ctx.lineJoin = 'round';
+    const stroke = strokeOn(ctx);
+
+    // the background (grid snapshot, frontiers, walls, landmarks, the final map) changes only with
+    // the snapshot, the layers or the view: while the team view stays, it is one cached picture,
+    // and the part without the grid another, so that scrubbing costs one copy a frame
+    const g = steps.grid[index];
+    const paintGrid = (c, counts) => {
+      counts.grid = counts.frontiers = 0;
+      if (g < 0 || !(layers.grid || layers.frontiers)) return;
+      const im = gridImages(g), G = im.G, top = G.origin[1] + G.height * G.resolution;
+      c.imageSmoothingEnabled = false;
+      const args = [X(G.origin[0]), Y(top), G.width * G.resolution * T.ppm, G.height * G.resolution * T.ppm];
+      if (layers.grid) { c.drawImage(im.cells, ...args); counts.grid = 1; }
+      if (layers.frontiers) { c.drawImage(im.front, ...args); counts.frontiers = im.frontierCount; }
+    };
+    if (follow >= 0) {
+      paintGrid(ctx, count);
+      drawStatic(ctx, count, scale, lw);
+    } else {
+      const view = [w, h, T.ppm, T.ox, T.oy].join();
+      const staticKey = [view, layers.walls, layers.true_landmarks, layers.association, layers.estimated_landmarks].join();
+      if (!staticLayer || staticLayer.key !== staticKey) {
+        staticLayer = offscreen(w, h, staticKey);
+        drawStatic(staticLayer.ctx, staticLayer.counts, scale, lw);
+      }
+      const key = [staticKey, g, layers.grid, layers.frontiers].join();
+      if (!background || background.key !== key) {
+        background = offscreen(w, h, key);
+        paintGrid(background.ctx, background.counts);
+        background.ctx.drawImage(staticLayer.canvas, 0, 0);
+        Object.assign(background.counts, staticLayer.counts);
+      }
+      ctx.drawImage(background.canvas, 0, 0);
+      Object.assign(count, background.counts);
+    }
+    const mr = S.marker_size * scale * 1.4;
 
     if (layers.camera) {
       // the opening of the image out to its range, cut by the walls: a fan of rays (as the renderer)
@@ -391,7 +441,7 @@
     });
   }
   function drawCurvesCursor() {
-    if (fitCanvas(curves) || !curveImage) drawCurves();
+    if (!curveImage) drawCurves();
     cctx.drawImage(curveImage, 0, 0);
     const x = plotX(index, curves.width);
     cctx.beginPath(); cctx.moveTo(x, 0); cctx.lineTo(x, curves.height);
@@ -406,7 +456,7 @@
   const eventList = $('events');
   const types = [...new Set(events.map((e) => e.type))].sort();
   for (const t of types) $('event-type').add(new Option(t, t));
-  let shownRange = '';
+  let shownRows = '';
   function summary(e) {
     const d = e.data;
     if (d === null || typeof d !== 'object') return String(d);
@@ -417,10 +467,14 @@
   function showEvents() {
     const win = +$('event-window').value, type = $('event-type').value, step = steps.step[index];
     const lo = win < 0 ? -Infinity : step - win, hi = win < 0 ? Infinity : step + win;
-    const key = [lo, hi, type, step].join();
-    if (key === shownRange) return;
-    shownRange = key;
     const rows = events.filter((e) => e.step >= lo && e.step <= hi && (!type || e.type === type));
+    // the same rows as drawn: move the highlight only (no new elements, no new layout)
+    const key = [type, rows.length, rows.length && rows[0].seq, rows.length && rows[rows.length - 1].seq].join();
+    if (key === shownRows) {
+      for (const li of eventList.children) li.classList.toggle('now', li.dataset.step !== undefined && +li.dataset.step === step);
+      return;
+    }
+    shownRows = key;
     const frag = document.createDocumentFragment(), limit = 200;
     for (const e of rows.slice(0, limit)) {
       const li = document.createElement('li');
@@ -539,7 +593,7 @@
     'delivered (links are the messages sent; dashed: beyond the range).' + (D.comms.range > 0 ? '' : ' Communication range: unlimited.') +
     (D.world.map_cells_not_drawn ? ' Camera cones are cut by the wall segments only, not by the ROS map\'s cells.' : '');
 
-  window.addEventListener('resize', () => { curveImage = null; draw(); });
+  window.addEventListener('resize', () => { sizeDirty = true; draw(); });
   setIndex(0);
   api.ready = true;
 })();

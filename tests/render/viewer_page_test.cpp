@@ -142,7 +142,7 @@ TEST_F(ViewerPageTest, PageInlinesEverythingAndKeepsTheScriptWhole) {
   const std::string open = "<script type=\"application/json\" id=\"explora-data\">";
   const std::size_t begin = page.find(open) + open.size(), end = page.find("</script>", begin);
   const json back = json::parse(page.substr(begin, end - begin));
-  EXPECT_EQ(back, data());
+  EXPECT_EQ(back, json::parse(data().dump()));  // NaN is written as null
   bool found = false;
   for (const json& e : back["events"]) found |= e[2] == "NOTE" && e[3]["text"] == "</script><b>bold";
   EXPECT_TRUE(found);
