@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
       {"report", add_report_command(app)},   {"db", add_db_command(app)},
       {"replay", add_replay_command(app)},   {"export", add_export_command(app)},
       {"consistency", add_consistency_command(app)},
+      {"view", add_view_command(app)},
   };
   try {
     app.parse(argc, argv);
