@@ -50,7 +50,13 @@ test.before(async () => {
 test.after(async () => { if (browser) await browser.close(); });
 
 const drawn = () => page.evaluate(() => window.explora.drawn);
-const mapPixels = () => page.locator('#map').screenshot();
+// a digest of the map canvas's pixels (FNV-1a over its RGBA words): cheaper than a screenshot
+const mapPixels = () => page.evaluate(() => {
+  const c = document.getElementById('map'), px = new Uint32Array(c.getContext('2d').getImageData(0, 0, c.width, c.height).data.buffer);
+  let h = 0x811c9dc5;
+  for (let i = 0; i < px.length; ++i) h = Math.imul(h ^ px[i], 0x01000193);
+  return h >>> 0;
+});
 
 test('the page opens offline and shows the trial identity', async () => {
   assert.equal(await page.evaluate(() => window.explora.error), null);
@@ -138,12 +144,14 @@ test('each layer switches off and on', async () => {
   for (const name of names) {
     await page.click(box(name));
     assert.equal((await drawn()).layers[name], on[name], `layer ${name} switched on again`);
-    if (on[name] > 0) assert.ok(!blank.equals(await mapPixels()), `layer ${name} on its own changed no pixel`);
+    if (on[name] > 0) assert.ok(blank !== await mapPixels(), `layer ${name} on its own changed no pixel`);
     await page.click(box(name));
-    assert.ok(blank.equals(await mapPixels()), `layer ${name} left pixels behind when switched off`);
+    assert.ok(blank === await mapPixels(), `layer ${name} left pixels behind when switched off`);
   }
-  for (const name of names) await page.click(box(name));
+  // back on (through the page's own switch, to spare fifteen more clicks on a busy machine)
+  await page.evaluate((all) => all.forEach((name) => window.explora.setLayer(name, true)), names);
   assert.deepEqual((await drawn()).layers, on);
+  for (const name of names) assert.equal(await page.isChecked(box(name)), true);
 });
 
 test('clicking an event moves the cursor to its step', async () => {
@@ -183,7 +191,7 @@ test('follow one robot, then the team', async () => {
   const team = await mapPixels();
   await page.selectOption('#follow', '1');
   assert.equal((await drawn()).follow, 1);
-  assert.ok(!team.equals(await mapPixels()));
+  assert.ok(team !== await mapPixels());
   await page.selectOption('#follow', '-1');
   assert.equal((await drawn()).follow, -1);
 });
