@@ -33,6 +33,7 @@ const browser = await chromium.launch({ executablePath: arg('--chromium', '/usr/
 const opens = [];
 for (let i = 0; i < 5; ++i) {
   const page = await browser.newPage({ viewport: { width: 1400, height: 1000 } });
+  page.setDefaultTimeout(300000);  // a busy machine: measure, do not give up
   const start = Date.now();
   await page.goto(pathToFileURL(file).href);
   await page.waitForFunction(() => window.explora && window.explora.ready);
