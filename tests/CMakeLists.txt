@@ -51,7 +51,8 @@ if(EXPLORA_NODE AND EXPLORA_NPM AND EXPLORA_CHROMIUM)
   add_test(NAME viewer_browser
     COMMAND ${EXPLORA_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer_browser_test.mjs
             --explora $<TARGET_FILE:explora> --workdir ${CMAKE_CURRENT_BINARY_DIR}/viewer_browser --chromium ${EXPLORA_CHROMIUM})
-  set_tests_properties(viewer_browser PROPERTIES FIXTURES_REQUIRED viewer_node TIMEOUT 600)
+  # 7.5 min measured at load 11 on the 2-core VM (never measured quiet): room for a busy CI
+  set_tests_properties(viewer_browser PROPERTIES FIXTURES_REQUIRED viewer_node TIMEOUT 1500)
 else()
   add_test(NAME viewer_browser COMMAND sh -c "echo 'viewer_browser needs node, npm and chromium (found: node=${EXPLORA_NODE} npm=${EXPLORA_NPM} chromium=${EXPLORA_CHROMIUM}); run tools/install-deps.sh' >&2; exit 1")
 endif()
