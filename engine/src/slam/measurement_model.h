@@ -33,6 +33,7 @@ struct RangeBearingObservation {
 struct StereoModel {
   static constexpr int kMeasurement = 3;  // k
   static constexpr int kLandmark = 3;     // d
+  static constexpr bool kAlwaysPredictable = false;  // a point behind the camera has no pixels
   using Observation = StereoObservation;
   using Measurement = Eigen::Vector3d;
   using MeasurementCovariance = Eigen::Matrix3d;
@@ -93,6 +94,7 @@ StereoModel stereo_model(const std::string& measurement_space, const CameraConfi
 struct RangeBearingModel {
   static constexpr int kMeasurement = 2;
   static constexpr int kLandmark = 2;
+  static constexpr bool kAlwaysPredictable = true;
   using Observation = RangeBearingObservation;
   using Measurement = Eigen::Vector2d;  // (range, bearing)
   using MeasurementCovariance = Eigen::Matrix2d;

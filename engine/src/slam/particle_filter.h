@@ -322,7 +322,8 @@ void FastSlam<Model>::update_particle(int p, int robot, const std::vector<Observ
       is_new = j < 0 && min_d2 > new_gate_;
     }
     // a landmark behind the camera (pixel space) cannot explain the observation
-    if (j >= 0 && !model_.predict(x, map[j].mean).valid) j = -1;
+    if constexpr (!Model::kAlwaysPredictable)
+      if (j >= 0 && !model_.predict(x, map[j].mean).valid) j = -1;
     if (j < 0) {
       // an unexplained observation has the density at the new-landmark gate
       lw += log_p0_[i];
