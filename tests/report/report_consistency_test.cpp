@@ -51,27 +51,33 @@ void run_trial(const std::string& db, const std::string& slam, int seed, const s
   ASSERT_EQ(shell(cmd, &out), 0) << cmd << "\n" << out;
 }
 
-// one row of doubles (NaN for NULL) of a query over the store, ?1 = slam, ?2 = time
-std::vector<double> sql_row(const std::string& db, const std::string& sql, const std::string& slam, double time = 0) {
-  sqlite3* handle = nullptr;
-  EXPECT_EQ(sqlite3_open_v2(db.c_str(), &handle, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK);
-  sqlite3_stmt* s = nullptr;
-  EXPECT_EQ(sqlite3_prepare_v2(handle, sql.c_str(), -1, &s, nullptr), SQLITE_OK) << sqlite3_errmsg(handle) << "\n" << sql;
-  sqlite3_bind_text(s, 1, slam.c_str(), -1, SQLITE_TRANSIENT);
-  sqlite3_bind_double(s, 2, time);
-  std::vector<double> row;
-  if (sqlite3_step(s) == SQLITE_ROW)
-    for (int c = 0; c < sqlite3_column_count(s); ++c)
-      row.push_back(sqlite3_column_type(s, c) == SQLITE_NULL ? NAN : sqlite3_column_double(s, c));
-  sqlite3_finalize(s);
-  sqlite3_close(handle);
-  return row;
-}
+// a read-only connection to a store, opened once: the NEES check runs a query per time
+class Sql {
+ public:
+  explicit Sql(const std::string& path) { EXPECT_EQ(sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK); }
+  ~Sql() { sqlite3_close(db_); }
+  // one row of doubles (NaN for NULL) of a query, ?1 = slam, ?2 = time
+  std::vector<double> row(const std::string& sql, const std::string& slam, double time = 0) {
+    sqlite3_stmt* s = nullptr;
+    EXPECT_EQ(sqlite3_prepare_v2(db_, sql.c_str(), -1, &s, nullptr), SQLITE_OK) << sqlite3_errmsg(db_) << "\n" << sql;
+    sqlite3_bind_text(s, 1, slam.c_str(), -1, SQLITE_TRANSIENT);
+    sqlite3_bind_double(s, 2, time);
+    std::vector<double> out;
+    if (sqlite3_step(s) == SQLITE_ROW)
+      for (int c = 0; c < sqlite3_column_count(s); ++c)
+        out.push_back(sqlite3_column_type(s, c) == SQLITE_NULL ? NAN : sqlite3_column_double(s, c));
+    sqlite3_finalize(s);
+    return out;
+  }
+
+ private:
+  sqlite3* db_ = nullptr;
+};
 
 // COUNT and AVG of a metrics_json value over the finished trials of one back end
 std::vector<double> metric_sql(const std::string& db, const std::string& metric, const std::string& slam) {
   const std::string v = "json_extract(metrics_json, '$." + metric + "')";
-  return sql_row(db, "SELECT COUNT(" + v + "), AVG(" + v + ") FROM trials WHERE status = 'finished' AND slam = ?1", slam);
+  return Sql(db).row("SELECT COUNT(" + v + "), AVG(" + v + ") FROM trials WHERE status = 'finished' AND slam = ?1", slam);
 }
 
 // at time ?2, per finished trial of back end ?1 still running (its last NEES step at or after
@@ -142,9 +148,10 @@ TEST_F(ReportConsistencyTest, NeesOverTimeIsTheMeanOfTheStepsSqlFindsWithItsBand
   const auto& nees = group_of(json_, "ekf")["nees_over_time"];
   ASSERT_GE(nees["time_s"].size(), 10u);
   int full = 0;
+  Sql store(db_);
   for (std::size_t k = 0; k < nees["time_s"].size(); ++k) {
     const double t = nees["time_s"][k].get<double>();
-    const std::vector<double> sql = sql_row(db_, kNeesAt, "ekf", t);
+    const std::vector<double> sql = store.row(kNeesAt, "ekf", t);
     ASSERT_EQ(sql.size(), 2u);
     const int count = nees["count"][k].get<int>();
     EXPECT_EQ(count, sql[1]) << "t = " << t;

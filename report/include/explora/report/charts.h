@@ -48,7 +48,7 @@ struct BandChart {
   bool percent = false;  // y values are fractions shown as 0-100%
   bool log_y = false;    // logarithmic y axis (NEES spans decades); values <= 0 are left out
   double reference = NAN;       // a dashed horizontal line (the expected value) when finite
-  std::string reference_label;  // its legend entry
+  std::string reference_label{};  // its legend entry
 };
 
 /// Points coloured by series with the Pareto front (lowest x and lowest y) drawn through them.
