@@ -132,47 +132,73 @@
   }
 
   // ---- the grid snapshots, decoded on first use into one-pixel-per-cell canvases
-  const gridCache = new Map();
+  const gridCache = new Map(), GRID_CACHE_BYTES = 64e6;  // two RGBA pictures a snapshot
+  let cachedBytes = 0;
   function gridImages(g) {
     if (gridCache.has(g)) return gridCache.get(g);
     const G = D.grids[g], w = G.width, h = G.height;
     const cells = document.createElement('canvas'), front = document.createElement('canvas');
     cells.width = front.width = w;
     cells.height = front.height = h;
+    // rows kept bottom-up as the store has them (the drawing flips them): a run of cells is then
+    // one contiguous fill of 32-bit pixels
     const img = new ImageData(w, h), fimg = new ImageData(w, h);
-    const rgb = [S.unknown, S.free, S.occupied].map((c) => [1, 3, 5].map((k) => parseInt(c.substr(k, 2), 16)));
+    const px = new Uint32Array(img.data.buffer), fpx = new Uint32Array(fimg.data.buffer);
+    const packed = (c) => {
+      const v = [1, 3, 5].map((k) => parseInt(c.substr(k, 2), 16));
+      const bytes = new Uint8ClampedArray([v[0], v[1], v[2], 255]);
+      return new Uint32Array(bytes.buffer)[0];
+    };
+    const colours = [S.unknown, S.free, S.occupied].map(packed), frontierColour = packed(S.frontier);
     let cell = 0;
     for (const run of G.runs) {
-      const state = run % 3, c = rgb[state];
-      for (let end = cell + (run - state) / 3; cell < end; ++cell) {
-        const ix = cell % w, iy = (cell / w) | 0, p = 4 * ((h - 1 - iy) * w + ix);  // row 0 is the bottom
-        img.data[p] = c[0]; img.data[p + 1] = c[1]; img.data[p + 2] = c[2]; img.data[p + 3] = 255;
-      }
+      const state = run % 3, end = Math.min(w * h, cell + (run - state) / 3);
+      px.fill(colours[state], cell, end);
+      cell = end;
     }
-    const fc = [1, 3, 5].map((k) => parseInt(S.frontier.substr(k, 2), 16));
     let at = 0;
     for (const d of G.frontier) {
       at += d;
-      const p = 4 * ((h - 1 - ((at / w) | 0)) * w + (at % w));
-      fimg.data[p] = fc[0]; fimg.data[p + 1] = fc[1]; fimg.data[p + 2] = fc[2]; fimg.data[p + 3] = 255;
+      fpx[at] = frontierColour;
     }
     cells.getContext('2d').putImageData(img, 0, 0);
     front.getContext('2d').putImageData(fimg, 0, 0);
-    const out = { cells, front, G, frontierCount: G.frontier.length };
-    if (gridCache.size >= 24) gridCache.delete(gridCache.keys().next().value);  // bounded memory
+    const out = { cells, front, G, frontierCount: G.frontier.length, bytes: 8 * w * h };
+    // bounded memory: the oldest decoded go first
+    while (gridCache.size && cachedBytes + out.bytes > GRID_CACHE_BYTES) {
+      const [oldest, im] = gridCache.entries().next().value;
+      cachedBytes -= im.bytes;
+      gridCache.delete(oldest);
+    }
     gridCache.set(g, out);
+    cachedBytes += out.bytes;
     return out;
+  }
+  // after the first frame, the snapshots are decoded one per idle moment while the cache has room,
+  // so that the first scrub through the trial does not decode them one per few frames
+  function warmGridCache(g) {
+    if (g >= D.grids.length || cachedBytes + 8 * D.grids[g].width * D.grids[g].height > GRID_CACHE_BYTES) return;
+    gridImages(g);
+    (window.requestIdleCallback || setTimeout)(() => warmGridCache(g + 1));
   }
 
   const trueLm = new Map(D.world.landmarks.map((l) => [l[0], l]));
   let staticLayer = null, background = null;
-  function offscreen(w, h, key) {
-    const canvas = document.createElement('canvas');
-    canvas.width = w; canvas.height = h;
+  // a layer drawn off screen; the previous one's canvas is cleared and reused when of that size
+  // (a new canvas per grid snapshot would be an allocation every few frames while scrubbing)
+  function offscreen(w, h, key, previous) {
+    let canvas = previous && previous.canvas;
+    if (canvas && canvas.width === w && canvas.height === h) canvas.getContext('2d').clearRect(0, 0, w, h);
+    else { canvas = document.createElement('canvas'); canvas.width = w; canvas.height = h; }
     const ctx = canvas.getContext('2d');
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
     ctx.lineCap = ctx.lineJoin = 'round';
     return { key, canvas, ctx, counts: {} };
   }
+  // the first kept step drawn with each grid snapshot: snapshots only move forward with the steps,
+  // so the paths up to there are the same for every step that shows the snapshot
+  const firstIndexOfGrid = new Map();
+  steps.grid.forEach((g, i) => { if (!firstIndexOfGrid.has(g)) firstIndexOfGrid.set(g, i); });
   function drawStatic(ctx, count, scale, lw) {
     const stroke = strokeOn(ctx);
     for (const name of ['walls', 'true_landmarks', 'association', 'estimated_landmarks']) count[name] = 0;
@@ -231,6 +257,31 @@
     };
   }
 
+  // the true and estimated paths from kept step `from` to `to`, counted per robot in `count`.
+  // Points less than a pixel from the last one drawn add nothing but rasterising cost, and so do
+  // round joins on thousands of short segments
+  function drawPaths(ctx, from, to, count, scale, lw) {
+    const stroke = strokeOn(ctx);
+    ctx.lineJoin = 'bevel';
+    for (let r = 0; r < R; ++r) {
+      const b = D.robots[r], colour = robotColour(r);
+      const path = (xs, ys) => {
+        ctx.beginPath();
+        let lx = 0, ly = 0;
+        for (let i = from; i <= to && i < xs.length; ++i) {
+          const x = X(xs[i]), y = Y(ys[i]);
+          if (i === from) ctx.moveTo(x, y);
+          else if (i === to || Math.abs(x - lx) + Math.abs(y - ly) >= 1.5) ctx.lineTo(x, y);
+          else continue;
+          lx = x; ly = y;
+        }
+      };
+      if (layers.true_paths) { path(b.tx, b.ty); ctx.globalAlpha = 0.9; stroke(colour, lw); ctx.globalAlpha = 1; ++count.true_paths; }
+      if (layers.estimated_paths) { path(b.ex, b.ey); ctx.globalAlpha = 0.9; stroke(colour, lw, [5 * scale * 1.4, 3.5 * scale * 1.4]); ctx.globalAlpha = 1; ++count.estimated_paths; }
+    }
+    ctx.lineJoin = 'round';
+  }
+
   // ---- drawing one frame
   // the canvases' sizes follow the layout only on resize: reading it every frame would force a
   // layout per frame while scrubbing
@@ -252,18 +303,25 @@
     ctx.lineCap = ctx.lineJoin = 'round';
     const stroke = strokeOn(ctx);
 
-    // the background (grid snapshot, frontiers, walls, landmarks, the final map) changes only with
-    // the snapshot, the layers or the view: while the team view stays, it is one cached picture,
-    // and the part without the grid another, so that scrubbing costs one copy a frame
+    // the background (grid snapshot, frontiers, walls, landmarks, the final map, and the paths up
+    // to the snapshot's first step) changes only with the snapshot, the layers or the view: while
+    // the team view stays, it is one cached picture, and the part without the grid and the paths
+    // another, so that scrubbing costs one copy and the paths since the snapshot a frame
     const g = steps.grid[index];
+    let pathsFrom = 0;
     const paintGrid = (c, counts) => {
       counts.grid = counts.frontiers = 0;
       if (g < 0 || !(layers.grid || layers.frontiers)) return;
-      const im = gridImages(g), G = im.G, top = G.origin[1] + G.height * G.resolution;
+      const im = gridImages(g), G = im.G;
       c.imageSmoothingEnabled = false;
-      const args = [X(G.origin[0]), Y(top), G.width * G.resolution * T.ppm, G.height * G.resolution * T.ppm];
-      if (layers.grid) { c.drawImage(im.cells, ...args); counts.grid = 1; }
-      if (layers.frontiers) { c.drawImage(im.front, ...args); counts.frontiers = im.frontierCount; }
+      // the images hold row 0 (the bottom of the world) first: drawn flipped about their bottom edge
+      const width = G.width * G.resolution * T.ppm, height = G.height * G.resolution * T.ppm;
+      c.save();
+      c.translate(X(G.origin[0]), Y(G.origin[1]));
+      c.scale(1, -1);
+      if (layers.grid) { c.drawImage(im.cells, 0, 0, width, height); counts.grid = 1; }
+      if (layers.frontiers) { c.drawImage(im.front, 0, 0, width, height); counts.frontiers = im.frontierCount; }
+      c.restore();
     };
     if (follow >= 0) {
       paintGrid(ctx, count);
@@ -272,20 +330,23 @@
       const view = [w, h, T.ppm, T.ox, T.oy].join();
       const staticKey = [view, layers.walls, layers.true_landmarks, layers.association, layers.estimated_landmarks].join();
       if (!staticLayer || staticLayer.key !== staticKey) {
-        staticLayer = offscreen(w, h, staticKey);
+        staticLayer = offscreen(w, h, staticKey, staticLayer);
         drawStatic(staticLayer.ctx, staticLayer.counts, scale, lw);
       }
-      const key = [staticKey, g, layers.grid, layers.frontiers].join();
+      pathsFrom = firstIndexOfGrid.get(g);
+      const key = [staticKey, g, layers.grid, layers.frontiers, layers.true_paths, layers.estimated_paths].join();
       if (!background || background.key !== key) {
-        background = offscreen(w, h, key);
+        background = offscreen(w, h, key, background);
         paintGrid(background.ctx, background.counts);
         background.ctx.drawImage(staticLayer.canvas, 0, 0);
+        drawPaths(background.ctx, 0, pathsFrom, {}, scale, lw);
         Object.assign(background.counts, staticLayer.counts);
       }
       ctx.drawImage(background.canvas, 0, 0);
       Object.assign(count, background.counts);
     }
-    const mr = S.marker_size * scale * 1.4;
+    // under the cones and the robots, where the background's part of them is
+    drawPaths(ctx, follow >= 0 ? 0 : pathsFrom, index, count, scale, lw);
 
     if (layers.camera) {
       // the opening of the image out to its range, cut by the walls: a fan of rays (as the renderer)
@@ -330,15 +391,6 @@
       }
     }
 
-    for (let r = 0; r < R; ++r) {
-      const b = D.robots[r], colour = robotColour(r);
-      const path = (xs, ys) => {
-        ctx.beginPath();
-        for (let i = 0; i <= index && i < xs.length; ++i) i ? ctx.lineTo(X(xs[i]), Y(ys[i])) : ctx.moveTo(X(xs[i]), Y(ys[i]));
-      };
-      if (layers.true_paths) { path(b.tx, b.ty); ctx.globalAlpha = 0.9; stroke(colour, lw); ctx.globalAlpha = 1; ++count.true_paths; }
-      if (layers.estimated_paths) { path(b.ex, b.ey); ctx.globalAlpha = 0.9; stroke(colour, lw, [5 * scale * 1.4, 3.5 * scale * 1.4]); ctx.globalAlpha = 1; ++count.estimated_paths; }
-    }
     if (layers.goals) {
       for (let r = 0; r < R; ++r) {
         const b = D.robots[r], gx = b.gx[index], gy = b.gy[index];
@@ -464,7 +516,10 @@
     const text = Object.entries(d).map(([k, v]) => k + ' ' + JSON.stringify(v, round)).join(', ');
     return text.length > 120 ? text.slice(0, 117) + '...' : text;
   }
-  function showEvents() {
+  // while the cursor moves fast (scrubbing, playing) the list is rebuilt at most every 150 ms and
+  // once more when it stops: a new list a frame means a layout a frame, for text nobody can read
+  let lastRebuild = -Infinity, pendingRebuild = 0;
+  function showEvents(now) {
     const win = +$('event-window').value, type = $('event-type').value, step = steps.step[index];
     const lo = win < 0 ? -Infinity : step - win, hi = win < 0 ? Infinity : step + win;
     const rows = events.filter((e) => e.step >= lo && e.step <= hi && (!type || e.type === type));
@@ -474,6 +529,12 @@
       for (const li of eventList.children) li.classList.toggle('now', li.dataset.step !== undefined && +li.dataset.step === step);
       return;
     }
+    const t = performance.now();
+    if (now !== true && t - lastRebuild < 150) {
+      if (!pendingRebuild) pendingRebuild = setTimeout(() => { pendingRebuild = 0; showEvents(true); }, 150);
+      return;
+    }
+    lastRebuild = t;
     shownRows = key;
     const frag = document.createDocumentFragment(), limit = 200;
     for (const e of rows.slice(0, limit)) {
@@ -496,8 +557,8 @@
     const li = ev.target.closest('li');
     if (li && li.dataset.step !== undefined) setIndex(indexOfStepAfter(+li.dataset.step));
   });
-  $('event-window').addEventListener('change', showEvents);
-  $('event-type').addEventListener('change', showEvents);
+  $('event-window').addEventListener('change', () => showEvents(true));
+  $('event-type').addEventListener('change', () => showEvents(true));
 
   // ---- readouts, controls, playback
   const f3 = (v) => (Number.isFinite(v) ? v.toFixed(3) : 'n/a');
@@ -596,4 +657,5 @@
   window.addEventListener('resize', () => { sizeDirty = true; draw(); });
   setIndex(0);
   api.ready = true;
+  warmGridCache(0);
 })();
