@@ -37,8 +37,11 @@ if(EXPLORA_FUZZ)
   if(NOT EXPLORA_SANITIZE)
     message(FATAL_ERROR "EXPLORA_FUZZ=ON needs EXPLORA_SANITIZE=ON (its runtime serves the coverage hooks of the other targets)")
   endif()
-  # coverage instrumentation everywhere; only the fuzz targets link libFuzzer's main
-  add_compile_options(-fsanitize=fuzzer-no-link)
+  # coverage instrumentation on the fuzz targets and on the engine sources that read the fuzzed
+  # formats (engine/CMakeLists.txt lists them); only the fuzz targets link libFuzzer's main. The
+  # simulation runs uninstrumented: a coverage hook on every comparison of the grid, the planners
+  # and Eigen made the sanitized suite several times slower for no use outside the fuzzers
+  set(EXPLORA_FUZZ_COVERAGE -fsanitize=fuzzer-no-link)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -20,3 +20,14 @@ target_compile_definitions(explora_engine PRIVATE
   EXPLORA_VERSION="${PROJECT_VERSION}"
   EXPLORA_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 set_target_properties(explora_engine PROPERTIES OUTPUT_NAME explora_engine POSITION_INDEPENDENT_CODE ON)
+if(EXPLORA_FUZZ)
+  # the readers and validators of the formats fuzz/ feeds (docs/reliability.md): the fuzzers'
+  # coverage feedback comes from these. Files the trials run hot stay uninstrumented, the modules'
+  # own validate() functions in them too (laser.cpp, robot.cpp, planners/...), and so do the
+  # World's ray casting and collision tests (world.cpp) that the scenario fuzzer only builds
+  set(EXPLORA_FUZZED_SOURCES campaign.cpp config.cpp error.cpp map_import.cpp map_world.cpp memory_budget.cpp
+    ros_map.cpp scenario.cpp sqlite.cpp store.cpp)
+  list(TRANSFORM EXPLORA_FUZZED_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/src/)
+  set_source_files_properties(${EXPLORA_FUZZED_SOURCES}
+    PROPERTIES COMPILE_OPTIONS "${EXPLORA_FUZZ_COVERAGE}")
+endif()

@@ -32,6 +32,7 @@ foreach(source ${EXPLORA_FUZZ_SOURCES})
       add_executable(${target} ${source} replay_main.cpp)
     endif()
     target_link_libraries(${target} PRIVATE explora::engine explora_options)
+    target_compile_options(${target} PRIVATE ${EXPLORA_FUZZ_COVERAGE})
     target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   endforeach()
   add_test(NAME fuzz_regression.${format}

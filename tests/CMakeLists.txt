@@ -31,6 +31,16 @@ function(explora_add_test source)
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
 endfunction()
+# ctest starts the longest tests first when it knows their times, from its own record of the last
+# run (Testing/Temporary/CTestCostData.txt); a fresh build has none, and a five-minute test
+# started last keeps the suite waiting on one core. So a fresh build starts from the times in
+# ctest_costs.txt (seconds, sanitized build, docs/benchmarks.md), ctest's own format, which the
+# first run then replaces with what it measured
+set(EXPLORA_CTEST_COSTS ${PROJECT_BINARY_DIR}/Testing/Temporary/CTestCostData.txt)
+if(NOT EXISTS ${EXPLORA_CTEST_COSTS})
+  configure_file(${CMAKE_CURRENT_SOURCE_DIR}/ctest_costs.txt ${EXPLORA_CTEST_COSTS} COPYONLY)
+endif()
+
 file(GLOB_RECURSE EXPLORA_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(source ${EXPLORA_TEST_SOURCES})
   explora_add_test(${source})
