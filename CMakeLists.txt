@@ -44,6 +44,13 @@ if(EXPLORA_FUZZ)
   set(EXPLORA_FUZZ_COVERAGE -fsanitize=fuzzer-no-link)
 endif()
 
+# LLVM's linker links the hundred-odd test executables about four times faster than ld.bfd
+# (docs/benchmarks.md, "The test command"); g++ and clang both take it
+find_program(EXPLORA_LLD ld.lld)
+if(EXPLORA_LLD)
+  add_link_options(-fuse-ld=lld)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(SQLite3 REQUIRED)

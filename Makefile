@@ -28,7 +28,7 @@ demo: build-cli
 
 # the gate (.ci/run): the whole test suite built with clang, ASan and UBSan, then every fuzz
 # target for FUZZ_SECONDS (docs/reliability.md). Both builds of the whole suite would not fit
-# CI's 30 minutes on 2 cores; the sanitized one finds more.
+# the 40 minutes .ci/run is kept under on 2 cores; the sanitized one finds more.
 test: check-sanitize fuzz
 
 # the same suite on the optimised g++ build that the demo and the benchmarks use

@@ -6,7 +6,7 @@ set -euo pipefail
 build_packages=(cmake ninja-build g++ make pkg-config libeigen3-dev libyaml-cpp-dev libsqlite3-dev sqlite3
   libcairo2-dev libosmesa6-dev libcli11-dev nlohmann-json3-dev libfmt-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev fonts-dejavu-core libegl-dev libgl1-mesa-dev
-  xz-utils libpng-dev)
+  xz-utils libpng-dev lld)
 # the sanitizer build and the fuzz targets: clang with its runtimes (ASan, UBSan, libFuzzer) and
 # llvm-symbolizer for readable reports
 sanitizer_packages=(clang libclang-rt-14-dev llvm)

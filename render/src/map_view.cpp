@@ -447,6 +447,7 @@ void MapView::draw_panel(cairo_t* cr, const Layout& l, const Frame& frame) {
     set_colour(cr, style_.text);
     cairo_move_to(cr, tx, y);
     cairo_show_text(cr, label);
+    cairo_new_path(cr);  // the label's end is the current point: the next glyph's arc would start there
     y += 1.35 * f;
   };
   auto line_glyph = [&](const Rgb& c, double width, bool dashed) {

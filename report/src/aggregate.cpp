@@ -121,7 +121,9 @@ std::vector<GroupAggregate> aggregate(const Dataset& data) {
   for (auto& [key, g] : groups) {
     g.completion_rate = static_cast<double>(g.completed) / g.trials;
     g.completion_ci = wilson_interval(g.completed, g.trials);
-    for (const MetricInfo& m : metric_infos()) g.*m.group_field = summarize(metric_values(data, g, m.trial_field));
+    // every metric here is a non-negative time, length, count, error or NEES, or a fraction
+    for (const MetricInfo& m : metric_infos())
+      g.*m.group_field = summarize(metric_values(data, g, m.trial_field), Range{0.0, m.percent ? 1.0 : INFINITY});
     g.reached_90 = g.time_to_90_s.n;
     g.reached_99 = g.time_to_99_s.n;
     g.explored_band = explored_band(data, g.finished_rows);

@@ -61,7 +61,7 @@ BaselineComparison compare_with_baseline(const std::vector<GroupAggregate>& curr
         c.baseline_ci = {b.ci_low, b.ci_high};
         c.current_value = a.mean;
       }
-      // without an interval (one baseline trial) any difference is beyond it
+      // without an interval (fewer than 3 baseline trials) any difference is beyond it
       const double lo = std::isfinite(c.baseline_ci.low) ? c.baseline_ci.low : c.baseline_value;
       const double hi = std::isfinite(c.baseline_ci.high) ? c.baseline_ci.high : c.baseline_value;
       c.changed = c.current_value < lo || c.current_value > hi;
@@ -70,7 +70,8 @@ BaselineComparison compare_with_baseline(const std::vector<GroupAggregate>& curr
       const std::string ci = std::isfinite(c.baseline_ci.low)
                                  ? fmt::format("baseline 95% CI {} to {}", format_value(c.baseline_ci.low, m),
                                                format_value(c.baseline_ci.high, m))
-                                 : "baseline has no interval";
+                                 : fmt::format("baseline has no interval: {} trial{}, fewer than {}", c.baseline_n,
+                                               c.baseline_n == 1 ? "" : "s", kMinValuesForInterval);
       c.sentence = fmt::format("{} with {} on {} ({}): {} {} -> {}, {} ({})", now.key.planner, format_robots(now.key.robots),
                                now.key.scenario, now.key.slam, m.title, format_value(c.baseline_value, m),
                                format_value(c.current_value, m), verdict, ci);

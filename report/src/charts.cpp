@@ -211,6 +211,10 @@ void draw(cairo_t* cr, const BarChart& c, double width, double height) {
       cairo_fill(cr);
       if (k < series.low.size() && std::isfinite(series.low[k]) && std::isfinite(series.high[k])) {
         const double cx = bx + bar / 2, cap = std::min(6.0, bar / 4);
+        // inside the plot area whatever the interval: never through the axis or its label
+        cairo_save(cr);
+        cairo_rectangle(cr, p.x, p.y, p.w, p.h);
+        cairo_clip(cr);
         set_rgb(cr, 0x111111);
         cairo_set_line_width(cr, 1.2);
         cairo_move_to(cr, cx, p.py(series.low[k]));
@@ -220,6 +224,7 @@ void draw(cairo_t* cr, const BarChart& c, double width, double height) {
         cairo_move_to(cr, cx - cap, p.py(series.high[k]));
         cairo_line_to(cr, cx + cap, p.py(series.high[k]));
         cairo_stroke(cr);
+        cairo_restore(cr);
       }
     }
   }
@@ -292,6 +297,7 @@ void draw(cairo_t* cr, const BoxChart& c, double width, double height) {
     set_rgb(cr, colour);
     for (double x : v)
       if (x < w_lo || x > w_hi) {
+        cairo_new_sub_path(cr);  // no line in from the current point a label left
         cairo_arc(cr, cx, p.py(x), 2.5, 0, 2 * M_PI);
         cairo_fill(cr);
       }
@@ -382,6 +388,7 @@ void draw(cairo_t* cr, const ScatterChart& c, double width, double height) {
   for (const auto& pt : c.points) {
     if (!std::isfinite(pt.x) || !std::isfinite(pt.y)) continue;
     set_rgb(cr, series_colour(static_cast<std::size_t>(pt.series)));
+    cairo_new_sub_path(cr);  // no line in from the current point a label left
     cairo_arc(cr, p.px(pt.x), p.py(pt.y), 4.5, 0, 2 * M_PI);
     cairo_fill(cr);
     set_rgb(cr, 0x333333);
@@ -390,6 +397,7 @@ void draw(cairo_t* cr, const ScatterChart& c, double width, double height) {
   set_rgb(cr, 0x111111);
   cairo_set_line_width(cr, 1.2);
   for (std::size_t i : front) {
+    cairo_new_sub_path(cr);  // no line in from the current point a label left
     cairo_arc(cr, p.px(c.points[i].x), p.py(c.points[i].y), 7, 0, 2 * M_PI);
     cairo_stroke(cr);
   }

@@ -61,7 +61,7 @@ double quantile_sorted(const std::vector<double>& sorted, double q) {
   return sorted[lo] + (h - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
 }
 
-Summary summarize(const std::vector<double>& values) {
+Summary summarize(const std::vector<double>& values, Range range) {
   std::vector<double> v = finite(values);
   Summary s;
   s.n = static_cast<int>(v.size());
@@ -82,9 +82,13 @@ Summary summarize(const std::vector<double>& values) {
   double ss = 0;
   for (double x : v) ss += (x - s.mean) * (x - s.mean);
   s.std = std::sqrt(ss / (n - 1.0));
+  if (s.n < kMinValuesForInterval) {
+    s.ci_low = s.ci_high = kNaN;
+    return s;
+  }
   const double half = student_t_quantile(0.975, n - 1.0) * s.std / std::sqrt(n);
-  s.ci_low = s.mean - half;
-  s.ci_high = s.mean + half;
+  s.ci_low = std::max(s.mean - half, range.low);
+  s.ci_high = std::min(s.mean + half, range.high);
   return s;
 }
 

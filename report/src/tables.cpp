@@ -13,6 +13,7 @@ namespace explora::report {
 namespace {
 
 std::string ci(const Summary& s, const MetricInfo& m) {
+  if (s.n > 0 && s.n < kMinValuesForInterval) return fmt::format("none (n < {})", kMinValuesForInterval);
   if (!std::isfinite(s.ci_low)) return "\u2013";
   return fmt::format("{} to {}", format_number(s.ci_low, m), format_number(s.ci_high, m));
 }

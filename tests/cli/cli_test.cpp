@@ -8,7 +8,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <regex>
+#include <sstream>
 #include <string>
 
 #include "shell.h"
@@ -33,6 +35,36 @@ TEST(Cli, ListShowsStrategiesBackEndsAndScenarios) {
   EXPECT_EQ(o.status, 0) << o.text;
   for (const char* s : {"nearest-frontier", "none", "small", "blocks", "rooms", "planner.path_cost.inflate_cells"})
     EXPECT_NE(o.text.find(s), std::string::npos) << s;
+}
+
+// docs/config.md is a hand-written preamble and then, to its last byte, what `explora list
+// --markdown` prints: a field added, renamed or given a new default without regenerating the
+// page fails here
+TEST(Cli, DocsConfigMdIsTheListOutput) {
+  const Output o = explora::testing::run_shell(std::string(EXPLORA_BINARY) + " list --markdown 2>/dev/null");
+  ASSERT_EQ(o.status, 0) << o.text;
+  ASSERT_GT(o.text.size(), 1000u);
+  std::ifstream in(fs::path(EXPLORA_SOURCE_DIR) / "docs" / "config.md");
+  ASSERT_TRUE(in) << "docs/config.md not found";
+  const std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const bool ends_with = page.size() >= o.text.size() && page.compare(page.size() - o.text.size(), o.text.size(), o.text) == 0;
+  if (ends_with) return;
+  // say where: the first line that differs, counted from where the list's output begins
+  const std::string first = o.text.substr(0, o.text.find('\n'));
+  const std::size_t start = page.find(first);
+  ASSERT_NE(start, std::string::npos) << "docs/config.md lacks the first line of `explora list --markdown`: " << first;
+  std::istringstream want(o.text), have(page.substr(start));
+  std::string a, b;
+  int line = 0;
+  bool more_want = true, more_have = true;
+  do {
+    ++line;
+    more_want = static_cast<bool>(std::getline(want, a));
+    more_have = static_cast<bool>(std::getline(have, b));
+  } while (more_want && more_have && a == b);
+  ADD_FAILURE() << "docs/config.md is not the output of `explora list --markdown` after its preamble; line " << line
+                << " of that output:\n  list:     " << (more_want ? a : "(ended)") << "\n  the page: " << (more_have ? b : "(ended)")
+                << "\nregenerate it: keep the preamble and append `explora list --markdown`";
 }
 
 // the version of the explora command: the project's, plus the commit (version.h)

@@ -14,6 +14,7 @@
 #include <fstream>
 
 #include "explora/error.h"
+#include "support/shared_data.h"
 
 namespace explora {
 namespace {
@@ -197,8 +198,8 @@ TEST_F(MrclamFiles, MissingAndCorruptFilesAreInputErrors) {
 
 // the real dataset: counts given by ../shared/data/SOURCES.md (B1)
 TEST(MrclamDataset6, CountsMatchTheSources) {
-  const fs::path dir = fs::path(EXPLORA_SOURCE_DIR) / ".." / "shared" / "data" / "mrclam_dataset6";
-  if (!fs::exists(dir / "Barcodes.dat")) GTEST_SKIP() << "MRCLAM dataset 6 not found at " << dir.string();
+  const fs::path dir = explora::testing::shared_data_dir() / "mrclam_dataset6";
+  EXPLORA_REQUIRE_SHARED_DATA(fs::exists(dir / "Barcodes.dat"), "MRCLAM dataset 6 not found at " << dir.string());
   const MrclamDataset d = load_mrclam(dir.string());
   EXPECT_EQ(d.barcode_to_subject.size(), 20u);
   ASSERT_EQ(d.landmarks.size(), 15u);

@@ -1,6 +1,6 @@
 // The bundled map scenarios (scenarios/maps/) over the real maps in ../shared/data: a 3-robot
 // nearest-frontier trial on each explores at least 90 % of the reachable free space within the
-// step cap. Skipped, saying why, where the data folder is absent.
+// step cap. Skipped, saying why, where the data folder is absent; failed under CI=true.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -9,6 +9,7 @@
 #include "explora/config.h"
 #include "explora/scenario.h"
 #include "explora/trial.h"
+#include "support/shared_data.h"
 
 namespace fs = std::filesystem;
 using namespace explora;
@@ -16,8 +17,8 @@ using namespace explora;
 namespace {
 
 void explore(const char* scenario_name, const char* data_dir) {
-  const fs::path data = fs::path(EXPLORA_SOURCE_DIR) / ".." / "shared" / "data" / data_dir;
-  if (!fs::is_directory(data)) GTEST_SKIP() << "real map folder not found at " << data.string();
+  const fs::path data = explora::testing::shared_data_dir() / data_dir;
+  EXPLORA_REQUIRE_SHARED_DATA(fs::is_directory(data), "real map folder not found at " << data.string());
   const Scenario s = load_scenario((fs::path(EXPLORA_SOURCE_DIR) / "scenarios" / "maps" / scenario_name).string());
   ASSERT_TRUE(s.map);
   TrialConfig c;

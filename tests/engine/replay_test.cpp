@@ -18,6 +18,7 @@
 #include "explora/error.h"
 #include "explora/scenario.h"
 #include "explora/store.h"
+#include "support/shared_data.h"
 
 namespace explora {
 namespace {
@@ -291,8 +292,8 @@ TEST_F(SyntheticReplay, CommandRecordsPrintsAndReadsBack) {
 // RMS 2.6 m, NEES 790), the measurement or velocity noise at the raw residual spread (NEES 17),
 // or nearest-neighbour association on these tight landmark clusters (1.9 m).
 TEST(ReplayDataset6, JointEkfFarBetterThanDeadReckoning) {
-  const fs::path dir = fs::path(EXPLORA_SOURCE_DIR) / ".." / "shared" / "data" / "mrclam_dataset6";
-  if (!fs::exists(dir / "Barcodes.dat")) GTEST_SKIP() << "MRCLAM dataset 6 not found at " << dir.string();
+  const fs::path dir = explora::testing::shared_data_dir() / "mrclam_dataset6";
+  EXPLORA_REQUIRE_SHARED_DATA(fs::exists(dir / "Barcodes.dat"), "MRCLAM dataset 6 not found at " << dir.string());
   const MrclamDataset data = load_mrclam(dir.string());
   const ReplayResult out = replay_mrclam(data, ReplayConfig{});
   const TrialMetrics& m = out.result.metrics;
@@ -321,8 +322,8 @@ TEST(ReplayDataset6, JointEkfFarBetterThanDeadReckoning) {
 // The real dataset 6 with the particle filter (100 particles for the team, FastSLAM 2.0, known
 // ids, the same noise settings as the EKF). Measured figures: docs/replay.md.
 TEST(ReplayDataset6, ParticleFilterFarBetterThanDeadReckoning) {
-  const fs::path dir = fs::path(EXPLORA_SOURCE_DIR) / ".." / "shared" / "data" / "mrclam_dataset6";
-  if (!fs::exists(dir / "Barcodes.dat")) GTEST_SKIP() << "MRCLAM dataset 6 not found at " << dir.string();
+  const fs::path dir = explora::testing::shared_data_dir() / "mrclam_dataset6";
+  EXPLORA_REQUIRE_SHARED_DATA(fs::exists(dir / "Barcodes.dat"), "MRCLAM dataset 6 not found at " << dir.string());
   const MrclamDataset data = load_mrclam(dir.string());
   ReplayConfig config;
   config.backend = "pf";

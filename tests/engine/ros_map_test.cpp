@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "explora/error.h"
+#include "support/shared_data.h"
 
 namespace fs = std::filesystem;
 using namespace explora;
@@ -163,7 +164,7 @@ TEST_F(RosMapTest, BadInputNamesFileLineKeyAndRule) {
 
 // the shares of occupied / free / unknown cells that ../shared/data/SOURCES.md states
 TEST(RosMapReal, CellSharesMatchTheSources) {
-  const fs::path data = fs::path(EXPLORA_SOURCE_DIR) / ".." / "shared" / "data";
+  const fs::path data = explora::testing::shared_data_dir();
   struct Case {
     const char* yaml;
     double occupied, free, unknown;  // %
@@ -195,5 +196,5 @@ TEST(RosMapReal, CellSharesMatchTheSources) {
     for (std::int8_t v : m.cells) unknown += v == kMapUnknown;
     EXPECT_LT(static_cast<double>(unknown) / m.cells.size(), 0.001);
   }
-  if (found == 0) GTEST_SKIP() << "no real maps found under " << data.string();
+  EXPLORA_REQUIRE_SHARED_DATA(found > 0, "no real maps found under " << data.string());
 }

@@ -68,17 +68,62 @@ TEST(Charts, EveryKindWritesAnSvgWithItsTitle) {
   ScatterChart scatter{"Scatter title", "x", "y", {"a"}, {{1, 2, 0, "1"}, {2, 1, 0, "2"}}};
   BarChart bars{"Bars title", "x", "y", {"1"}, {{"a", {3}, {2}, {4}}}};
   int i = 0;
-  for (const Chart& c : std::vector<Chart>{box, band, scatter, bars}) {
+  const auto svg_of = [&](const Chart& c) {
     const auto path = dir / ("c" + std::to_string(i++) + ".svg");
     write_chart_svg(c, path.string(), 900, 480);
     std::ifstream in(path);
     std::stringstream text;
     text << in.rdbuf();
-    EXPECT_NE(text.str().find("<svg"), std::string::npos);
-    EXPECT_GT(text.str().size(), 1000u) << chart_title(c);  // glyphs and shapes, not an empty page
+    return text.str();
+  };
+  // Cairo writes text as glyph outlines, each drawn glyph one <use> of its symbol
+  const auto glyphs_drawn = [](const std::string& svg) {
+    std::size_t n = 0;
+    for (std::size_t at = svg.find("href=\"#glyph"); at != std::string::npos; at = svg.find("href=\"#glyph", at + 1)) ++n;
+    return n;
+  };
+  const std::vector<std::string> titles{"Box title", "Band title", "Scatter title", "Bars title"};
+  int k = 0;
+  for (const Chart& c : std::vector<Chart>{box, band, scatter, bars}) {
+    EXPECT_EQ(chart_title(c), titles[k++]);
+    const std::string svg = svg_of(c);
+    EXPECT_NE(svg.find("<svg"), std::string::npos);
+    EXPECT_GT(svg.size(), 1000u) << chart_title(c);  // glyphs and shapes, not an empty page
+    // the title is drawn: three more letters in it, three more glyphs on the page
+    Chart longer = c;
+    std::visit([](auto& chart) { chart.title += "XYZ"; }, longer);
+    EXPECT_EQ(glyphs_drawn(svg_of(longer)), glyphs_drawn(svg) + 3) << chart_title(c);
   }
   EXPECT_THROW(write_chart_svg(bars, (dir / "no/such/dir/x.svg").string(), 100, 100), std::runtime_error);
   std::filesystem::remove_all(dir);
+}
+
+// A circle starts its own path: once a point's label was drawn, its end was the current point,
+// and the next circle (the Pareto front's ring) was joined to it by a line, which drew a front
+// from the unbeaten point to a dominated one. In Cairo's SVG a circle is curves only (C), so
+// no path may hold both curves and straight segments (L)
+TEST(Charts, CirclesAreNotJoinedToTheLabelBeforeThem) {
+  const auto path = std::filesystem::temp_directory_path() / ("explora_pareto_" + std::to_string(::getpid()) + ".svg");
+  ScatterChart scatter{"Pareto", "time", "error", {"a", "b"}, {{100, 0.1, 0, "1"}, {300, 0.5, 1, "3"}, {200, 0.4, 0, "5"}}};
+  write_chart_svg(scatter, path.string(), 900, 480);
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string svg = text.str();
+  // the drawing after the glyph outlines, which mix curves and lines of their own (<defs>)
+  const std::size_t defs = svg.find("</defs>");
+  int paths = 0, circles = 0;
+  for (std::size_t at = svg.find(" d=\"", defs == std::string::npos ? 0 : defs); at != std::string::npos;
+       at = svg.find(" d=\"", at + 1)) {
+    const std::size_t end = svg.find('"', at + 4);
+    const std::string d = svg.substr(at + 4, end - at - 4);
+    ++paths;
+    if (d.find('C') == std::string::npos) continue;
+    ++circles;
+    EXPECT_EQ(d.find('L'), std::string::npos) << "a circle joined to a line: " << d.substr(0, 120);
+  }
+  EXPECT_GE(circles, 4) << paths << " paths";  // three points and the front's ring at least
+  std::filesystem::remove(path);
 }
 
 }  // namespace

@@ -32,13 +32,7 @@ struct TempDir {
 
 const std::string kExplora = EXPLORA_BINARY;
 
-bool report_wired() {
-  std::string out;
-  return shell(kExplora + " report --help", &out) == 0;
-}
-
 TEST(ReportCommand, WritesHtmlPdfAndJson) {
-  if (!report_wired()) GTEST_SKIP() << "the report subcommand is not wired into cli/main.cpp yet (add_report_command)";
   TempDir dir;
   const std::string db = (dir.path / "c.db").string();
   for (int seed : {1, 2}) {
@@ -94,7 +88,6 @@ TEST(ReportCommand, LinksAViewerPagePerRepresentativeTrialUnlessToldNot) {
 }
 
 TEST(ReportCommand, BadInputExitsWithTwoNamingTheFile) {
-  if (!report_wired()) GTEST_SKIP() << "the report subcommand is not wired into cli/main.cpp yet (add_report_command)";
   TempDir dir;
   const fs::path bogus = dir.path / "notes.db";
   { std::ofstream(bogus) << "this is not a database"; }

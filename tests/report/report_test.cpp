@@ -219,9 +219,17 @@ TEST_F(ReportTest, GroupNumbersEqualSqlAggregates) {
       if (n >= 2) {
         const double sd = std::sqrt(std::max(0.0, (agg[2] - agg[3] * agg[3] / n) / (n - 1)));
         EXPECT_NEAR(json_number(m["std"]), sd, 1e-6 * std::max(1.0, sd)) << what << " std";
+      }
+      if (n >= 3) {
+        // the t interval cut to the metric's range: none is negative, fractions stay under 1
+        const double sd = std::sqrt(std::max(0.0, (agg[2] - agg[3] * agg[3] / n) / (n - 1)));
         const double half = t975.at(static_cast<int>(n) - 1) * sd / std::sqrt(n);
-        EXPECT_NEAR(json_number(m["ci_low"]), agg[1] - half, 1e-5 * std::max(1.0, std::fabs(agg[1]))) << what;
-        EXPECT_NEAR(json_number(m["ci_high"]), agg[1] + half, 1e-5 * std::max(1.0, std::fabs(agg[1]))) << what;
+        const bool fraction = std::string(metric) == "explored_fraction" || std::string(metric) == "occupancy_accuracy";
+        const double low = std::max(0.0, agg[1] - half), high = fraction ? std::min(1.0, agg[1] + half) : agg[1] + half;
+        EXPECT_NEAR(json_number(m["ci_low"]), low, 1e-5 * std::max(1.0, std::fabs(agg[1]))) << what;
+        EXPECT_NEAR(json_number(m["ci_high"]), high, 1e-5 * std::max(1.0, std::fabs(agg[1]))) << what;
+      } else {
+        EXPECT_TRUE(m["ci_low"].is_null() && m["ci_high"].is_null()) << what << ": no interval below 3 trials";
       }
       // median from the sorted values SQL returns
       const auto sorted = sql.query("SELECT " + v + " AS x FROM trials WHERE status = 'finished' AND x IS NOT NULL AND " + kGroup +

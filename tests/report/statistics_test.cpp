@@ -44,9 +44,27 @@ TEST(Statistics, SummaryOfKnownSample) {
   EXPECT_EQ(one.mean, 3);
   EXPECT_TRUE(std::isnan(one.std));
   EXPECT_TRUE(std::isnan(one.ci_low));
+  const Summary two = summarize({3, 5});
+  EXPECT_NEAR(two.std, std::sqrt(2.0), 1e-12);
+  EXPECT_TRUE(std::isnan(two.ci_low) && std::isnan(two.ci_high));  // t(0.975, 1) = 12.7: no interval
   const Summary none = summarize({NAN});
   EXPECT_EQ(none.n, 0);
   EXPECT_TRUE(std::isnan(none.mean));  // absent, never zero
+}
+
+// a non-negative quantity's interval stops at zero, a fraction's at one; the mean stays inside
+TEST(Statistics, IntervalIsCutToTheRange) {
+  const std::vector<double> times{1, 2, 100};
+  const Summary whole = summarize(times);
+  ASSERT_LT(whole.ci_low, 0.0);
+  const Summary cut = summarize(times, Range{0.0, INFINITY});
+  EXPECT_EQ(cut.ci_low, 0.0);
+  EXPECT_DOUBLE_EQ(cut.ci_high, whole.ci_high);
+  EXPECT_DOUBLE_EQ(cut.mean, whole.mean);
+  const Summary fraction = summarize({0.9, 0.99, 1.0}, Range{0.0, 1.0});
+  EXPECT_EQ(fraction.ci_high, 1.0);
+  EXPECT_GT(fraction.ci_low, 0.0);
+  EXPECT_LE(fraction.ci_low, fraction.mean);
 }
 
 TEST(Statistics, WilsonIntervalOfZeroOutOfTen) {

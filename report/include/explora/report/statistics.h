@@ -4,21 +4,35 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace explora::report {
 
+/// The values a quantity can take (a time or an error is never negative, a fraction stays in
+/// 0..1). A confidence interval of its mean is cut to them: the mean lies inside, so the cut
+/// interval covers it exactly as often as the whole one, and no "-555 to 1033 s" is printed.
+struct Range {
+  double low = -std::numeric_limits<double>::infinity();
+  double high = std::numeric_limits<double>::infinity();
+};
+
+/// Below this many values a summary has no confidence interval: with 2, Student's t(0.975, 1) =
+/// 12.7 makes the interval a multiple of the spread that says nothing about the mean.
+inline constexpr int kMinValuesForInterval = 3;
+
 /// Mean, median, spread and the 95% confidence interval of the mean of a sample; every field is
-/// NaN when the sample is empty (an absent value, never zero), ci_* and std also with n = 1.
+/// NaN when the sample is empty (an absent value, never zero), std also with n = 1, and ci_*
+/// below kMinValuesForInterval values.
 struct Summary {
   int n = 0;
   double mean = 0, median = 0, std = 0;  // std: sample standard deviation (n - 1)
-  double ci_low = 0, ci_high = 0;        // mean -+ t(0.975, n - 1) * std / sqrt(n)
+  double ci_low = 0, ci_high = 0;        // mean -+ t(0.975, n - 1) * std / sqrt(n), cut to the Range
   double min = 0, max = 0;
 };
 
-/// Summarises the finite values (NaNs, i.e. absent values, are left out).
-Summary summarize(const std::vector<double>& values);
+/// Summarises the finite values (NaNs, i.e. absent values, are left out) of a quantity in `range`.
+Summary summarize(const std::vector<double>& values, Range range = {});
 
 /// The q-quantile (0..1) of a sorted sample, linear between order statistics (R type 7); the
 /// median of an even sample is the mean of the middle two.
