@@ -34,8 +34,8 @@ endfunction()
 # ctest starts the longest tests first when it knows their times, from its own record of the last
 # run (Testing/Temporary/CTestCostData.txt); a fresh build has none, and a five-minute test
 # started last keeps the suite waiting on one core. So a fresh build starts from the times in
-# ctest_costs.txt (seconds, sanitized build, a fresh clone at 57a5854), ctest's own format, which the
-# first run then replaces with what it measured
+# ctest_costs.txt (seconds, sanitized build, a fresh clone at 57a5854), in ctest's own format;
+# each later run folds its own times into it
 set(EXPLORA_CTEST_COSTS ${PROJECT_BINARY_DIR}/Testing/Temporary/CTestCostData.txt)
 if(NOT EXISTS ${EXPLORA_CTEST_COSTS})
   configure_file(${CMAKE_CURRENT_SOURCE_DIR}/ctest_costs.txt ${EXPLORA_CTEST_COSTS} COPYONLY)

@@ -8,7 +8,10 @@
 // column, a fix in the simulation or the filter) and the golden values below are updated in the
 // same commit, saying so; or it did not, and the build or the change broke determinism. The
 // digests were first taken 2026-12-16 on Debian 12 x86-64 with g++ 12 -O3 and clang 14 -O1
-// ASan+UBSan (both give the values below); docs/reliability.md says what a differing build means.
+// ASan+UBSan, which give the values below. A build that gives others from the same code (another
+// compiler, libm or floating-point flags; our targets build with -ffp-contract=off and without
+// -ffast-math for this) breaks the promise that a seed reproduces a trial: record the trial with
+// both builds and compare their robot_steps rows for the first step that differs.
 #include <gtest/gtest.h>
 
 #include <filesystem>
