@@ -31,5 +31,6 @@ Action add_view_command(CLI::App& app);
 /// Warns on stderr when `stored` (read back from `db` instead of being run again) was recorded
 /// by another build than this one.
 void warn_if_recorded_by_another_build(const explora::StoredTrial& stored, const std::string& db);
+void warn_if_recorded_by_another_build(const std::string& trial_id, const std::string& recorded_by, const std::string& db);
 
 }  // namespace explora::cli

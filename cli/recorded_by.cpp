@@ -9,13 +9,17 @@
 
 namespace explora::cli {
 
-void warn_if_recorded_by_another_build(const StoredTrial& stored, const std::string& db) {
+void warn_if_recorded_by_another_build(const std::string& trial_id, const std::string& recorded_by, const std::string& db) {
   const std::string here = code_version();
-  if (stored.code_version == here) return;
+  if (recorded_by == here) return;
   std::fprintf(stderr,
                "warning: trial %s in %s was recorded by explora %s, not by this build (%s); showing the recorded "
                "result (use a new --db to run it with this build)\n",
-               stored.trial_id.c_str(), db.c_str(), stored.code_version.c_str(), here.c_str());
+               trial_id.c_str(), db.c_str(), recorded_by.c_str(), here.c_str());
+}
+
+void warn_if_recorded_by_another_build(const StoredTrial& stored, const std::string& db) {
+  warn_if_recorded_by_another_build(stored.trial_id, stored.code_version, db);
 }
 
 }  // namespace explora::cli

@@ -78,7 +78,7 @@ int run(const ReplayOptions& o) {
     const StoredTrial stored = *store->trial(info.trial_id);
     warn_if_recorded_by_another_build(stored, o.db);
     recorded_by = stored.code_version;
-    metrics = nlohmann::ordered_json::parse(stored.metrics_json);
+    metrics = stored.result().to_json();
     from_store = true;
   } else {
     auto recorder = store->make_recorder();

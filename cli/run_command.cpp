@@ -10,8 +10,7 @@
 #include "explora/config.h"
 #include "explora/error.h"
 #include "explora/scenario.h"
-#include "explora/store.h"
-#include "explora/trial.h"
+#include "explora/recorded_trial.h"
 
 namespace explora::cli {
 namespace {
@@ -50,65 +49,14 @@ void print_summary(const TrialInfo& info, const TrialResult& result, const std::
 int run(const RunOptions& o) {
   const Scenario scenario = load_scenario(o.scenario);
   const TrialConfig config = o.trial.build(scenario);
-
-  auto store = Store::open(o.db, OpenMode::kReadWrite);
-  Trial trial(scenario, config, o.limits);
-  const TrialInfo& info = trial.info();
-  TrialResult result;
-  bool from_store = false;
-  std::string recorded_by = info.code_version;
-  if (store->has_completed_trial(info.trial_id)) {
-    // a trial is a pure function of its inputs and the code: the stored one is this one when the
-    // same build recorded it
-    const StoredTrial stored = *store->trial(info.trial_id);
-    recorded_by = stored.code_version;
-    warn_if_recorded_by_another_build(stored, o.db);
-    const auto j = nlohmann::json::parse(stored.metrics_json);
-    result.status = stored.status;
-    result.termination = stored.termination;
-    result.reason = stored.reason;
-    auto num = [&](const char* k) { return j.contains(k) && j[k].is_number() ? j[k].get<double>() : kNoValue; };
-    result.metrics.exploration_time_s = num("exploration_time_s");
-    result.metrics.steps = stored.steps;
-    result.metrics.explored_fraction = num("explored_fraction");
-    result.metrics.occupancy_accuracy = num("occupancy_accuracy");
-    result.metrics.path_length_total_m = num("path_length_m");
-    result.metrics.collisions = static_cast<int>(num("collisions"));
-    result.metrics.map_error_rms_m = num("map_error_rms_m");
-    result.metrics.map_error_mean_m = num("map_error_mean_m");
-    result.metrics.map_error_mrxt = num("map_error_mrxt");
-    result.metrics.ate_rms_m = num("ate_rms_m");
-    result.metrics.landmarks_mapped = static_cast<int>(num("landmarks_mapped"));
-    if (j.contains("landmarks_rejected_full")) result.metrics.landmarks_rejected_full = j["landmarks_rejected_full"].get<long>();
-    result.metrics.nees_mean = num("nees_mean");
-    result.metrics.nees_in_bounds_fraction = num("nees_in_bounds_fraction");
-    result.metrics.association_precision = num("association_precision");
-    result.metrics.association_recall = num("association_recall");
-    from_store = true;
-  } else {
-    auto recorder = store->make_recorder();
-    result = trial.run(recorder.get());
-  }
+  const RecordedRun run = run_recorded_trial(scenario, config, o.db, o.limits);
+  if (run.already_recorded) warn_if_recorded_by_another_build(run.info.trial_id, run.recorded_by, o.db);
+  const TrialResult& result = run.result;
   if (result.metrics.landmarks_rejected_full > 0)
     std::cerr << fmt::format("warning: the map was full: {} new landmarks were refused (slam.{}.max_landmarks)\n",
-                             result.metrics.landmarks_rejected_full, info.slam);
-  if (o.json) {
-    nlohmann::ordered_json j;
-    j["trial_id"] = info.trial_id;
-    j["scenario"] = info.scenario_name;
-    j["planner"] = info.planner;
-    j["slam"] = info.slam;
-    j["robots"] = info.robots;
-    j["seed"] = info.seed;
-    j["db"] = o.db;
-    j["already_recorded"] = from_store;
-    j["code_version"] = recorded_by;
-    const nlohmann::ordered_json metrics = result.to_json();  // items() of a temporary would dangle
-    for (const auto& [k, v] : metrics.items()) j[k] = v;
-    std::cout << j.dump() << "\n";
-  } else {
-    print_summary(info, result, o.db, from_store);
-  }
+                             result.metrics.landmarks_rejected_full, run.info.slam);
+  if (o.json) std::cout << run.to_json().dump() << "\n";
+  else print_summary(run.info, result, o.db, run.already_recorded);
   return result.status == "finished" ? 0 : 1;
 }
 

@@ -1,6 +1,8 @@
 file(GLOB EXPLORA_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(explora_render ${EXPLORA_RENDER_SOURCES})
 add_library(explora::render ALIAS explora_render)
+# linked into the Python module as well as into programs
+set_target_properties(explora_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(explora_render PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 # EGL (surfaceless) beside OSMesa: both come from Mesa (libegl-dev, libosmesa6-dev); gl* entry

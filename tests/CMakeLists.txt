@@ -66,3 +66,23 @@ if(EXPLORA_NODE AND EXPLORA_NPM AND EXPLORA_CHROMIUM)
 else()
   add_test(NAME viewer_browser COMMAND sh -c "echo 'viewer_browser needs node, npm and chromium (found: node=${EXPLORA_NODE} npm=${EXPLORA_NPM} chromium=${EXPLORA_CHROMIUM}); run tools/install-deps.sh' >&2; exit 1")
 endif()
+
+# the Python module's tests (tests/python, pytest), one ctest test per file. In the sanitized
+# build the interpreter is not instrumented: ASan's runtime is preloaded so that the module's
+# instrumented code finds it, and leak checking is off (the interpreter keeps its objects at exit)
+if(TARGET explora_python)
+  set(EXPLORA_PYTEST_ENV "PYTHONPATH=${EXPLORA_PYTHON_BUILD_DIR}" "EXPLORA_CLI=$<TARGET_FILE:explora>")
+  if(EXPLORA_SANITIZE)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libclang_rt.asan-x86_64.so
+                    OUTPUT_VARIABLE EXPLORA_ASAN_RUNTIME OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND EXPLORA_PYTEST_ENV "LD_PRELOAD=${EXPLORA_ASAN_RUNTIME}" "ASAN_OPTIONS=detect_leaks=0")
+  endif()
+  file(GLOB EXPLORA_PYTEST_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(file ${EXPLORA_PYTEST_FILES})
+    get_filename_component(name ${file} NAME_WE)
+    add_test(NAME python_${name}
+      COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${file}
+      WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(python_${name} PROPERTIES ENVIRONMENT "${EXPLORA_PYTEST_ENV}" TIMEOUT 900)
+  endforeach()
+endif()

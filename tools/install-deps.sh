@@ -16,13 +16,16 @@ video_packages=(ffmpeg)
 slurm_packages=(slurmctld slurmd slurm-client munge)
 # the report tests open the HTML in headless Chromium and read the PDF with pdftotext
 report_packages=(chromium poppler-utils)
+# the Python module (python/, docs/python.md): pybind11 for Debian's own python3, with the
+# libraries its frames, pictures and tests use
+python_packages=(pybind11-dev python3-dev python3-numpy python3-pandas python3-matplotlib python3-pytest)
 # the viewer's browser test drives that Chromium with playwright-core, run by node; a nodejs
 # that brings its own npm (NodeSource's) must not get Debian's npm on top
 viewer_packages=(nodejs)
 command -v npm >/dev/null 2>&1 || viewer_packages+=(npm)
 missing=()
 for p in "${build_packages[@]}" "${sanitizer_packages[@]}" "${video_packages[@]}" "${slurm_packages[@]}" "${report_packages[@]}" \
-         "${viewer_packages[@]}"; do
+         "${python_packages[@]}" "${viewer_packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 if [ ${#missing[@]} -gt 0 ]; then

@@ -10,8 +10,39 @@
 namespace explora {
 namespace {
 
-// NaN is not JSON: absent values become null
 nlohmann::ordered_json number_or_null(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nullptr; }
+
+// NaN and infinities are not JSON: absent values become null
+struct MetricsWriter {
+  nlohmann::ordered_json& j;
+  void field(const char* key, double v) { j[key] = number_or_null(v); }
+  void field(const char* key, int v) { j[key] = v; }
+  void field(const char* key, long v) { j[key] = v; }
+  void field(const char* key, const std::vector<double>& v) { j[key] = v; }
+};
+
+struct MetricsReader {
+  const nlohmann::json& j;
+  const nlohmann::json* find(const char* key) const {
+    const auto it = j.find(key);
+    return it == j.end() ? nullptr : &*it;
+  }
+  void field(const char* key, double& v) const {
+    if (const auto* x = find(key)) v = x->is_null() ? kNoValue : x->get<double>();
+  }
+  void field(const char* key, int& v) const {
+    if (const auto* x = find(key); x && !x->is_null()) v = x->get<int>();
+  }
+  void field(const char* key, long& v) const {
+    if (const auto* x = find(key); x && !x->is_null()) v = x->get<long>();
+  }
+  void field(const char* key, std::vector<double>& v) const {
+    if (const auto* x = find(key); x && x->is_array()) {
+      v.clear();
+      for (const auto& e : *x) v.push_back(e.is_null() ? kNoValue : e.get<double>());
+    }
+  }
+};
 
 }  // namespace
 
@@ -20,38 +51,19 @@ nlohmann::ordered_json TrialResult::to_json() const {
   j["status"] = status;
   j["termination"] = termination;
   j["reason"] = reason;
-  j["exploration_time_s"] = metrics.exploration_time_s;
-  j["steps"] = metrics.steps;
-  j["explored_fraction"] = number_or_null(metrics.explored_fraction);
-  j["occupancy_accuracy"] = number_or_null(metrics.occupancy_accuracy);
-  j["path_length_m"] = metrics.path_length_total_m;
-  j["path_length_per_robot_m"] = metrics.path_length_m;
-  j["collisions"] = metrics.collisions;
-  j["map_error_rms_m"] = number_or_null(metrics.map_error_rms_m);
-  j["map_error_mean_m"] = number_or_null(metrics.map_error_mean_m);
-  j["map_error_mrxt"] = number_or_null(metrics.map_error_mrxt);
-  j["ate_rms_m"] = number_or_null(metrics.ate_rms_m);
-  j["landmarks_mapped"] = metrics.landmarks_mapped;
-  j["map_error_median_m"] = number_or_null(metrics.map_error_median_m);
-  j["map_error_max_m"] = number_or_null(metrics.map_error_max_m);
-  j["landmarks_seen"] = metrics.landmarks_seen;
-  j["landmark_duplicates"] = metrics.landmark_duplicates;
-  j["ate_rms_per_robot_m"] = metrics.ate_rms_per_robot_m;
-  j["final_pose_error_m"] = metrics.final_pose_error_m;
-  j["nees_mean"] = number_or_null(metrics.nees_mean);
-  j["nees_in_bounds_fraction"] = number_or_null(metrics.nees_in_bounds_fraction);
-  j["nis_mean"] = number_or_null(metrics.nis_mean);
-  j["nees_mean_per_robot"] = metrics.nees_mean_per_robot;
-  j["association_true"] = metrics.association_true;
-  j["association_false"] = metrics.association_false;
-  j["association_missed"] = metrics.association_missed;
-  j["association_duplicates"] = metrics.association_duplicates;
-  j["landmarks_rejected_full"] = metrics.landmarks_rejected_full;
-  j["association_precision"] = number_or_null(metrics.association_precision);
-  j["association_recall"] = number_or_null(metrics.association_recall);
-  j["dead_reckoning_ate_rms_m"] = number_or_null(metrics.dead_reckoning_ate_rms_m);
-  j["dead_reckoning_ate_rms_per_robot_m"] = metrics.dead_reckoning_ate_rms_per_robot_m;
+  MetricsWriter writer{j};
+  const_cast<TrialMetrics&>(metrics).visit(writer);  // the writer only reads
   return j;
+}
+
+TrialResult TrialResult::from_json(const nlohmann::json& json) {
+  TrialResult r;
+  if (json.contains("status")) r.status = json["status"].get<std::string>();
+  if (json.contains("termination")) r.termination = json["termination"].get<std::string>();
+  if (json.contains("reason")) r.reason = json["reason"].get<std::string>();
+  const MetricsReader reader{json};
+  r.metrics.visit(reader);
+  return r;
 }
 
 MapError landmark_map_error(const std::vector<LandmarkEstimate>& estimate, const std::vector<Landmark>& truth) {

@@ -45,8 +45,13 @@ void register_planner(PlannerRegistration registration) { registry().add(std::mo
 
 std::vector<PlannerRegistration> planners() { return registry().all(); }
 
+std::string planner_source_hash(const std::string& name) {
+  const std::optional<PlannerRegistration> r = registry().find(name);
+  return r ? r->source_hash : std::string();
+}
+
 std::unique_ptr<Planner> make_planner(const TrialConfig& config) {
-  const PlannerRegistration* r = registry().find(config.planner.name);
+  const std::optional<PlannerRegistration> r = registry().find(config.planner.name);
   if (!r) {
     std::string names;
     for (const auto& n : registry().names()) names += (names.empty() ? "" : ", ") + n;

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,11 +22,12 @@ template <class Registration> class Registry {
     std::lock_guard lock(mutex_);
     return entries_;
   }
-  const Registration* find(const std::string& name) const {
+  /// A copy, so that a registration replaced meanwhile (from another thread) cannot dangle.
+  std::optional<Registration> find(const std::string& name) const {
     std::lock_guard lock(mutex_);
     for (const auto& e : entries_)
-      if (e.name == name) return &e;
-    return nullptr;
+      if (e.name == name) return e;
+    return std::nullopt;
   }
   std::vector<std::string> names() const {
     std::lock_guard lock(mutex_);

@@ -54,7 +54,7 @@ void register_slam_backend(SlamRegistration registration) { registry().add(std::
 std::vector<SlamRegistration> slam_backends() { return registry().all(); }
 
 std::unique_ptr<SlamBackend> make_slam_backend(const TrialConfig& config) {
-  const SlamRegistration* r = registry().find(config.slam.backend);
+  const std::optional<SlamRegistration> r = registry().find(config.slam.backend);
   if (!r) {
     std::string names;
     for (const auto& n : registry().names()) names += (names.empty() ? "" : ", ") + n;

@@ -22,7 +22,9 @@
 namespace explora {
 
 std::string make_trial_id(const Scenario& scenario, const TrialConfig& config) {
-  const std::string key = scenario.content_hash + "\n" + config_to_json(config).dump();
+  std::string key = scenario.content_hash + "\n" + config_to_json(config).dump();
+  // only a strategy defined at run time has a source hash: built-in trials keep their ids
+  if (const std::string source = planner_source_hash(config.planner.name); !source.empty()) key += "\nsource " + source;
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(fnv1a64(key.data(), key.size())));
   return buf;
@@ -370,11 +372,11 @@ bool Trial::step(TrialRecorder* recorder) {
   return !s.done;
 }
 
-TrialResult Trial::run(TrialRecorder* recorder) {
+TrialResult Trial::run(TrialRecorder* recorder, const std::atomic<bool>* stop) {
   State& s = *state_;
   if (recorder) recorder->begin(s.info);
   try {
-    while (step(recorder)) {
+    while (!(stop && stop->load(std::memory_order_relaxed)) && step(recorder)) {
     }
   } catch (const RecorderError&) {
     throw;  // nothing more can be recorded; the recorder has said why

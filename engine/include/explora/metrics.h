@@ -49,6 +49,43 @@ struct TrialMetrics {
   // dead reckoning beside the estimator (replays of recorded data; NaN / empty otherwise)
   double dead_reckoning_ate_rms_m = kNoValue;
   std::vector<double> dead_reckoning_ate_rms_per_robot_m;
+
+  /// The one list of the metrics with their stored names (metrics_json, `explora run --json`):
+  /// written, read back and turned into columns from here. v.field(key, member) takes a double,
+  /// an int, a long or a std::vector<double>; the order is the stored order.
+  template <class V> void visit(V& v) {
+    v.field("exploration_time_s", exploration_time_s);
+    v.field("steps", steps);
+    v.field("explored_fraction", explored_fraction);
+    v.field("occupancy_accuracy", occupancy_accuracy);
+    v.field("path_length_m", path_length_total_m);
+    v.field("path_length_per_robot_m", path_length_m);
+    v.field("collisions", collisions);
+    v.field("map_error_rms_m", map_error_rms_m);
+    v.field("map_error_mean_m", map_error_mean_m);
+    v.field("map_error_mrxt", map_error_mrxt);
+    v.field("ate_rms_m", ate_rms_m);
+    v.field("landmarks_mapped", landmarks_mapped);
+    v.field("map_error_median_m", map_error_median_m);
+    v.field("map_error_max_m", map_error_max_m);
+    v.field("landmarks_seen", landmarks_seen);
+    v.field("landmark_duplicates", landmark_duplicates);
+    v.field("ate_rms_per_robot_m", ate_rms_per_robot_m);
+    v.field("final_pose_error_m", final_pose_error_m);
+    v.field("nees_mean", nees_mean);
+    v.field("nees_in_bounds_fraction", nees_in_bounds_fraction);
+    v.field("nis_mean", nis_mean);
+    v.field("nees_mean_per_robot", nees_mean_per_robot);
+    v.field("association_true", association_true);
+    v.field("association_false", association_false);
+    v.field("association_missed", association_missed);
+    v.field("association_duplicates", association_duplicates);
+    v.field("landmarks_rejected_full", landmarks_rejected_full);
+    v.field("association_precision", association_precision);
+    v.field("association_recall", association_recall);
+    v.field("dead_reckoning_ate_rms_m", dead_reckoning_ate_rms_m);
+    v.field("dead_reckoning_ate_rms_per_robot_m", dead_reckoning_ate_rms_per_robot_m);
+  }
 };
 
 /// Landmark map error by true identity (no alignment: the start poses fix the frame).
@@ -72,6 +109,10 @@ struct TrialResult {
   std::string reason;              // why it ended, in words
   TrialMetrics metrics;
   nlohmann::ordered_json to_json() const;  // the metrics and status, flat
+  /// The inverse of to_json (the stored metrics_json with the trial's status): null reads as NaN,
+  /// a key that an older build did not write keeps its default. Throws nlohmann::json errors on
+  /// a value of the wrong type.
+  static TrialResult from_json(const nlohmann::json& json);
 };
 
 /// Explored fraction: cells that are reachable free in the truth and known (free or occupied) in

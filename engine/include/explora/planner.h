@@ -106,12 +106,19 @@ struct PlannerRegistration {
   std::string name;
   std::string description;
   PlannerFactory factory;
+  /// Empty for strategies compiled into the program. A strategy defined at run time (in Python)
+  /// gives a digest of its source: it joins the trial id (make_trial_id), so that an edited
+  /// strategy's trials are not read back as the old one's.
+  std::string source_hash = {};
 };
 
 /// Registers a strategy by name; a later registration under the same name replaces it.
 void register_planner(PlannerRegistration registration);
 /// Registered strategies, sorted by name.
 std::vector<PlannerRegistration> planners();
+/// The source_hash of the strategy registered under `name`; empty when it has none or no strategy
+/// has that name.
+std::string planner_source_hash(const std::string& name);
 /// Builds the strategy named by config.planner.name; throws InputError for an unknown name.
 std::unique_ptr<Planner> make_planner(const TrialConfig& config);
 

@@ -35,6 +35,14 @@ struct StoredTrial {
   std::string started_at;    // ISO 8601 UTC
   std::string finished_at;
   int steps = 0;
+
+  /// The typed read-back of the stored result: status, termination, reason and steps from their
+  /// columns, the metrics from metrics_json (TrialMetrics::visit). Throws InputError naming the
+  /// trial when metrics_json is not JSON of that shape.
+  TrialResult result() const;
+  /// The stored configuration (config_from_json). Throws InputError naming the trial when
+  /// config_json is not a configuration this build can read.
+  TrialConfig config() const;
 };
 
 struct StoredRobotStep {

@@ -3,6 +3,7 @@
 // seed): the same inputs give the same bits whatever else runs beside it.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -107,8 +108,10 @@ class Trial {
   /// Advances one step; false once the trial has ended.
   bool step(TrialRecorder* recorder = nullptr);
   /// Runs to the end, recording into `recorder` when given. A TrialFailure inside a step ends the
-  /// trial as failed (recorded, not thrown).
-  TrialResult run(TrialRecorder* recorder = nullptr);
+  /// trial as failed (recorded, not thrown). Once `stop` reads true (checked before each step) the
+  /// trial is abandoned: the result keeps status "running" and the recorder is not finished, so
+  /// the store keeps it as running and a later run of the same trial replaces it.
+  TrialResult run(TrialRecorder* recorder = nullptr, const std::atomic<bool>* stop = nullptr);
   bool finished() const;
   const TrialResult& result() const;
 
