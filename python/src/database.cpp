@@ -3,7 +3,9 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <limits>
 #include <memory>
+#include <type_traits>
 #include <mutex>
 
 #include "columns.h"
@@ -14,12 +16,22 @@
 namespace explora::python {
 namespace {
 
+// the metrics of TrialMetrics::visit (the one field list) under their stored names; a metric the
+// stored JSON does not hold (an older build, a trial still running) stays absent: NaN or None
 struct MetricColumns {
   Columns& out;
-  void field(const char* key, double v) { out.set(key, v); }
-  void field(const char* key, int v) { out.set(key, v); }
-  void field(const char* key, long v) { out.set(key, v); }
-  void field(const char* key, const std::vector<double>& v) { out.set(key, py::object(py::cast(v))); }
+  const nlohmann::json& stored;
+  template <class T> void field(const char* key, const T& /*shape*/) {
+    const auto it = stored.find(key);
+    const bool absent = it == stored.end() || it->is_null();
+    if constexpr (std::is_same_v<T, double>) {
+      out.set(key, absent ? std::numeric_limits<double>::quiet_NaN() : it->template get<double>());
+    } else if constexpr (std::is_integral_v<T>) {
+      if (!absent) out.set(key, it->template get<std::int64_t>());
+    } else {
+      out.set(key, absent ? py::object(py::none()) : to_python(*it));
+    }
+  }
 };
 
 std::vector<std::string> trial_ids(const py::object& ids) {
@@ -56,9 +68,11 @@ class Database {
       c.set("code_version", t.code_version);
       c.set("started_at", t.started_at);
       c.set("finished_at", t.finished_at);
-      TrialResult result = t.result();
-      MetricColumns metrics{c};
-      const_cast<TrialMetrics&>(result.metrics).visit(metrics);
+      const nlohmann::json stored = nlohmann::json::parse(t.metrics_json.empty() ? "{}" : t.metrics_json);
+      MetricColumns metrics{c, stored};
+      TrialMetrics shape;
+      shape.visit(metrics);
+      c.set("steps", t.steps);  // the column, also for a trial still running
       nlohmann::json config = nlohmann::json::parse(t.config_json.empty() ? "{}" : t.config_json);
       c.set_flattened("config", config);
     }

@@ -21,9 +21,11 @@ def test_run_gives_the_fields_and_bits_of_the_cli(tmp_path, cli):
                           "--json"], check=True, capture_output=True, text=True).stdout
     from_cli = json.loads(out)
     from_python = r.to_dict()
-    for key in ("db",):
+    # the databases differ, and so may the builds of the two programs when only one was rebuilt
+    for key in ("db", "code_version"):
         from_cli.pop(key), from_python.pop(key)
     assert from_python == from_cli  # every field, floats compared exactly
+    assert r.code_version == explora.code_version
     assert r.status == "finished" and r.robots == 2 and r.slam == "ekf"
 
 
