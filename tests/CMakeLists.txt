@@ -71,7 +71,8 @@ endif()
 # build the interpreter is not instrumented: ASan's runtime is preloaded so that the module's
 # instrumented code finds it, and leak checking is off (the interpreter keeps its objects at exit)
 if(TARGET explora_python)
-  set(EXPLORA_PYTEST_ENV "PYTHONPATH=${EXPLORA_PYTHON_BUILD_DIR}" "EXPLORA_CLI=$<TARGET_FILE:explora>")
+  set(EXPLORA_PYTEST_ENV "PYTHONPATH=${EXPLORA_PYTHON_BUILD_DIR}" "EXPLORA_CLI=$<TARGET_FILE:explora>"
+    "EXPLORA_BUILD_DIR=${CMAKE_BINARY_DIR}")
   if(EXPLORA_SANITIZE)
     execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libclang_rt.asan-x86_64.so
                     OUTPUT_VARIABLE EXPLORA_ASAN_RUNTIME OUTPUT_STRIP_TRAILING_WHITESPACE)
