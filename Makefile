@@ -5,7 +5,7 @@ JOBS ?= $(shell nproc)
 DEMO_DIR ?= out/demo
 FUZZ_SECONDS ?= 15
 
-.PHONY: demo test check check-sanitize build build-cli build-sanitize fuzz deps clean bench
+.PHONY: demo test check check-sanitize build build-cli build-python build-sanitize fuzz deps clean bench
 
 deps:
 	@tools/install-deps.sh
@@ -21,6 +21,10 @@ build: deps $(BUILD)/CMakeCache.txt
 # the explora command alone (what the demo needs; no tests, no benchmarks)
 build-cli: deps $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS) --target explora
+
+# the Python module alone, in build/python (docs/python.md): PYTHONPATH=build/python python3
+build-python: deps $(BUILD)/CMakeCache.txt
+	cmake --build $(BUILD) -j $(JOBS) --target explora_python explora
 
 # the main job: a small comparison on the bundled `small` scenario, recorded in out/demo/demo.db
 demo: build-cli

@@ -26,7 +26,8 @@ if(EXPLORA_FUZZ)
   # own validate() functions in them too (laser.cpp, robot.cpp, planners/...), and so do the
   # World's ray casting and collision tests (world.cpp) that the scenario fuzzer only builds
   set(EXPLORA_FUZZED_SOURCES campaign.cpp config.cpp error.cpp map_import.cpp map_world.cpp memory_budget.cpp
-    ros_map.cpp scenario.cpp sqlite.cpp store.cpp)
+    ros_map.cpp scenario.cpp sqlite.cpp store/store.cpp store/readers.cpp store/recorder.cpp store/codec.cpp
+    store/merge.cpp store/digest.cpp)
   list(TRANSFORM EXPLORA_FUZZED_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/src/)
   set_source_files_properties(${EXPLORA_FUZZED_SOURCES}
     PROPERTIES COMPILE_OPTIONS "${EXPLORA_FUZZ_COVERAGE}")
