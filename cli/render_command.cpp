@@ -55,8 +55,8 @@ std::pair<int, int> parse_size(const std::string& s) {
 std::unique_ptr<render::GlView> make_gl_view(const render::TrialFrames& trial, int w, int h, const RenderOptions& o) {
   render::GlOptions gl_options;
   gl_options.transparent_walls = o.transparent_walls;
-  const render::Style style = render::style_by_name(o.style);
-  if (o.gl != "auto") return std::make_unique<render::GlView>(trial, w, h, render::gl_backend_by_name(o.gl), style, gl_options);
+  const render::Style style = render::style_by_name(o.style, "--style");
+  if (o.gl != "auto") return std::make_unique<render::GlView>(trial, w, h, render::gl_backend_by_name(o.gl, "--gl"), style, gl_options);
   try {
     return std::make_unique<render::GlView>(trial, w, h, render::GlBackend::kEgl, style, gl_options);
   } catch (const std::runtime_error& e) {
@@ -68,10 +68,10 @@ std::unique_ptr<render::GlView> make_gl_view(const render::TrialFrames& trial, i
 int run(const RenderOptions& o) {
   if (o.view != "2d" && o.view != "3d" && o.view != "both")
     throw InputError({"--view", 0, 0}, "view", o.view, "must be 2d, 3d or both");
-  const render::ImageFormat format = render::image_format_by_name(o.format);
+  const render::ImageFormat format = render::image_format_by_name(o.format, "--format");
   auto [width, height] = parse_size(o.size);
   render::GlCamera camera;
-  camera.mode = render::gl_camera_mode_by_name(o.camera);
+  camera.mode = render::gl_camera_mode_by_name(o.camera, "--camera");
   camera.robot = o.follow_robot;
   if (!o.video.empty()) render::video_codec_for(o.video);  // a bad name fails before any work
 
@@ -81,7 +81,7 @@ int run(const RenderOptions& o) {
   map_options.laser_rays = o.laser;
   const bool want_2d = o.view != "3d", want_3d = o.view != "2d";
   std::unique_ptr<render::MapView> map;
-  if (want_2d) map = std::make_unique<render::MapView>(*trial, render::style_by_name(o.style), map_options);
+  if (want_2d) map = std::make_unique<render::MapView>(*trial, render::style_by_name(o.style, "--style"), map_options);
 
   // which steps: one (--at / --final), every K-th, or (video default) all recorded ones
   std::vector<int> steps;

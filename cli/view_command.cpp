@@ -27,7 +27,7 @@ Action add_view_command(CLI::App& app) {
   return [o] {
     render::ViewerPageOptions options;
     options.data.every = o->every;
-    options.style = render::style_by_name(o->style);
+    options.style = render::style_by_name(o->style, "--style");
     const auto store = Store::open(o->db, OpenMode::kReadOnly);
     const render::ViewerPageInfo info = render::write_viewer_page(*store, o->trial, o->out_dir, options);
     std::cout << fmt::format("{} ({:.2f} MB, {} of {} recorded steps)\n", info.path, info.bytes / 1e6, info.steps_kept,

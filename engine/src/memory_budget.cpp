@@ -8,6 +8,7 @@
 #include "explora/config.h"
 #include "explora/error.h"
 #include "explora/scenario.h"
+#include "explora/slam.h"
 
 namespace explora {
 namespace {
@@ -18,8 +19,6 @@ constexpr double kMiB = 1024.0 * 1024.0;
 // parent 4, penalty 4, two summed-area tables 8)
 constexpr double kBytesPerCell = 1 + 10 + 2 + 2 * 24;
 constexpr double kBucketSize = 1.0;  // m, as the World's ray-casting index
-// one FastSLAM landmark in one particle: id, 3D mean, 3 x 3 covariance, sightings, map overhead
-constexpr double kPfLandmarkBytes = 8 + 3 * 8 + 9 * 8 + 8 + 16;
 
 }  // namespace
 
@@ -49,25 +48,10 @@ MemoryEstimate estimate_trial_memory(const Scenario& scenario, const TrialConfig
   const double buckets = std::ceil(extent.width() / kBucketSize + 1) * std::ceil(extent.height() / kBucketSize + 1);
   e.index_bytes = 2 * 4 * buckets;  // CSR offsets of walls and of landmarks
 
-  const double robots = config.robots;
-  const double landmarks = static_cast<double>(scenario.landmarks.size());
-  if (config.slam.backend == "ekf") {
-    // the state grows to 3 per robot plus 3 per landmark, max_landmarks at most; the covariance
-    // is copied once when its capacity doubles
-    const double n = 3 * robots + 3 * static_cast<double>(config.slam.ekf.max_landmarks);
-    e.slam_bytes = 2 * n * n * 8;
-    e.slam_what = fmt::format("ekf covariance of {:.0f} x {:.0f} (max_landmarks {}, copied once as it grows)", n, n,
-                              config.slam.ekf.max_landmarks);
-  } else if (config.slam.backend == "pf") {
-    // every particle may end up with a private copy of every landmark (copy-on-write after
-    // resampling), twice while resampling
-    const double particles = config.slam.pf.particles;
-    e.slam_bytes = 2 * particles * (robots * 12 * 8 + landmarks * kPfLandmarkBytes);
-    e.slam_what = fmt::format("pf maps of {:.0f} particles x {:.0f} landmarks", particles, landmarks);
-  } else {
-    // none holds no state; a registered back end of a user's is not known here
-    e.slam_what = config.slam.backend == "none" ? "no SLAM state" : config.slam.backend + " state (not estimated)";
-  }
+  // the back end's own estimate, registered beside it (engine/src/slam/*.cpp)
+  const SlamMemory slam = slam_memory_estimate(config, static_cast<double>(scenario.landmarks.size()));
+  e.slam_bytes = slam.bytes;
+  e.slam_what = slam.what;
   return e;
 }
 

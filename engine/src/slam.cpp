@@ -63,4 +63,10 @@ std::unique_ptr<SlamBackend> make_slam_backend(const TrialConfig& config) {
   return r->factory(config);
 }
 
+SlamMemory slam_memory_estimate(const TrialConfig& config, double scenario_landmarks) {
+  const std::optional<SlamRegistration> r = registry().find(config.slam.backend);
+  if (r && r->memory) return r->memory(config, scenario_landmarks);
+  return {0.0, config.slam.backend + " state (not estimated)"};
+}
+
 }  // namespace explora

@@ -54,12 +54,12 @@ py::array_t<std::uint8_t> render(const std::string& db, const std::string& trial
     const auto store = Store::open(db, OpenMode::kReadOnly);
     const auto trial = render::TrialFrames::load(*store, trial_id);
     const render::Frame frame = trial->frame(step.value_or(trial->last_step()));
-    const render::Style style = render::style_by_name(style_name);
+    const render::Style style = render::style_by_name(style_name, "render()");
     if (view == "2d") {
       render::MapView map(*trial, style);
       copy_rgba(map.render_image(frame, width, height), width, height, pixels);
     } else {
-      render::GlView gl_view(*trial, width, height, render::gl_backend_by_name(gl), style);
+      render::GlView gl_view(*trial, width, height, render::gl_backend_by_name(gl, "render()"), style);
       copy_rgba(gl_view.render_image(frame, render::GlCamera{}), width, height, pixels);
     }
   }

@@ -19,18 +19,18 @@
 
 namespace explora::render {
 
-GlBackend gl_backend_by_name(const std::string& name) {
+GlBackend gl_backend_by_name(const std::string& name, const std::string& source) {
   if (name == "osmesa") return GlBackend::kOsmesa;
   if (name == "egl") return GlBackend::kEgl;
-  throw InputError({"--gl", 0, 0}, "gl", name, "must be osmesa or egl");
+  throw InputError({source, 0, 0}, "gl", name, "must be osmesa or egl");
 }
 
 const char* gl_backend_name(GlBackend backend) { return backend == GlBackend::kOsmesa ? "osmesa" : "egl"; }
 
-GlCamera::Mode gl_camera_mode_by_name(const std::string& name) {
+GlCamera::Mode gl_camera_mode_by_name(const std::string& name, const std::string& source) {
   if (name == "orbit") return GlCamera::Mode::kOrbit;
   if (name == "follow") return GlCamera::Mode::kFollow;
-  throw InputError({"--camera", 0, 0}, "camera", name, "must be orbit or follow");
+  throw InputError({source, 0, 0}, "camera", name, "must be orbit or follow");
 }
 
 namespace {

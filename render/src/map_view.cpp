@@ -13,11 +13,11 @@
 
 namespace explora::render {
 
-ImageFormat image_format_by_name(const std::string& name) {
+ImageFormat image_format_by_name(const std::string& name, const std::string& source) {
   if (name == "png") return ImageFormat::kPng;
   if (name == "svg") return ImageFormat::kSvg;
   if (name == "pdf") return ImageFormat::kPdf;
-  throw InputError({"--format", 0, 0}, "format", name, "must be png, svg or pdf");
+  throw InputError({source, 0, 0}, "format", name, "must be png, svg or pdf");
 }
 
 const char* extension(ImageFormat format) {

@@ -31,10 +31,10 @@ Style lecture_style() {
   return s;
 }
 
-Style style_by_name(const std::string& name) {
+Style style_by_name(const std::string& name, const std::string& source) {
   if (name == "default") return default_style();
   if (name == "lecture") return lecture_style();
-  throw InputError({"--style", 0, 0}, "style", name, "must be default or lecture");
+  throw InputError({source, 0, 0}, "style", name, "must be default or lecture");
 }
 
 }  // namespace explora::render

@@ -17,6 +17,14 @@ def cli():
     return path
 
 
+def cli_environment():
+    """The environment for the explora program: without the LD_PRELOAD of the sanitized build's
+    Python tests (the program links its own ASan runtime, and two runtimes refuse to start)."""
+    env = dict(os.environ)
+    env.pop("LD_PRELOAD", None)
+    return env
+
+
 def sql(db, query, *args):
     with sqlite3.connect(db) as c:
         return c.execute(query, args).fetchall()

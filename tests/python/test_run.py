@@ -10,7 +10,7 @@ import time
 import pytest
 
 import explora
-from conftest import sql
+from conftest import cli_environment, sql
 
 
 def test_run_gives_the_fields_and_bits_of_the_cli(tmp_path, cli):
@@ -18,7 +18,7 @@ def test_run_gives_the_fields_and_bits_of_the_cli(tmp_path, cli):
     r = explora.run("small", config={"slam": {"ekf": {"association": "known"}}}, db=str(tmp_path / "py.db"), **args)
     out = subprocess.run([cli, "run", "small", "--planner", "coordinated", "--robots", "2", "--slam", "ekf",
                           "--seed", "3", "--set", "slam.ekf.association=known", "--db", str(tmp_path / "cli.db"),
-                          "--json"], check=True, capture_output=True, text=True).stdout
+                          "--json"], check=True, capture_output=True, text=True, env=cli_environment()).stdout
     from_cli = json.loads(out)
     from_python = r.to_dict()
     # the databases differ, and so may the builds of the two programs when only one was rebuilt

@@ -152,10 +152,20 @@ class SlamBackend {
 
 using SlamFactory = std::function<std::unique_ptr<SlamBackend>(const TrialConfig& config)>;
 
+/// What a back end's state may grow to in a trial (the memory budget, docs/reliability.md).
+struct SlamMemory {
+  double bytes = 0;
+  std::string what;  // what the bytes count, in words
+};
+/// The estimate from the team size, the scenario's landmark count and the configuration.
+using SlamMemoryEstimate = std::function<SlamMemory(const TrialConfig& config, double scenario_landmarks)>;
+
 struct SlamRegistration {
   std::string name;
   std::string description;
   SlamFactory factory;
+  /// Empty: the back end's state is not estimated (counted as 0 bytes, and said so).
+  SlamMemoryEstimate memory = {};
 };
 
 /// Registers a back end by name; a later registration under the same name replaces it.
@@ -164,5 +174,7 @@ void register_slam_backend(SlamRegistration registration);
 std::vector<SlamRegistration> slam_backends();
 /// Builds the back end named by config.slam.backend; throws InputError for an unknown name.
 std::unique_ptr<SlamBackend> make_slam_backend(const TrialConfig& config);
+/// The registered back end's own memory estimate for config.slam.backend.
+SlamMemory slam_memory_estimate(const TrialConfig& config, double scenario_landmarks);
 
 }  // namespace explora

@@ -1,6 +1,7 @@
 #include "slam/ekf_slam.h"
 
 #include <cassert>
+#include <fmt/format.h>
 
 #include "explora/config.h"
 #include "explora/error.h"
@@ -80,7 +81,15 @@ void EkfSlam::export_estimate() {
 
 SlamRegistration ekf_registration() {
   return {"ekf", "joint EKF over the team's poses and one shared landmark map (appearance, known, nn or jcbb association)",
-          [](const TrialConfig& config) { return std::make_unique<EkfSlam>(config.slam.ekf, config.odometry, config.camera); }};
+          [](const TrialConfig& config) { return std::make_unique<EkfSlam>(config.slam.ekf, config.odometry, config.camera); },
+          [](const TrialConfig& config, double /*scenario_landmarks*/) {
+            // the state grows to 3 per robot plus 3 per landmark, max_landmarks at most; the
+            // covariance is copied once when its capacity doubles
+            const double n = 3.0 * config.robots + 3.0 * config.slam.ekf.max_landmarks;
+            return SlamMemory{2 * n * n * 8,
+                              fmt::format("ekf covariance of {:.0f} x {:.0f} (max_landmarks {}, copied once as it grows)",
+                                          n, n, config.slam.ekf.max_landmarks)};
+          }};
 }
 
 }  // namespace explora

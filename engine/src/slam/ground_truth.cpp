@@ -17,7 +17,8 @@ void GroundTruthSlam::step(const SlamStepInput& input) {
 
 SlamRegistration ground_truth_registration() {
   return {"none", "ground-truth pose, no landmark map (exploration-only baseline)",
-          [](const TrialConfig&) { return std::make_unique<GroundTruthSlam>(); }};
+          [](const TrialConfig&) { return std::make_unique<GroundTruthSlam>(); },
+          [](const TrialConfig&, double) { return SlamMemory{0.0, "no SLAM state"}; }};
 }
 
 }  // namespace explora

@@ -13,8 +13,9 @@
 namespace explora::render {
 
 enum class GlBackend { kOsmesa, kEgl };
-/// "osmesa" or "egl"; throws InputError naming the value otherwise.
-GlBackend gl_backend_by_name(const std::string& name);
+/// "osmesa" or "egl"; throws InputError naming the value, and `source` (where the caller read it:
+/// a flag, a function argument) as its location, otherwise.
+GlBackend gl_backend_by_name(const std::string& name, const std::string& source = "gl");
 const char* gl_backend_name(GlBackend backend);
 
 struct GlCamera {
@@ -27,7 +28,7 @@ struct GlCamera {
   double fov_deg = 50.0;        // vertical field of view
 };
 /// "orbit" or "follow"; throws InputError naming the value otherwise.
-GlCamera::Mode gl_camera_mode_by_name(const std::string& name);
+GlCamera::Mode gl_camera_mode_by_name(const std::string& name, const std::string& source = "camera");
 
 struct GlOptions {
   double wall_height = 2.0;        // m

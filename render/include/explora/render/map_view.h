@@ -20,7 +20,7 @@ struct MapOptions {
 
 enum class ImageFormat { kPng, kSvg, kPdf };
 /// "png", "svg" or "pdf"; throws InputError naming the value otherwise.
-ImageFormat image_format_by_name(const std::string& name);
+ImageFormat image_format_by_name(const std::string& name, const std::string& source = "format");
 const char* extension(ImageFormat format);  ///< without the dot
 
 class MapView {

@@ -45,6 +45,6 @@ Style default_style();
 /// (Okabe-Ito palette).
 Style lecture_style();
 /// "default" or "lecture"; throws InputError naming the value otherwise.
-Style style_by_name(const std::string& name);
+Style style_by_name(const std::string& name, const std::string& source = "style");
 
 }  // namespace explora::render
