@@ -21,14 +21,9 @@ Action add_summary_command(CLI::App& app) {
                              "planner", "slam", "N", "seed", "status", "end", "time [s]", "explored", "path [m]");
     int failed = 0;
     for (const auto& t : trials) {
-      double time = NAN, explored = NAN, path = NAN;
-      if (!t.metrics_json.empty()) {
-        const auto j = nlohmann::json::parse(t.metrics_json);
-        auto num = [&](const char* k) { return j.contains(k) && j[k].is_number() ? j[k].get<double>() : NAN; };
-        time = num("exploration_time_s");
-        explored = num("explored_fraction");
-        path = num("path_length_m");
-      }
+      // a trial still running has no metrics yet: its numbers read as absent (NaN)
+      const TrialMetrics m = t.result().metrics;
+      const double time = m.exploration_time_s, explored = m.explored_fraction, path = m.path_length_total_m;
       failed += t.status == "failed";
       std::cout << fmt::format("{:<16}  {:<10} {:<17} {:<5} {:>2} {:>5}  {:<9} {:<9} {:>9.1f} {:>8.1f}% {:>9.1f}\n", t.trial_id,
                                t.scenario_name, t.planner, t.slam, t.robots, t.seed, t.status, t.termination, time,

@@ -55,9 +55,9 @@ std::string tum_line(double time, const Pose2& p) {
 void export_ros_map(const Store& store, const StoredTrial& t, const fs::path& dir, std::vector<std::string>& written) {
   const std::optional<std::string> content = store.scenario_content(t.trial_id);
   const Scenario scenario = parse_scenario(content.value_or(""), store.path() + ": trial " + t.trial_id + " scenario");
-  const nlohmann::json config = nlohmann::json::parse(t.config_json);
-  const double resolution = config.at("grid").at("resolution").get<double>();
-  const double margin = config.at("grid").at("margin").get<double>();
+  const TrialConfig config = t.config();
+  const double resolution = config.grid.resolution;
+  const double margin = config.grid.margin;
   const World world(scenario, resolution, margin);
   const GridGeometry& g = world.geometry();
   std::vector<std::int8_t> truth(g.size(), kMapUnknown);

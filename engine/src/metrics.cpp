@@ -27,8 +27,10 @@ struct MetricsReader {
     const auto it = j.find(key);
     return it == j.end() ? nullptr : &*it;
   }
+  // a number an older build did not write is absent (NaN), never zero; a count keeps 0
   void field(const char* key, double& v) const {
-    if (const auto* x = find(key)) v = x->is_null() ? kNoValue : x->get<double>();
+    const auto* x = find(key);
+    v = !x || x->is_null() ? kNoValue : x->get<double>();
   }
   void field(const char* key, int& v) const {
     if (const auto* x = find(key); x && !x->is_null()) v = x->get<int>();

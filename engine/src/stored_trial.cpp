@@ -13,7 +13,8 @@ nlohmann::json parse_column(const StoredTrial& trial, const char* column, const 
   try {
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
-    throw InputError({"trial " + trial.trial_id, 0, 0}, column, text.substr(0, 40), std::string("not JSON: ") + e.what());
+    throw InputError({trial.store_path, 0, 0}, std::string(column) + " of trial " + trial.trial_id, text.substr(0, 40),
+                     std::string("must be JSON: ") + e.what());
   }
 }
 
@@ -24,8 +25,8 @@ TrialResult StoredTrial::result() const {
   try {
     r = TrialResult::from_json(parse_column(*this, "metrics_json", metrics_json));
   } catch (const nlohmann::json::exception& e) {
-    throw InputError({"trial " + trial_id, 0, 0}, "metrics_json", metrics_json.substr(0, 40),
-                     std::string("not the metrics of a trial: ") + e.what());
+    throw InputError({store_path, 0, 0}, "metrics_json of trial " + trial_id, metrics_json.substr(0, 40),
+                     std::string("must be the metrics of a trial: ") + e.what());
   }
   r.status = status;
   r.termination = termination;
@@ -39,8 +40,8 @@ TrialConfig StoredTrial::config() const {
   try {
     return config_from_json(json);
   } catch (const nlohmann::json::exception& e) {
-    throw InputError({"trial " + trial_id, 0, 0}, "config_json", config_json.substr(0, 40),
-                     std::string("not a configuration: ") + e.what());
+    throw InputError({store_path, 0, 0}, "config_json of trial " + trial_id, config_json.substr(0, 40),
+                     std::string("must be a configuration: ") + e.what());
   }
 }
 

@@ -19,11 +19,7 @@ std::unique_ptr<TrialFrames> TrialFrames::load(const Store& store, const std::st
   f->trial_ = std::move(*trial);
   const std::optional<std::string> content = store.scenario_content(trial_id);
   f->scenario_ = parse_scenario(content.value_or(""), store.path() + ": trial " + trial_id + " scenario");
-  try {
-    f->config_ = config_from_json(nlohmann::json::parse(f->trial_.config_json));
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(where, "config_json of trial " + trial_id + ": " + e.what());
-  }
+  f->config_ = f->trial_.config();
   f->world_ = std::make_unique<World>(f->scenario_, f->config_.grid.resolution, f->config_.grid.margin);
 
   const int robots = std::max(f->trial_.robots, 1);
@@ -74,10 +70,7 @@ std::unique_ptr<TrialFrames> TrialFrames::load(const Store& store, const std::st
   for (const StoredGrid& g : f->grids_) f->frontiers_.push_back(find_frontier_cells(g.geometry, g.states));
   f->landmarks_ = store.landmarks(trial_id);
 
-  f->map_error_rms_ = std::nan("");
-  const auto m = nlohmann::json::parse(f->trial_.metrics_json, nullptr, false);
-  if (!m.is_discarded() && m.is_object() && m.contains("map_error_rms_m") && m["map_error_rms_m"].is_number())
-    f->map_error_rms_ = m["map_error_rms_m"].get<double>();
+  f->map_error_rms_ = f->trial_.result().metrics.map_error_rms_m;  // NaN when not recorded
   return f;
 }
 

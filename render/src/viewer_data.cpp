@@ -230,8 +230,7 @@ json viewer_data(const TrialFrames& t, const Style& style, const std::vector<Sto
     event_rows.push_back({e.step, e.robot, e.type, std::move(data)});
   }
 
-  json metrics = json::parse(st.metrics_json, nullptr, false);
-  if (metrics.is_discarded()) metrics = nullptr;
+  const json metrics = st.result().to_json();  // the typed read-back, in the stored names
   const std::vector<Eigen::Vector2d> footprint = cfg.robot.footprint_points();
   json fp = json::array();
   for (const auto& v : footprint) fp.insert(fp.end(), {q(v.x()), q(v.y())});

@@ -19,24 +19,14 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// a metric as stored; missing, null or non-numeric reads as absent
-double metric(const nlohmann::json& j, const char* key) {
-  const auto it = j.find(key);
-  return it != j.end() && it->is_number() ? it->get<double>() : kNaN;
-}
-
-// the laser range of the trial's configuration (the overlap radius); the default when the
-// stored configuration does not say
-double laser_range(const std::string& config_json) {
-  const nlohmann::json config = nlohmann::json::parse(config_json, nullptr, false);
-  if (config.is_object()) {
-    const auto laser = config.find("laser");
-    if (laser != config.end() && laser->is_object()) {
-      const double r = metric(*laser, "range_max");
-      if (std::isfinite(r) && r > 0) return r;
-    }
+// the laser range of the trial's configuration (the overlap radius); the default when the stored
+// configuration is one this build cannot read (an older build's)
+double laser_range(const StoredTrial& t) {
+  try {
+    return t.config().laser.range_max;
+  } catch (const InputError&) {
+    return LaserConfig{}.range_max;
   }
-  return LaserConfig{}.range_max;
 }
 
 }  // namespace
@@ -139,29 +129,27 @@ Dataset load_dataset(const std::vector<std::string>& databases, const LoadOption
       row.termination = t.termination;
       row.reason = t.reason;
       row.steps = t.steps;
-      nlohmann::json m = nlohmann::json::parse(t.metrics_json.empty() ? "{}" : t.metrics_json, nullptr, false);
-      if (m.is_discarded())
-        throw InputError({path, 0, 0}, "metrics_json of trial " + t.trial_id, t.metrics_json.substr(0, 40),
-                         "must be a JSON object");
-      row.exploration_time_s = metric(m, "exploration_time_s");
-      row.explored_fraction = metric(m, "explored_fraction");
-      row.occupancy_accuracy = metric(m, "occupancy_accuracy");
-      row.path_length_m = metric(m, "path_length_m");
-      row.collisions = metric(m, "collisions");
-      row.map_error_rms_m = metric(m, "map_error_rms_m");
-      row.map_error_mean_m = metric(m, "map_error_mean_m");
-      row.map_error_mrxt = metric(m, "map_error_mrxt");
-      row.ate_rms_m = metric(m, "ate_rms_m");
-      row.landmarks_mapped = metric(m, "landmarks_mapped");
-      row.nees_mean = metric(m, "nees_mean");
-      row.nees_in_bounds_fraction = metric(m, "nees_in_bounds_fraction");
-      row.association_precision = metric(m, "association_precision");
-      row.association_recall = metric(m, "association_recall");
-      row.association_true = metric(m, "association_true");
-      row.association_false = metric(m, "association_false");
-      row.association_missed = metric(m, "association_missed");
-      row.association_duplicates = metric(m, "association_duplicates");
-      row.landmarks_rejected_full = metric(m, "landmarks_rejected_full");
+      // the typed read-back (StoredTrial::result): a number a trial does not report is NaN
+      const TrialMetrics m = t.result().metrics;
+      row.exploration_time_s = m.exploration_time_s;
+      row.explored_fraction = m.explored_fraction;
+      row.occupancy_accuracy = m.occupancy_accuracy;
+      row.path_length_m = m.path_length_total_m;
+      row.collisions = m.collisions;
+      row.map_error_rms_m = m.map_error_rms_m;
+      row.map_error_mean_m = m.map_error_mean_m;
+      row.map_error_mrxt = m.map_error_mrxt;
+      row.ate_rms_m = m.ate_rms_m;
+      row.landmarks_mapped = m.landmarks_mapped;
+      row.nees_mean = m.nees_mean;
+      row.nees_in_bounds_fraction = m.nees_in_bounds_fraction;
+      row.association_precision = m.association_precision;
+      row.association_recall = m.association_recall;
+      row.association_true = static_cast<double>(m.association_true);
+      row.association_false = static_cast<double>(m.association_false);
+      row.association_missed = static_cast<double>(m.association_missed);
+      row.association_duplicates = static_cast<double>(m.association_duplicates);
+      row.landmarks_rejected_full = static_cast<double>(m.landmarks_rejected_full);
 
       const std::vector<StoredTeamStep> team = store->team_steps(t.trial_id);
       row.time_to_90_s = row.time_to_99_s = kNaN;
@@ -184,7 +172,7 @@ Dataset load_dataset(const std::vector<std::string>& databases, const LoadOption
         for (const StoredRobotStep& s : store->robot_steps(t.trial_id))
           if (s.robot >= 0 && s.robot < t.robots)
             paths[static_cast<std::size_t>(s.robot)].emplace_back(s.record.true_pose.x, s.record.true_pose.y);
-        row.overlap_fraction = overlap_fraction(paths, laser_range(t.config_json));
+        row.overlap_fraction = overlap_fraction(paths, laser_range(t));
       }
       data.trials.push_back(std::move(row));
     }

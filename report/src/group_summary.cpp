@@ -10,12 +10,6 @@ namespace explora::report {
 
 namespace {
 
-// a stored metric; missing or null is an absent value (NaN), never zero
-double metric(const nlohmann::json& j, const char* key) {
-  const auto it = j.find(key);
-  return it != j.end() && it->is_number() ? it->get<double>() : NAN;
-}
-
 // mean of the finite values; NaN when there is none
 double mean_of(const std::vector<double>& v) {
   double sum = 0;
@@ -42,11 +36,11 @@ std::vector<GroupSummary> summarize_groups(const Store& store) {
     s.g.robots = t.robots;
     ++s.g.trials;
     if (t.status != "finished") continue;
-    const auto j = nlohmann::json::parse(t.metrics_json.empty() ? "{}" : t.metrics_json);
+    const TrialMetrics m = t.result().metrics;  // a number not recorded is NaN: absent, never zero
     s.g.completed += t.termination == "done";
-    s.times.push_back(metric(j, "exploration_time_s"));
-    s.explored.push_back(metric(j, "explored_fraction"));
-    s.path.push_back(metric(j, "path_length_m"));
+    s.times.push_back(m.exploration_time_s);
+    s.explored.push_back(m.explored_fraction);
+    s.path.push_back(m.path_length_total_m);
   }
   std::vector<GroupSummary> out;
   for (auto& [key, s] : groups) {

@@ -220,7 +220,8 @@ std::vector<std::string> method_notes(const Report&) {
   return {
       "Trials: finished and failed trials are read; trials still running are left out, and a trial id already read "
       "from an earlier database is skipped (equal ids mean equal inputs). Metric summaries are over the finished "
-      "trials; a metric a trial does not report (missing or null in metrics_json) is absent, never zero.",
+      "trials; a measured value a trial does not report (missing or null in metrics_json) is absent, never zero "
+      "(a count an older build did not record reads as 0).",
       "Completion rate: trials that finished with termination 'done' over all finished and failed trials of the group, "
       "with a Wilson 95% interval.",
       "Confidence intervals of a mean: mean -+ t(0.975, n - 1) s / sqrt(n), s the sample standard deviation; none "

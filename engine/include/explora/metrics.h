@@ -109,9 +109,9 @@ struct TrialResult {
   std::string reason;              // why it ended, in words
   TrialMetrics metrics;
   nlohmann::ordered_json to_json() const;  // the metrics and status, flat
-  /// The inverse of to_json (the stored metrics_json with the trial's status): null reads as NaN,
-  /// a key that an older build did not write keeps its default. Throws nlohmann::json errors on
-  /// a value of the wrong type.
+  /// The inverse of to_json (the stored metrics_json with the trial's status). A number that is
+  /// null or that an older build did not write reads as NaN (absent, never zero); a missing count
+  /// or list keeps its default (0, empty). Throws nlohmann::json errors on a value of the wrong type.
   static TrialResult from_json(const nlohmann::json& json);
 };
 

@@ -35,13 +35,15 @@ struct StoredTrial {
   std::string started_at;    // ISO 8601 UTC
   std::string finished_at;
   int steps = 0;
+  std::string store_path;    // the file it was read from, for messages (not a column)
 
   /// The typed read-back of the stored result: status, termination, reason and steps from their
-  /// columns, the metrics from metrics_json (TrialMetrics::visit). Throws InputError naming the
+  /// columns, the metrics from metrics_json (TrialMetrics::visit; a metric an older build did not
+  /// record reads as TrialResult::from_json says). Throws InputError naming the store and the
   /// trial when metrics_json is not JSON of that shape.
   TrialResult result() const;
-  /// The stored configuration (config_from_json). Throws InputError naming the trial when
-  /// config_json is not a configuration this build can read.
+  /// The stored configuration (config_from_json). Throws InputError naming the store and the
+  /// trial when config_json is not a configuration this build can read.
   TrialConfig config() const;
 };
 

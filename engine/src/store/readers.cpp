@@ -35,7 +35,10 @@ StoredTrial read_trial(const sqlite::Statement& s) {
 std::vector<StoredTrial> Store::trials() const {
   sqlite::Statement& s = impl_->db->cached(fmt::format("SELECT {} FROM trials ORDER BY trial_id", kTrialColumns));
   std::vector<StoredTrial> out;
-  while (s.step()) out.push_back(read_trial(s));
+  while (s.step()) {
+    out.push_back(read_trial(s));
+    out.back().store_path = impl_->path;
+  }
   return out;
 }
 
@@ -43,7 +46,10 @@ std::optional<StoredTrial> Store::trial(const std::string& trial_id) const {
   sqlite::Statement& s = impl_->db->cached(fmt::format("SELECT {} FROM trials WHERE trial_id = ?1", kTrialColumns));
   s.bind(1, trial_id);
   std::optional<StoredTrial> out;
-  if (s.step()) out = read_trial(s);
+  if (s.step()) {
+    out = read_trial(s);
+    out->store_path = impl_->path;
+  }
   s.reset();
   return out;
 }
