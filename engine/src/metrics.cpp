@@ -68,6 +68,15 @@ TrialResult TrialResult::from_json(const nlohmann::json& json) {
   return r;
 }
 
+void TrialMetrics::set_map_error(const MapError& error) {
+  map_error_rms_m = error.rms_m;
+  map_error_mean_m = error.mean_m;
+  map_error_median_m = error.median_m;
+  map_error_max_m = error.max_m;
+  map_error_mrxt = error.mrxt;
+  landmark_duplicates = error.duplicates;
+}
+
 MapError landmark_map_error(const std::vector<LandmarkEstimate>& estimate, const std::vector<Landmark>& truth) {
   std::map<int, const Landmark*> by_id;
   for (const Landmark& l : truth) by_id[l.id] = &l;

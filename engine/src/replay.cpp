@@ -566,13 +566,8 @@ ReplayResult replay_mrclam(const MrclamDataset& data, const ReplayConfig& config
   m.steps = step;
   m.explored_fraction = kNoValue;
   m.occupancy_accuracy = kNoValue;
-  m.map_error_rms_m = map.rms_m;
-  m.map_error_mean_m = map.mean_m;
-  m.map_error_mrxt = map.mrxt;
-  m.map_error_median_m = map.median_m;
-  m.map_error_max_m = map.max_m;
+  m.set_map_error(map);
   m.landmarks_mapped = map.mapped;
-  m.landmark_duplicates = map.duplicates;
   m.landmarks_seen = static_cast<int>(seen.size());
   double ate = 0.0, dr = 0.0, nees = 0.0;
   long samples = 0, nees_samples = 0, in_bounds = 0;

@@ -352,13 +352,7 @@ bool Trial::step(TrialRecorder* recorder) {
         m.final_pose_error_m.push_back(std::hypot(est.poses[r].x - s.true_poses[r].x, est.poses[r].y - s.true_poses[r].y));
       }
       m.ate_rms_m = count ? std::sqrt(sum / static_cast<double>(count)) : kNoValue;
-      const MapError me = landmark_map_error(est.landmarks, s.scenario->landmarks);
-      m.map_error_rms_m = me.rms_m;
-      m.map_error_mean_m = me.mean_m;
-      m.map_error_median_m = me.median_m;
-      m.map_error_max_m = me.max_m;
-      m.map_error_mrxt = me.mrxt;
-      m.landmark_duplicates = me.duplicates;
+      m.set_map_error(landmark_map_error(est.landmarks, s.scenario->landmarks));
       if (s.nees_samples) {
         m.nees_mean = s.nees_sum / static_cast<double>(s.nees_samples);
         m.nees_in_bounds_fraction = static_cast<double>(s.nees_in_bounds) / static_cast<double>(s.nees_samples);

@@ -14,6 +14,8 @@ namespace explora {
 
 inline constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
 
+struct MapError;
+
 struct TrialMetrics {
   double exploration_time_s = 0;    // simulated time when exploration ended
   int steps = 0;
@@ -49,6 +51,9 @@ struct TrialMetrics {
   // dead reckoning beside the estimator (replays of recorded data; NaN / empty otherwise)
   double dead_reckoning_ate_rms_m = kNoValue;
   std::vector<double> dead_reckoning_ate_rms_per_robot_m;
+
+  /// Copies the map error's fields (rms, mean, median, max, mrxt, duplicates), not `mapped`.
+  void set_map_error(const MapError& error);
 
   /// The one list of the metrics with their stored names (metrics_json, `explora run --json`):
   /// written, read back and turned into columns from here. v.field(key, member) takes a double,
