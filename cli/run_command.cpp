@@ -49,14 +49,14 @@ void print_summary(const TrialInfo& info, const TrialResult& result, const std::
 int run(const RunOptions& o) {
   const Scenario scenario = load_scenario(o.scenario);
   const TrialConfig config = o.trial.build(scenario);
-  const RecordedRun run = run_recorded_trial(scenario, config, o.db, o.limits);
-  if (run.already_recorded) warn_if_recorded_by_another_build(run.info.trial_id, run.recorded_by, o.db);
-  const TrialResult& result = run.result;
+  const RecordedRun recorded = run_recorded_trial(scenario, config, o.db, o.limits);
+  if (recorded.already_recorded) warn_if_recorded_by_another_build(recorded.info.trial_id, recorded.recorded_by, o.db);
+  const TrialResult& result = recorded.result;
   if (result.metrics.landmarks_rejected_full > 0)
     std::cerr << fmt::format("warning: the map was full: {} new landmarks were refused (slam.{}.max_landmarks)\n",
-                             result.metrics.landmarks_rejected_full, run.info.slam);
-  if (o.json) std::cout << run.to_json().dump() << "\n";
-  else print_summary(run.info, result, o.db, run.already_recorded);
+                             result.metrics.landmarks_rejected_full, recorded.info.slam);
+  if (o.json) std::cout << recorded.to_json().dump() << "\n";
+  else print_summary(recorded.info, result, o.db, recorded.already_recorded);
   return result.status == "finished" ? 0 : 1;
 }
 
