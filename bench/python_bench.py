@@ -12,24 +12,11 @@ import statistics
 import tempfile
 import time
 
-import numpy as np
-
 import explora
+from explora.strategies import NearestFrontier
 
 
-class NearestInPython(explora.DeliberativePlanner):
-    def choose_goal(self, view):
-        reps = view.representatives
-        if len(reps) == 0:
-            return None
-        costs = view.path_costs().ravel()
-        if not np.isfinite(costs[reps]).any():
-            return None
-        best = min(reps, key=lambda c: (costs[c], c))
-        return {"cell": int(best), "score": float(costs[best]), "terms": {"cost": float(costs[best])}}
-
-
-explora.register_strategy(NearestInPython, "nearest-python")
+explora.register_strategy(NearestFrontier, "nearest-python")
 
 parser = argparse.ArgumentParser()
 parser.add_argument("--dir", default=None, help="scratch directory (default: a temporary one)")

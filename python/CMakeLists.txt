@@ -9,7 +9,7 @@ set_target_properties(explora_python PROPERTIES OUTPUT_NAME _explora
   LIBRARY_OUTPUT_DIRECTORY ${EXPLORA_PYTHON_BUILD_DIR}/explora)
 target_link_libraries(explora_python PRIVATE explora::engine explora::render explora_options)
 
-set(EXPLORA_PYTHON_FILES explora/__init__.py explora/errors.py)
+set(EXPLORA_PYTHON_FILES explora/__init__.py explora/errors.py explora/strategies.py)
 foreach(file ${EXPLORA_PYTHON_FILES})
   configure_file(${file} ${EXPLORA_PYTHON_BUILD_DIR}/${file} COPYONLY)
 endforeach()

@@ -175,7 +175,7 @@ class DeliberativePlanner:
             def choose_goal(self, view):
                 costs = view.path_costs().ravel()
                 reps = view.representatives
-                if len(reps) == 0 or not _np.isfinite(costs[reps]).any():
+                if len(reps) == 0 or not np.isfinite(costs[reps]).any():
                     return None                       # no reachable target: the team is done
                 best = min(reps, key=lambda c: (costs[c], c))
                 return {"cell": int(best), "score": float(costs[best])}

@@ -46,12 +46,7 @@ class Database {
   std::string path() const { return store_->path(); }
 
   py::object trials() const {
-    std::vector<StoredTrial> stored;
-    {
-      py::gil_scoped_release release;
-      const std::lock_guard lock(mutex_);
-      stored = store_->trials();
-    }
+    const std::vector<StoredTrial> stored = without_gil([&] { return store_->trials(); });
     Columns c;
     for (const StoredTrial& t : stored) {
       c.next_row();
@@ -83,12 +78,7 @@ class Database {
     Columns c;
     for (const std::string& id : trial_ids(ids)) {
       require(id);
-      std::vector<StoredTeamStep> rows;
-      {
-        py::gil_scoped_release release;
-        const std::lock_guard lock(mutex_);
-        rows = store_->team_steps(id);
-      }
+      const std::vector<StoredTeamStep> rows = without_gil([&] { return store_->team_steps(id); });
       for (const StoredTeamStep& s : rows) {
         const TeamStepRecord& r = s.record;
         c.next_row();
@@ -120,12 +110,7 @@ class Database {
     Columns c;
     for (const std::string& id : trial_ids(ids)) {
       require(id);
-      std::vector<StoredRobotStep> rows;
-      {
-        py::gil_scoped_release release;
-        const std::lock_guard lock(mutex_);
-        rows = store_->robot_steps(id);
-      }
+      const std::vector<StoredRobotStep> rows = without_gil([&] { return store_->robot_steps(id); });
       for (const StoredRobotStep& s : rows) {
         const RobotStepRecord& r = s.record;
         c.next_row();
@@ -159,12 +144,7 @@ class Database {
     Columns c;
     for (const std::string& id : trial_ids(ids)) {
       require(id);
-      std::vector<StoredEvent> rows;
-      {
-        py::gil_scoped_release release;
-        const std::lock_guard lock(mutex_);
-        rows = store_->events(id);
-      }
+      const std::vector<StoredEvent> rows = without_gil([&] { return store_->events(id); });
       for (const StoredEvent& e : rows) {
         c.next_row();
         c.set("trial_id", id);
@@ -179,12 +159,7 @@ class Database {
 
   py::object landmarks(const std::string& id) const {
     require(id);
-    std::vector<LandmarkEstimate> rows;
-    {
-      py::gil_scoped_release release;
-      const std::lock_guard lock(mutex_);
-      rows = store_->landmarks(id);
-    }
+    const std::vector<LandmarkEstimate> rows = without_gil([&] { return store_->landmarks(id); });
     Columns c;
     for (const LandmarkEstimate& l : rows) {
       c.next_row();
@@ -203,12 +178,7 @@ class Database {
   // the latest snapshot at or before `step` (the last one when step is None)
   py::dict grid(const std::string& id, std::optional<int> step) const {
     require(id);
-    std::vector<StoredGrid> grids;
-    {
-      py::gil_scoped_release release;
-      const std::lock_guard lock(mutex_);
-      grids = store_->grids(id);
-    }
+    const std::vector<StoredGrid> grids = without_gil([&] { return store_->grids(id); });
     if (grids.empty()) throw InputError({store_->path(), 0, 0}, "trial", id, "has no grid snapshot");
     const StoredGrid* chosen = nullptr;
     for (const StoredGrid& g : grids)
@@ -233,6 +203,12 @@ class Database {
   }
 
  private:
+  // one read of the store with the GIL released, so that other Python threads run meanwhile
+  template <class Read> auto without_gil(const Read& read) const -> decltype(read()) {
+    py::gil_scoped_release release;
+    const std::lock_guard lock(mutex_);
+    return read();
+  }
   void require(const std::string& id) const {
     const std::lock_guard lock(mutex_);
     if (!store_->trial(id)) throw InputError({store_->path(), 0, 0}, "trial_id", id, "no such trial in the store");

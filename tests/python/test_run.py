@@ -2,6 +2,7 @@
 import json
 import os
 import signal
+import sqlite3
 import subprocess
 import sys
 import textwrap
@@ -62,24 +63,36 @@ def test_bad_input_raises_the_located_error(tmp_path):
         explora.open(str(tmp_path / "not-a-dir" / "x.db"))
 
 
-def _interrupt(code, db, wait_s):
-    """Runs `code` in a fresh interpreter, sends SIGINT after wait_s and returns (rc, stderr, s)."""
-    env = dict(os.environ)
-    p = subprocess.Popen([sys.executable, "-c", textwrap.dedent(code)], env=env, stderr=subprocess.PIPE, text=True)
-    time.sleep(wait_s)
+def _count(db, query):
+    try:
+        return sql(db, query)[0][0]
+    except sqlite3.Error:  # not created yet, or its schema not yet written
+        return 0
+
+
+def _interrupt(code, db, ready):
+    """Runs `code` in a fresh interpreter, sends SIGINT once `ready` (an SQL count over `db`) is
+    positive, and returns (exit code, stderr, seconds from the signal to the exit)."""
+    p = subprocess.Popen([sys.executable, "-c", textwrap.dedent(code)], stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 300
+    while _count(db, ready) == 0:
+        assert p.poll() is None, "the child ended before it could be interrupted: " + p.stderr.read()
+        assert time.monotonic() < deadline, "the child never got ready"
+        time.sleep(0.1)
     sent = time.monotonic()
     p.send_signal(signal.SIGINT)
-    _, err = p.communicate(timeout=120)
+    _, err = p.communicate(timeout=300)
     return p.returncode, err, time.monotonic() - sent
 
 
 def test_ctrl_c_stops_a_run_and_leaves_the_trial_running(tmp_path):
     db = str(tmp_path / "t.db")
-    # 5 robots on `blocks` with the EKF runs for tens of seconds: long enough to interrupt
+    # 5 robots on `blocks` with the EKF runs for tens of seconds; the signal comes once its first
+    # steps are in the store
     rc, err, after = _interrupt(f"""
         import explora
         explora.run("blocks", robots=5, slam="ekf", seed=1, db={db!r})
-        """, db, 3.0)
+        """, db, "SELECT count(*) FROM team_steps")
     assert rc != 0 and "KeyboardInterrupt" in err, err
     assert after < 30
     assert sql(db, "SELECT status FROM trials") == [("running",)]
@@ -96,7 +109,7 @@ def test_ctrl_c_stops_a_campaign_and_keeps_every_finished_trial(tmp_path):
     rc, err, _ = _interrupt(f"""
         import explora
         explora.campaign({str(campaign)!r}, db={db!r}, jobs=1)
-        """, db, 4.0)
+        """, db, "SELECT count(*) FROM trials WHERE status = 'finished'")
     assert rc != 0 and "KeyboardInterrupt" in err, err
     done = sql(db, "SELECT count(*) FROM trials WHERE status = 'finished'")[0][0]
     assert 0 < done < 400

@@ -6,21 +6,7 @@ import pytest
 
 import explora
 from conftest import sql
-
-
-class NearestInPython(explora.DeliberativePlanner):
-    """nearest frontier, the rule of the built-in nearest-frontier"""
-
-    def choose_goal(self, view):
-        reps = view.representatives
-        if len(reps) == 0:
-            return None
-        costs = view.path_costs().ravel()
-        if not np.isfinite(costs[reps]).any():
-            return None
-        # the built-in one settles cells in (cost, index) order and takes the first representative
-        best = min(reps, key=lambda c: (costs[c], c))
-        return {"cell": int(best), "score": float(costs[best]), "terms": {"cost": float(costs[best])}}
+from explora.strategies import NearestFrontier
 
 
 class Broken(explora.DeliberativePlanner):
@@ -28,7 +14,7 @@ class Broken(explora.DeliberativePlanner):
         raise ValueError("deliberately broken strategy")
 
 
-explora.register_strategy(NearestInPython, "nearest-python")
+explora.register_strategy(NearestFrontier, "nearest-python")
 explora.register_strategy(Broken, "broken-python")
 
 
