@@ -204,21 +204,29 @@ def _source_hash(cls):
         try:
             parts.append(_inspect.getsource(cls))
         except (OSError, TypeError):
+            # no source (defined in a REPL): the bytecode and constants, nothing with an address
             for name, value in sorted(vars(cls).items()):
-                code = getattr(value, "__code__", None)
-                parts.append(name + (code.co_code.hex() + repr(code.co_consts) if code else repr(value)))
+                code = getattr(value, "__code__", None) or getattr(getattr(value, "__func__", None), "__code__", None)
+                if code:
+                    parts.append(name + code.co_code.hex() + repr(code.co_consts))
+                elif isinstance(value, (int, float, str, bytes, bool, tuple, type(None))):
+                    parts.append(name + repr(value))
+                else:
+                    parts.append(name + type(value).__name__)
     return _hashlib.sha256("\n".join(parts).encode()).hexdigest()[:16]
 
 
 def register_strategy(cls, name=None, description=None):
     """Registers a DeliberativePlanner subclass under `name` (default: cls.name, else the class
     name): run() and campaign() then take it like a built-in strategy. The digest of its source
-    joins the trial id, so an edited strategy's trials are run again, not read back. Returns cls,
-    so it also works as a decorator through functools.partial or a lambda."""
+    joins the trial id, so an edited strategy's trials are run again, not read back. The
+    description (`explora list`) defaults to the first line of the class's own docstring.
+    Returns cls."""
     if not (isinstance(cls, type) and issubclass(cls, DeliberativePlanner)):
         raise TypeError("register_strategy takes a subclass of explora.DeliberativePlanner")
     name = name or getattr(cls, "name", None) or cls.__name__
-    description = description or (_inspect.getdoc(cls) or "").split("\n")[0] or "a strategy written in Python"
+    own_doc = (cls.__doc__ or "").strip()  # not inherited: DeliberativePlanner's is not the strategy's
+    description = description or own_doc.split("\n")[0] or "a strategy written in Python"
     _explora._register_strategy(name, description, cls, _source_hash(cls))
     return cls
 
