@@ -1,10 +1,10 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Figures of the Python module (docs/benchmarks.md, "Python"):
  1. a strategy written in Python against the same rule in C++ (nearest frontier), whole trials
     with the same inputs, which give the same result: wall time ratio;
  2. explora.open(db).trials() on a campaign of 1,000 trials (issue 19: at most 2 s).
 
-    PYTHONPATH=build/python python3 bench/python_bench.py [--dir DIR]
+    PYTHONPATH=build/python /usr/bin/python3 bench/python_bench.py [--dir DIR]
 """
 import argparse
 import os

@@ -1,9 +1,9 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """A small comparison from Python: runs a campaign (3 strategies x 1, 2 and 3 robots x 3 seeds on
 the bundled `small` scenario, EKF SLAM), reads it back as a DataFrame and draws exploration time
 against team size per strategy into a PNG.
 
-    PYTHONPATH=build/python python3 examples/python/compare.py [--out DIR] [--jobs N]
+    PYTHONPATH=build/python /usr/bin/python3 examples/python/compare.py [--out DIR] [--jobs N]
 
 The campaign is resumable: a second run reads the trials back from DIR/compare.db.
 """
