@@ -20,6 +20,10 @@ target_compile_definitions(explora_engine PRIVATE
   EXPLORA_VERSION="${PROJECT_VERSION}"
   EXPLORA_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 set_target_properties(explora_engine PROPERTIES OUTPUT_NAME explora_engine POSITION_INDEPENDENT_CODE ON)
+# the headers most engine files parse (json reaches them through config.h, planner.h and metrics.h;
+# Eigen through geometry.h), parsed once (docs/benchmarks.md, "The build")
+target_precompile_headers(explora_engine PRIVATE <Eigen/Core> <Eigen/Cholesky> <nlohmann/json.hpp> <fmt/format.h>
+  <algorithm> <cmath> <functional> <map> <memory> <optional> <string> <vector> <explora/config.h>)
 if(EXPLORA_FUZZ)
   # the readers and validators of the formats fuzz/ feeds (docs/reliability.md): the fuzzers'
   # coverage feedback comes from these. Files the trials run hot stay uninstrumented, the modules'
@@ -29,6 +33,7 @@ if(EXPLORA_FUZZ)
     ros_map.cpp scenario.cpp sqlite.cpp store/store.cpp store/readers.cpp store/recorder.cpp store/codec.cpp
     store/merge.cpp store/digest.cpp)
   list(TRANSFORM EXPLORA_FUZZED_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/src/)
+  # their own flags: the engine's precompiled header, built without them, does not fit
   set_source_files_properties(${EXPLORA_FUZZED_SOURCES}
-    PROPERTIES COMPILE_OPTIONS "${EXPLORA_FUZZ_COVERAGE}")
+    PROPERTIES COMPILE_OPTIONS "${EXPLORA_FUZZ_COVERAGE}" SKIP_PRECOMPILE_HEADERS ON)
 endif()
