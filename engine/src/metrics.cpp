@@ -54,7 +54,7 @@ nlohmann::ordered_json TrialResult::to_json() const {
   j["termination"] = termination;
   j["reason"] = reason;
   MetricsWriter writer{j};
-  const_cast<TrialMetrics&>(metrics).visit(writer);  // the writer only reads
+  metrics.visit(writer);
   return j;
 }
 

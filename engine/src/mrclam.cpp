@@ -12,12 +12,11 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "explora/error.h"
 #include "explora/rng.h"
 #include "explora/validator.h"
+#include "text_file.h"
 
 extern char** environ;
 
@@ -81,14 +80,6 @@ void check_time(const Line& line, double previous, const std::string& path) {
   if (line.values[0] < previous)
     throw InputError({path, line.number, line.columns[0]}, "time", Validator::str(line.values[0]),
                      "must not be earlier than the line before");
-}
-
-std::string read_plain(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({path, 0, 0}, "cannot read file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 // `xz -dc -- path` with its output read through a pipe (no shell, no temporary file)
@@ -198,7 +189,7 @@ void parse_mrclam_measurements(const std::string& text, const std::string& path,
 
 std::string read_mrclam_file(const std::string& path) {
   namespace fs = std::filesystem;
-  if (fs::exists(path)) return read_plain(path);
+  if (fs::exists(path)) return read_text_file(path);
   if (fs::exists(path + ".xz")) return read_xz(path + ".xz");
   throw InputError({path, 0, 0}, "no such file (nor " + fs::path(path).filename().string() + ".xz)");
 }

@@ -44,23 +44,24 @@ Columns::Column& Columns::column(const std::string& name, Kind kind) {
     const bool numeric = (c.kind == Kind::kInt || c.kind == Kind::kFloat) && (kind == Kind::kInt || kind == Kind::kFloat);
     promote(c, numeric ? Kind::kFloat : Kind::kObject);
   }
-  // rows this column missed so far
+  // the rows this column missed so far, then a slot for this row (kept when set twice)
   const std::size_t row = rows_ - 1;
-  while (c.present.size() < row) {
+  pad(c, row);
+  if (c.present.size() == row) {
+    pad(c, row + 1);
+    c.present.back() = 1;
+  }
+  return c;
+}
+
+void Columns::pad(Column& c, std::size_t rows) {
+  while (c.present.size() < rows) {
     c.present.push_back(0);
     c.floats.push_back(std::numeric_limits<double>::quiet_NaN());
     c.ints.push_back(0);
     c.bools.push_back(-1);
     c.objects.emplace_back(py::none());
   }
-  if (c.present.size() == row) {
-    c.present.push_back(1);
-    c.floats.push_back(std::numeric_limits<double>::quiet_NaN());
-    c.ints.push_back(0);
-    c.bools.push_back(-1);
-    c.objects.emplace_back(py::none());
-  }
-  return c;
 }
 
 void Columns::promote(Column& c, Kind kind) {
@@ -117,19 +118,12 @@ void Columns::set_flattened(const std::string& prefix, const nlohmann::json& obj
   }
 }
 
-py::object Columns::to_dataframe() const {
+py::object Columns::to_dataframe() {
   py::dict data;
-  for (const Column& c0 : columns_) {
-    Column c = c0;  // pad to the full height without changing this object
-    bool missing = c.present.size() < rows_;
+  for (Column& c : columns_) {
+    pad(c, rows_);
+    bool missing = false;
     for (std::uint8_t p : c.present) missing = missing || !p;
-    while (c.present.size() < rows_) {
-      c.present.push_back(0);
-      c.floats.push_back(std::numeric_limits<double>::quiet_NaN());
-      c.ints.push_back(0);
-      c.bools.push_back(-1);
-      c.objects.emplace_back(py::none());
-    }
     py::object values;
     if (c.kind == Kind::kInt && missing) {
       for (std::size_t r = 0; r < rows_; ++r)

@@ -30,8 +30,9 @@ class Columns {
   void set(const std::string& name, py::object v);
   /// Every leaf of a JSON object under its dotted path ("slam.ekf.association").
   void set_flattened(const std::string& prefix, const nlohmann::json& object);
-  /// A pandas DataFrame with the columns in the order they first appeared.
-  py::object to_dataframe() const;
+  /// A pandas DataFrame with the columns in the order they first appeared (the last call: it
+  /// pads every column to the full height).
+  py::object to_dataframe();
 
  private:
   enum class Kind { kFloat, kInt, kBool, kObject };
@@ -45,6 +46,7 @@ class Columns {
     std::vector<std::uint8_t> present;
   };
   Column& column(const std::string& name, Kind kind);
+  static void pad(Column& c, std::size_t rows);  // missing values up to `rows`
   void promote(Column& c, Kind kind);
   std::vector<Column> columns_;
   std::unordered_map<std::string, std::size_t> index_;

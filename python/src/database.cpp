@@ -65,7 +65,7 @@ class Database {
       c.set("finished_at", t.finished_at);
       const nlohmann::json stored = nlohmann::json::parse(t.metrics_json.empty() ? "{}" : t.metrics_json);
       MetricColumns metrics{c, stored};
-      TrialMetrics shape;
+      const TrialMetrics shape{};  // only the field list and types: the values come from `stored`
       shape.visit(metrics);
       c.set("steps", t.steps);  // the column, also for a trial still running
       nlohmann::json config = nlohmann::json::parse(t.config_json.empty() ? "{}" : t.config_json);

@@ -58,38 +58,43 @@ struct TrialMetrics {
   /// The one list of the metrics with their stored names (metrics_json, `explora run --json`):
   /// written, read back and turned into columns from here. v.field(key, member) takes a double,
   /// an int, a long or a std::vector<double>; the order is the stored order.
-  template <class V> void visit(V& v) {
-    v.field("exploration_time_s", exploration_time_s);
-    v.field("steps", steps);
-    v.field("explored_fraction", explored_fraction);
-    v.field("occupancy_accuracy", occupancy_accuracy);
-    v.field("path_length_m", path_length_total_m);
-    v.field("path_length_per_robot_m", path_length_m);
-    v.field("collisions", collisions);
-    v.field("map_error_rms_m", map_error_rms_m);
-    v.field("map_error_mean_m", map_error_mean_m);
-    v.field("map_error_mrxt", map_error_mrxt);
-    v.field("ate_rms_m", ate_rms_m);
-    v.field("landmarks_mapped", landmarks_mapped);
-    v.field("map_error_median_m", map_error_median_m);
-    v.field("map_error_max_m", map_error_max_m);
-    v.field("landmarks_seen", landmarks_seen);
-    v.field("landmark_duplicates", landmark_duplicates);
-    v.field("ate_rms_per_robot_m", ate_rms_per_robot_m);
-    v.field("final_pose_error_m", final_pose_error_m);
-    v.field("nees_mean", nees_mean);
-    v.field("nees_in_bounds_fraction", nees_in_bounds_fraction);
-    v.field("nis_mean", nis_mean);
-    v.field("nees_mean_per_robot", nees_mean_per_robot);
-    v.field("association_true", association_true);
-    v.field("association_false", association_false);
-    v.field("association_missed", association_missed);
-    v.field("association_duplicates", association_duplicates);
-    v.field("landmarks_rejected_full", landmarks_rejected_full);
-    v.field("association_precision", association_precision);
-    v.field("association_recall", association_recall);
-    v.field("dead_reckoning_ate_rms_m", dead_reckoning_ate_rms_m);
-    v.field("dead_reckoning_ate_rms_per_robot_m", dead_reckoning_ate_rms_per_robot_m);
+  template <class V> void visit(V& v) { fields(*this, v); }
+  template <class V> void visit(V& v) const { fields(*this, v); }
+
+ private:
+  // the list itself, for a const and a mutable TrialMetrics alike
+  template <class Self, class V> static void fields(Self& self, V& v) {
+    v.field("exploration_time_s", self.exploration_time_s);
+    v.field("steps", self.steps);
+    v.field("explored_fraction", self.explored_fraction);
+    v.field("occupancy_accuracy", self.occupancy_accuracy);
+    v.field("path_length_m", self.path_length_total_m);
+    v.field("path_length_per_robot_m", self.path_length_m);
+    v.field("collisions", self.collisions);
+    v.field("map_error_rms_m", self.map_error_rms_m);
+    v.field("map_error_mean_m", self.map_error_mean_m);
+    v.field("map_error_mrxt", self.map_error_mrxt);
+    v.field("ate_rms_m", self.ate_rms_m);
+    v.field("landmarks_mapped", self.landmarks_mapped);
+    v.field("map_error_median_m", self.map_error_median_m);
+    v.field("map_error_max_m", self.map_error_max_m);
+    v.field("landmarks_seen", self.landmarks_seen);
+    v.field("landmark_duplicates", self.landmark_duplicates);
+    v.field("ate_rms_per_robot_m", self.ate_rms_per_robot_m);
+    v.field("final_pose_error_m", self.final_pose_error_m);
+    v.field("nees_mean", self.nees_mean);
+    v.field("nees_in_bounds_fraction", self.nees_in_bounds_fraction);
+    v.field("nis_mean", self.nis_mean);
+    v.field("nees_mean_per_robot", self.nees_mean_per_robot);
+    v.field("association_true", self.association_true);
+    v.field("association_false", self.association_false);
+    v.field("association_missed", self.association_missed);
+    v.field("association_duplicates", self.association_duplicates);
+    v.field("landmarks_rejected_full", self.landmarks_rejected_full);
+    v.field("association_precision", self.association_precision);
+    v.field("association_recall", self.association_recall);
+    v.field("dead_reckoning_ate_rms_m", self.dead_reckoning_ate_rms_m);
+    v.field("dead_reckoning_ate_rms_per_robot_m", self.dead_reckoning_ate_rms_per_robot_m);
   }
 };
 
