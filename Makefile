@@ -30,10 +30,10 @@ build-python: deps $(BUILD)/CMakeCache.txt
 demo: build-cli
 	@tools/demo.sh $(BUILD)/cli/explora $(DEMO_DIR)
 
-# the gate (.ci/run): the whole test suite built with clang, ASan and UBSan, then every fuzz
-# target for FUZZ_SECONDS (docs/reliability.md). Both builds of the whole suite would not fit
-# the 40 minutes .ci/run is kept under on 2 cores; the sanitized one finds more.
-test: check-sanitize fuzz
+# the gate (.ci/run): both suites. First the g++ Release build that the demo, the benchmarks and
+# docs/results.md use, with its tests; then the whole suite built with clang, ASan and UBSan,
+# then every fuzz target for FUZZ_SECONDS (docs/reliability.md)
+test: check check-sanitize fuzz
 
 # the same suite on the optimised g++ build that the demo and the benchmarks use
 check: build

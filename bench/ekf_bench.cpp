@@ -11,6 +11,7 @@
 
 #include "explora/config.h"
 #include "explora/slam.h"
+#include "explora/slam/ekf.h"
 #include "explora/trial.h"
 
 namespace {
@@ -32,8 +33,8 @@ struct EkfScene {
     TrialConfig config;
     config.robots = n;
     config.slam.backend = "ekf";
-    config.slam.ekf.association = association;
-    config.slam.ekf.max_landmarks = std::max(m, 1000);
+    config.slam.settings<EkfConfig>().association = association;
+    config.slam.settings<EkfConfig>().max_landmarks = std::max(m, 1000);
     slam = make_slam_backend(config);
     for (int r = 0; r < n; ++r) truth.push_back({0.3 * r, 0.0, 0.4 * r});
     for (int i = 0; i < m; ++i) {

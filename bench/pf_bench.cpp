@@ -13,6 +13,7 @@
 
 #include "explora/config.h"
 #include "explora/slam.h"
+#include "explora/slam/pf.h"
 #include "explora/trial.h"
 #include "slam/fastslam.h"
 
@@ -37,8 +38,8 @@ struct PfScene {
     config.robots = n;
     config.seed = 1;
     config.slam.backend = "pf";
-    config.slam.pf.particles = particles;
-    config.slam.pf.association = association;
+    config.slam.settings<PfConfig>().particles = particles;
+    config.slam.settings<PfConfig>().association = association;
     slam = make_slam_backend(config);
     for (int r = 0; r < n; ++r) truth.push_back({0.3 * r, 0.0, 0.4 * r});
     for (int i = 0; i < m; ++i) {

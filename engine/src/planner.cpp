@@ -1,5 +1,7 @@
 #include "explora/planner.h"
 
+#include <nlohmann/json.hpp>
+
 #include "explora/config.h"
 #include "explora/error.h"
 #include "planners/builtin.h"
@@ -19,6 +21,13 @@ detail::Registry<PlannerRegistration>& registry() {
 
 }  // namespace
 
+SettingsList registered_strategy_settings() {
+  std::vector<SettingsPrototype> prototypes;
+  for (const PlannerRegistration& r : registry().in_registration_order())
+    if (r.settings) prototypes.push_back({r.settings_key, r.settings});
+  return SettingsList(prototypes);
+}
+
 void PlannerConfig::validate(Validator& check) const {
   check.one_of("name", name, registry().names());
   check.gt("replanning_period", replanning_period, 0.0);
@@ -27,18 +36,11 @@ void PlannerConfig::validate(Validator& check) const {
   check.gt("no_progress_distance", no_progress_distance, 0.0);
   auto pc = check.nested("path_cost");
   path_cost.validate(pc);
-  auto cu = check.nested("cost_utility");
-  cost_utility.validate(cu);
-  auto co = check.nested("coordinated");
-  coordinated.validate(co);
-  auto mk = check.nested("market");
-  market.validate(mk);
-  auto re = check.nested("reactive");
-  reactive.validate(re);
-  auto in = check.nested("integrated");
-  integrated.validate(in);
-  auto hy = check.nested("hybrid");
-  hybrid.validate(hy);
+  strategies.validate(check);
+}
+
+Event make_event(int step, int robot, std::string type, const nlohmann::json& data) {
+  return {step, robot, std::move(type), data.dump()};
 }
 
 void register_planner(PlannerRegistration registration) { registry().add(std::move(registration)); }

@@ -1,5 +1,7 @@
 #include "explora/recorded_trial.h"
 
+#include <nlohmann/json.hpp>
+
 #include "explora/store.h"
 
 namespace explora {

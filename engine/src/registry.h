@@ -16,9 +16,15 @@ template <class Registration> class Registry {
     auto it = std::find_if(entries_.begin(), entries_.end(), [&](const Registration& e) { return e.name == r.name; });
     if (it != entries_.end()) *it = std::move(r);
     else entries_.push_back(std::move(r));
-    std::sort(entries_.begin(), entries_.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
   }
+  /// Sorted by name.
   std::vector<Registration> all() const {
+    std::vector<Registration> out = in_registration_order();
+    std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
+    return out;
+  }
+  /// A replaced registration keeps the place of the one it replaced.
+  std::vector<Registration> in_registration_order() const {
     std::lock_guard lock(mutex_);
     return entries_;
   }
@@ -33,6 +39,7 @@ template <class Registration> class Registry {
     std::lock_guard lock(mutex_);
     std::vector<std::string> out;
     for (const auto& e : entries_) out.push_back(e.name);
+    std::sort(out.begin(), out.end());
     return out;
   }
 

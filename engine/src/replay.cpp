@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <map>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <set>
 
 #include "explora/config.h"
@@ -201,8 +202,8 @@ TrialConfig stored_config(const MrclamDataset& data, const ReplayConfig& config)
   c.seed = config.backend == "pf" ? static_cast<std::uint64_t>(config.seed) : 0;
   c.simulation.dt = config.record_period;
   c.slam.backend = config.backend;
-  c.slam.ekf = config.ekf;
-  c.slam.pf = config.pf;
+  c.slam.settings<EkfConfig>() = config.ekf;
+  c.slam.settings<PfConfig>() = config.pf;
   c.planner.name = "replay";
   c.recording.grid_every = 0;
   return c;
@@ -471,7 +472,7 @@ ReplayResult replay_mrclam(const MrclamDataset& data, const ReplayConfig& config
       rec.robots.push_back(rr);
     }
     // the replay's own settings and the data's hash, which the stored TrialConfig cannot hold
-    if (step == 0) rec.events.push_back({0, -1, "REPLAY", replay_event_data(data, config)});
+    if (step == 0) rec.events.push_back(make_event(0, -1, "REPLAY", replay_event_data(data, config)));
     if (recorder) recorder->record_step(rec);
     step_stats = {};
     ++step;

@@ -25,28 +25,16 @@ detail::Registry<SlamRegistration>& registry() {
 
 }  // namespace
 
-void EkfConfig::validate(Validator& check) const {
-  check.one_of("association", association, {"appearance", "known", "nn", "jcbb"});
-  check.gt("descriptor_threshold", descriptor_threshold, 0.0);
-  check.one_of("nearest_by", nearest_by, {"descriptor", "mahalanobis"});
-  check.require(gate_quantile > 0.0 && gate_quantile < 1.0, "gate_quantile", Validator::str(gate_quantile),
-                "must be in (0, 1)");
-  check.require(new_landmark_quantile > 0.0 && new_landmark_quantile < 1.0, "new_landmark_quantile",
-                Validator::str(new_landmark_quantile), "must be in (0, 1)");
-  check.require(new_landmark_quantile >= gate_quantile, "new_landmark_quantile", Validator::str(new_landmark_quantile),
-                "must be >= gate_quantile");
-  check.ge("confirm_after", confirm_after, 1);
-  check.ge("max_landmarks", max_landmarks, 1);
-  check.one_of("measurement_space", measurement_space, {"pixel", "point"});
-  check.ge("new_landmark_max_depth", new_landmark_max_depth, 0.0);
+SettingsList registered_backend_settings() {
+  std::vector<SettingsPrototype> prototypes;
+  for (const SlamRegistration& r : registry().in_registration_order())
+    if (r.settings) prototypes.push_back({r.settings_key, r.settings});
+  return SettingsList(prototypes);
 }
 
 void SlamConfig::validate(Validator& check) const {
   check.one_of("backend", backend, registry().names());
-  auto e = check.nested("ekf");
-  ekf.validate(e);
-  auto p = check.nested("pf");
-  pf.validate(p);
+  backends.validate(check);
 }
 
 void register_slam_backend(SlamRegistration registration) { registry().add(std::move(registration)); }

@@ -230,8 +230,8 @@ bool Trial::step(TrialRecorder* recorder) {
   view.last_control = &s.control;
   s.planner->plan(view, s.comms, s.directives, rec.events);
   for (const Message& m : s.comms.take_sent())
-    rec.events.push_back({s.step, m.from, "MESSAGE",
-                          {{"type", m.type}, {"to", m.to}, {"values", m.values}}});
+    rec.events.push_back(make_event(s.step, m.from, "MESSAGE",
+                          {{"type", m.type}, {"to", m.to}, {"values", m.values}}));
 
   // 6. controller, steering by the estimated pose
   for (int r = 0; r < n; ++r) {
@@ -260,8 +260,8 @@ bool Trial::step(TrialRecorder* recorder) {
     // a full map silently loses every landmark seen after it: said once, as it happens
     if (st.capacity_rejected > 0 && !s.map_full_reported) {
       s.map_full_reported = true;
-      rec.events.push_back({s.step, -1, "MAP_FULL",
-                            {{"landmarks", static_cast<int>(est.landmarks.size())}, {"rejected", st.capacity_rejected}}});
+      rec.events.push_back(make_event(s.step, -1, "MAP_FULL",
+                            {{"landmarks", static_cast<int>(est.landmarks.size())}, {"rejected", st.capacity_rejected}}));
     }
   }
   rec.team.frontier_cells = -1;  // counted only on grid-snapshot steps (a full-grid pass)

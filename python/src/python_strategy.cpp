@@ -1,6 +1,7 @@
 // Strategies written in Python: a registered class is instantiated once per trial and asked for
 // one robot's goal at each replanning (DeliberativePlanner::choose_goal), through a view of the
 // team's grid, frontier clusters, path costs, poses and covariances as numpy arrays.
+#include <nlohmann/json.hpp>
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
@@ -154,8 +155,8 @@ class PythonPlanner final : public DeliberativePlanner {
     py::gil_scoped_acquire gil;
     if (!announced_) {
       announced_ = true;
-      ctx.events.push_back({ctx.view.step, -1, "STRATEGY_SOURCE",
-                            {{"strategy", name_}, {"language", "python"}, {"source_hash", source_hash_}}});
+      ctx.events.push_back(make_event(ctx.view.step, -1, "STRATEGY_SOURCE",
+                            {{"strategy", name_}, {"language", "python"}, {"source_hash", source_hash_}}));
     }
     // shared with Python, which may keep it: once invalidated it reads nothing of the context
     const auto view = std::make_shared<PlanView>(ctx.view, ctx.robot, ctx.robot_cell, ctx.clusters, ctx.cost_map,

@@ -2,6 +2,8 @@
 // with the GIL released while C++ works and Ctrl-C stopping them cleanly.
 #include <pybind11/stl.h>
 
+#include <nlohmann/json.hpp>
+
 #include "explora/campaign.h"
 #include "explora/recorded_trial.h"
 #include "explora/scenario.h"

@@ -1,6 +1,7 @@
 #include "explora/report/report_json.h"
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 namespace explora::report {
 

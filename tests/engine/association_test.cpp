@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "explora/slam/ekf.h"
 #include "explora/store.h"
 #include "explora/trial.h"
 
@@ -50,7 +51,7 @@ Recorded run_recorded(const TrialConfig& c, const std::string& name) {
 
 TEST(Association, DefaultIsTheOriginalToolsDescriptorMatchAndItIsRight) {
   const TrialConfig c = ekf(1);
-  ASSERT_EQ(c.slam.ekf.association, "appearance");
+  ASSERT_EQ(c.slam.settings<EkfConfig>().association, "appearance");
   ASSERT_EQ(c.appearance.descriptors, "index");
   const Recorded r = run_recorded(c, "default.db");
   ASSERT_EQ(r.result.status, "finished") << r.result.reason;
@@ -83,7 +84,7 @@ TEST(Association, NoisyDescriptorsMakeFalseMatchesThatTheMetricsCount) {
   // (1.27 m between landmarks is 100 px at 4 m), so the odometry is made poor enough for
   // neighbours to share a gate
   c.appearance.noise = 0.6;
-  c.slam.ekf.descriptor_threshold = 1.5;
+  c.slam.settings<EkfConfig>().descriptor_threshold = 1.5;
   c.odometry.alpha1 = c.odometry.alpha2 = 0.3;
   const Recorded r = run_recorded(c, "noisy.db");
   ASSERT_EQ(r.result.status, "finished") << r.result.reason;
@@ -101,14 +102,14 @@ TEST(Association, WithoutNoiseTheSamePoorOdometryMakesNoFalseMatch) {
   const Recorded r = run_recorded(c, "poor_odometry.db");
   EXPECT_EQ(r.result.metrics.association_false, 0);
   // where geometry alone decides (nn), it is wrong often
-  c.slam.ekf.association = "nn";
+  c.slam.settings<EkfConfig>().association = "nn";
   const Recorded nn = run_recorded(c, "poor_odometry_nn.db");
   EXPECT_GT(nn.result.metrics.association_false, 10);
 }
 
 TEST(Association, KnownIdsAreNeverWrong) {
   TrialConfig c = ekf(1);
-  c.slam.ekf.association = "known";
+  c.slam.settings<EkfConfig>().association = "known";
   const Recorded r = run_recorded(c, "known.db");
   EXPECT_EQ(r.result.metrics.association_false, 0);
   EXPECT_EQ(r.result.metrics.association_duplicates, 0);
@@ -116,7 +117,7 @@ TEST(Association, KnownIdsAreNeverWrong) {
 
 TEST(Association, AFullMapIsAnEventAndACount) {
   TrialConfig c = ekf(1);
-  c.slam.ekf.max_landmarks = 10;
+  c.slam.settings<EkfConfig>().max_landmarks = 10;
   const Recorded r = run_recorded(c, "full.db");
   ASSERT_EQ(r.result.status, "finished") << r.result.reason;
   EXPECT_EQ(r.result.metrics.landmarks_mapped, 10);

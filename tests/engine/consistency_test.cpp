@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "explora/robot.h"
+#include "explora/slam/ekf.h"
 
 namespace explora {
 namespace {
@@ -18,7 +19,7 @@ TrialConfig known_ekf(int robots) {
   c.robots = robots;
   c.seed = 1;
   c.slam.backend = "ekf";
-  c.slam.ekf.association = "known";
+  c.slam.settings<EkfConfig>().association = "known";
   return c;
 }
 
@@ -97,9 +98,9 @@ TEST(Consistency, EkfDefaultsAreNeverOverconfidentOneRobotOnSmall) {
 TEST(Consistency, TheOriginalToolsFilterIsOverconfidentOnSmall) {
   const Scenario scenario = load_scenario("small");
   TrialConfig c = known_ekf(1);
-  c.slam.ekf.measurement_space = "point";
-  c.slam.ekf.first_estimate_jacobians = false;
-  c.slam.ekf.new_landmark_max_depth = 0.0;
+  c.slam.settings<EkfConfig>().measurement_space = "point";
+  c.slam.settings<EkfConfig>().first_estimate_jacobians = false;
+  c.slam.settings<EkfConfig>().new_landmark_max_depth = 0.0;
   ConsistencyOptions o;
   o.runs = 50;
   o.duration_s = 300.0;

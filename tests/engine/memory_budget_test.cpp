@@ -6,6 +6,8 @@
 
 #include "explora/config.h"
 #include "explora/error.h"
+#include "explora/slam/ekf.h"
+#include "explora/slam/pf.h"
 #include "explora/scenario.h"
 #include "explora/trial.h"
 
@@ -46,15 +48,15 @@ TEST(MemoryBudget, GrowsWithTheSlamStateItCounts) {
   EXPECT_EQ(none, 0.0);
   config.slam.backend = "ekf";
   const double ekf_1000 = estimate_trial_memory(scenario, config).slam_bytes;
-  config.slam.ekf.max_landmarks = 2000;
+  config.slam.settings<EkfConfig>().max_landmarks = 2000;
   const double ekf_2000 = estimate_trial_memory(scenario, config).slam_bytes;
   // a dense covariance: twice the landmarks, about four times the bytes
   EXPECT_NEAR(ekf_2000 / ekf_1000, 4.0, 0.05);
   EXPECT_NEAR(ekf_1000, 2 * 3015.0 * 3015.0 * 8, 1.0);
   config.slam.backend = "pf";
-  config.slam.pf.particles = 100;
+  config.slam.settings<PfConfig>().particles = 100;
   const double pf_100 = estimate_trial_memory(scenario, config).slam_bytes;
-  config.slam.pf.particles = 400;
+  config.slam.settings<PfConfig>().particles = 400;
   EXPECT_NEAR(estimate_trial_memory(scenario, config).slam_bytes / pf_100, 4.0, 1e-9);
 }
 
@@ -85,7 +87,7 @@ TEST(MemoryBudget, AHugeEkfStateIsRefusedNamingTheCovariance) {
   const Scenario scenario = load_scenario("small");
   TrialConfig config;
   config.slam.backend = "ekf";
-  config.slam.ekf.max_landmarks = 100000;  // a 300 003-row covariance: 1.3 TiB
+  config.slam.settings<EkfConfig>().max_landmarks = 100000;  // a 300 003-row covariance: 1.3 TiB
   const std::string what = refusal(scenario, config, 4096);
   EXPECT_NE(what.find("ekf covariance of 300003 x 300003 (max_landmarks 100000"), std::string::npos) << what;
 }

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "explora/error.h"
@@ -69,8 +70,8 @@ StepRecord make_step(int step) {
   s.team.slam = {step % 4, step % 2, step % 3, 1.0 / (step + 1), 2 * (step % 4)};
   for (int r = 0; r < kRobots; ++r) s.robots.push_back(make_robot(step, r));
   if (step % 25 == 0) {
-    s.events.push_back({step, 0, "PLAN", {{"goal", {1.5, 2.5}}, {"score", step * 0.1}}});
-    s.events.push_back({step, -1, "MODE", {{"mode", "explore"}}});
+    s.events.push_back(make_event(step, 0, "PLAN", {{"goal", {1.5, 2.5}}, {"score", step * 0.1}}));
+    s.events.push_back(make_event(step, -1, "MODE", {{"mode", "explore"}}));
   }
   return s;
 }
@@ -228,7 +229,7 @@ void expect_trial_read_back(const Store& store, const std::string& id) {
     EXPECT_EQ(events[i].step, want_events[i].step);
     EXPECT_EQ(events[i].robot, want_events[i].robot);
     EXPECT_EQ(events[i].type, want_events[i].type);
-    EXPECT_EQ(nlohmann::json::parse(events[i].data_json), want_events[i].data);
+    EXPECT_EQ(nlohmann::json::parse(events[i].data_json), nlohmann::json::parse(want_events[i].data_json));
   }
 
   const auto grids = store.grids(id);

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -53,7 +54,11 @@ TEST(Install, ExamplesBuildAndRunAgainstTheInstalledPackage) {
   ASSERT_EQ(sh("'" + (build / "run_trial").string() + "' small", log), 0) << tail(log);
   ASSERT_EQ(sh("'" + (build / "custom_strategy").string() + "' '" + (tmp / "c.db").string() + "'", log), 0) << tail(log);
   const std::string out = tail(log);
-  EXPECT_NE(out.find("turn-in-place finished"), std::string::npos) << out;
+  // the strategy's own setting reached it through the campaign's sweep: 12 s at 0.5 s a step
+  // (its default, 20 s, would take 40 steps)
+  std::smatch steps;
+  ASSERT_TRUE(std::regex_search(out, steps, std::regex("turn-in-place finished ([0-9]+) steps"))) << out;
+  EXPECT_NEAR(std::stoi(steps[1].str()), 24, 1) << out;
   EXPECT_NE(out.find("nearest-frontier finished"), std::string::npos) << out;
   fs::remove_all(tmp);
 }

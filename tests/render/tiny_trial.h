@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <unistd.h>
 
@@ -99,10 +100,10 @@ inline void write_tiny_trial(const std::string& path, int steps = 10) {
     robot.behaviour = "frontier";
     r.robots.push_back(robot);
     if (step == 0)
-      r.events.push_back({0, 0, "PLAN",
-                          {{"goal", {5.0, 3.2}}, {"score", 1.0}, {"terms", nlohmann::json::object()},
-                           {"path_cells", 40}, {"clusters", 2},
-                           {"path", {{1.0, 1.5}, {3.0, 2.0}, {4.5, 2.9}, {5.0, 3.2}}}}});
+      r.events.push_back(make_event(0, 0, "PLAN",
+                                    {{"goal", {5.0, 3.2}}, {"score", 1.0}, {"terms", nlohmann::json::object()},
+                                     {"path_cells", 40}, {"clusters", 2},
+                                     {"path", {{1.0, 1.5}, {3.0, 2.0}, {4.5, 2.9}, {5.0, 3.2}}}}));
     recorder->record_step(r);
     if (step == 0 || step == steps - 1) recorder->record_grid(step, g, states_at(step));
   }

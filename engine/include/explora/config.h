@@ -4,7 +4,7 @@
 
 #include <cstdint>
 #include <map>
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
@@ -14,7 +14,7 @@
 #include "explora/error.h"
 #include "explora/laser.h"
 #include "explora/occupancy_grid.h"
-#include "explora/planner.h"
+#include "explora/planner_config.h"
 #include "explora/robot.h"
 #include "explora/slam.h"
 #include "explora/stereo_camera.h"

@@ -4,6 +4,7 @@
 // which goal a robot takes; strategies written outside the library can derive from this too.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <vector>
 

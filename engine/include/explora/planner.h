@@ -6,7 +6,7 @@
 #include <Eigen/Core>
 #include <functional>
 #include <memory>
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
@@ -14,12 +14,7 @@
 #include "explora/controller.h"
 #include "explora/cost_map.h"
 #include "explora/occupancy_grid.h"
-#include "explora/planners/coordinated.h"
-#include "explora/planners/cost_utility.h"
-#include "explora/planners/hybrid.h"
-#include "explora/planners/integrated.h"
-#include "explora/planners/market.h"
-#include "explora/planners/reactive.h"
+#include "explora/planner_config.h"
 #include "explora/slam.h"
 #include "explora/validator.h"
 
@@ -27,47 +22,17 @@ namespace explora {
 
 struct TrialConfig;
 
-struct PlannerConfig {
-  std::string name = "nearest-frontier";  // strategy (explora list)
-  double replanning_period = 15.0;  // s, a robot replans at least this often; typically 15
-  int cluster_min_size = 6;         // cells, smallest frontier cluster that is a target; typically 6
-  // s, a robot that gets no closer than no_progress_distance to where it was in this long drops
-  // its goal for good (the steering layer is caught in a local minimum, or the footprint does not
-  // fit where the inflated path goes); 0 = off; typically 30
-  double no_progress_time = 30.0;
-  double no_progress_distance = 0.5;  // m, the movement that counts as progress; typically 0.5
-  PathCostConfig path_cost;
-  CostUtilityConfig cost_utility;
-  CoordinatedConfig coordinated;
-  MarketConfig market;
-  ReactiveConfig reactive;
-  IntegratedConfig integrated;
-  HybridConfig hybrid;
-
-  template <class V> void visit(V& v) {
-    v.field("name", name, "", "exploration strategy");
-    v.field("replanning_period", replanning_period, "s", "longest time between two plans of a robot");
-    v.field("cluster_min_size", cluster_min_size, "cells", "smallest frontier cluster that is a target");
-    v.field("no_progress_time", no_progress_time, "s", "a robot that does not move no_progress_distance in this long drops its goal for good (0 = off)");
-    v.field("no_progress_distance", no_progress_distance, "m", "the movement that counts as progress toward a goal");
-    v.section("path_cost", path_cost);
-    v.section("cost_utility", cost_utility);
-    v.section("coordinated", coordinated);
-    v.section("market", market);
-    v.section("reactive", reactive);
-    v.section("integrated", integrated);
-    v.section("hybrid", hybrid);
-  }
-  void validate(Validator& check) const;
-};
-
 /// One decision worth recording (plans with their scores, mode changes, messages, END).
 struct Event {
   int step = 0;
   int robot = -1;  // -1 = the team
   std::string type;
-  nlohmann::json data;
+  std::string data_json = "{}";  // a JSON object, as stored (make_event writes it)
 };
+
+/// An event whose data is `data` (a JSON object) as text. Kept out of line so that the headers
+/// most code includes need no JSON.
+Event make_event(int step, int robot, std::string type, const nlohmann::json& data);
 
 /// What a planner tells one robot for this step.
 struct RobotDirective {
@@ -110,6 +75,10 @@ struct PlannerRegistration {
   /// gives a digest of its source: it joins the trial id (make_trial_id), so that an edited
   /// strategy's trials are not read back as the old one's.
   std::string source_hash = {};
+  /// The strategy's own settings with their defaults, visited as planner.<settings_key>.*
+  /// (SettingsOf<MarketConfig>, say); none when null. PlannerConfig gets them from here.
+  std::string settings_key = {};
+  std::shared_ptr<const SettingsSection> settings = {};
 };
 
 /// Registers a strategy by name; a later registration under the same name replaces it.

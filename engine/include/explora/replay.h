@@ -11,6 +11,8 @@
 #include "explora/metrics.h"
 #include "explora/mrclam.h"
 #include "explora/slam.h"
+#include "explora/slam/ekf.h"
+#include "explora/slam/pf.h"
 #include "explora/trial.h"
 #include "explora/validator.h"
 

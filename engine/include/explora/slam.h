@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "explora/config_section.h"
 #include "explora/geometry.h"
 #include "explora/robot.h"
 #include "explora/stereo_camera.h"
@@ -19,83 +20,20 @@ namespace explora {
 
 struct TrialConfig;
 
-/// The joint EKF back end `ekf`.
-struct EkfConfig {
-  // appearance (descriptor and chi-square gate, the original tool's) | known (true ids) | nn
-  // (nearest neighbour) | jcbb; typically appearance
-  std::string association = "appearance";
-  double descriptor_threshold = 0.5;     // appearance: descriptor distance under which landmarks may match; typically 0.5
-  std::string nearest_by = "descriptor"; // appearance: descriptor | mahalanobis, the candidate taken; typically descriptor
-  double gate_quantile = 0.99;           // chi-square quantile of the matching gate; typically 0.99
-  double new_landmark_quantile = 0.9999; // chi-square quantile beyond which an observation is a new landmark; typically 0.9999
-  int confirm_after = 1;                 // count, sightings before a landmark is exported; typically 1 (off)
-  int max_landmarks = 1000;              // count, landmarks the state holds at most; typically 1000
-  bool joseph = true;                    // Joseph-form covariance update; typically true
-  std::string measurement_space = "pixel";  // pixel (column, row, disparity) | point (back-projected 3D point); typically pixel
-  bool first_estimate_jacobians = true;  // Jacobians at each landmark's first estimate (FEJ-EKF); typically true
-  double new_landmark_max_depth = 3.0;   // m, observations measured deeper start no landmark (0 = no limit); typically 3
-
-  template <class V> void visit(V& v) {
-    v.field("association", association, "", "data association: appearance, known, nn or jcbb");
-    v.field("descriptor_threshold", descriptor_threshold, "1",
-            "appearance: descriptor distance under which a landmark may match");
-    v.field("nearest_by", nearest_by, "", "appearance: take the candidate nearest by descriptor or by mahalanobis distance");
-    v.field("gate_quantile", gate_quantile, "1", "chi-square quantile of the matching gate");
-    v.field("new_landmark_quantile", new_landmark_quantile, "1",
-            "chi-square quantile beyond which an unmatched observation starts a landmark");
-    v.field("confirm_after", confirm_after, "count", "sightings before a landmark is exported (1 = at once)");
-    v.field("max_landmarks", max_landmarks, "count", "landmarks the state holds at most");
-    v.field("joseph", joseph, "", "Joseph-form covariance update");
-    v.field("measurement_space", measurement_space, "",
-            "filter the stereo pixels (pixel) or the back-projected 3D point (point, the original tool's)");
-    v.field("first_estimate_jacobians", first_estimate_jacobians, "",
-            "Jacobians at each landmark's first estimate and each robot's propagated pose (FEJ-EKF)");
-    v.field("new_landmark_max_depth", new_landmark_max_depth, "m",
-            "observations measured deeper than this start no landmark (0 = no limit)");
-  }
-  void validate(Validator& check) const;
-};
-
-/// The particle-filter back end `pf` (FastSLAM 1.0 or 2.0, reference 4.3). Its random stream
-/// is StreamKind::kSlam of the trial seed.
-struct PfConfig {
-  int particles = 100;                    // count, for the whole team; typically 100
-  std::string proposal = "fastslam2";     // fastslam1 (odometry) | fastslam2 (measurement-informed); typically fastslam2
-  double resample_threshold = 0.5;        // 1, resample when ESS < this * particles; typically 0.5
-  std::string association = "ml";         // known (true ids) | ml (maximum likelihood in a gate); typically ml
-  double gate_quantile = 0.99;            // chi-square quantile of the matching gate; typically 0.99
-  double new_landmark_quantile = 0.9999;  // chi-square quantile beyond which an observation is a new landmark; typically 0.9999
-  std::string estimate = "mean";          // mean (weighted cloud) | best (highest cumulative likelihood); typically mean
-  std::string measurement_space = "pixel";  // pixel (column, row, disparity) | point (back-projected 3D point); typically pixel
-  double proposal_inflation = 1.0;  // 1, factor on the motion noise covariance the proposal draws from; typically 1
-  double roughening = 0.0;          // 1, jitter after resampling, in standard deviations of the cloud (x, y, theta); typically 0
-
-  template <class V> void visit(V& v) {
-    v.field("particles", particles, "count", "particles for the whole team");
-    v.field("proposal", proposal, "", "fastslam1 (odometry proposal) or fastslam2 (measurement-informed)");
-    v.field("resample_threshold", resample_threshold, "1", "resample when the effective sample size < this * particles");
-    v.field("association", association, "", "data association per particle: known or ml");
-    v.field("gate_quantile", gate_quantile, "1", "chi-square quantile of the matching gate");
-    v.field("new_landmark_quantile", new_landmark_quantile, "1",
-            "chi-square quantile beyond which an unmatched observation starts a landmark");
-    v.field("estimate", estimate, "", "team estimate: mean (weighted cloud) or best particle");
-    v.field("measurement_space", measurement_space, "",
-            "weigh and update by the stereo pixels (pixel) or the back-projected 3D point (point)");
-    v.field("proposal_inflation", proposal_inflation, "1", "factor on the motion noise covariance of the proposal");
-    v.field("roughening", roughening, "1", "jitter added to each pose after resampling, in cloud standard deviations");
-  }
-  void validate(Validator& check) const;
-};
+/// The defaults of the settings of every back end registered now (register_slam_backend).
+SettingsList registered_backend_settings();
 
 struct SlamConfig {
   std::string backend = "none";  // none (ground-truth pose) | ekf | pf, as registered
-  EkfConfig ekf;
-  PfConfig pf;
+  SettingsList backends = registered_backend_settings();  // slam.ekf.*, slam.pf.*: each back end's own
+
+  /// The settings a back end registered (EkfConfig, visited as slam.ekf.*, say).
+  template <class Config> Config& settings() { return backends.get<Config>(); }
+  template <class Config> const Config& settings() const { return backends.get<Config>(); }
 
   template <class V> void visit(V& v) {
     v.field("backend", backend, "", "SLAM back end (explora list)");
-    v.section("ekf", ekf);
-    v.section("pf", pf);
+    backends.visit(v);
   }
   void validate(Validator& check) const;
 };
@@ -166,6 +104,10 @@ struct SlamRegistration {
   SlamFactory factory;
   /// Empty: the back end's state is not estimated (counted as 0 bytes, and said so).
   SlamMemoryEstimate memory = {};
+  /// The back end's own settings with their defaults, visited as slam.<settings_key>.*
+  /// (SettingsOf<EkfConfig>, say); none when null. SlamConfig gets them from here.
+  std::string settings_key = {};
+  std::shared_ptr<const SettingsSection> settings = {};
 };
 
 /// Registers a back end by name; a later registration under the same name replaces it.

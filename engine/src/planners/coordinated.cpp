@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "explora/deliberative_planner.h"
+#include "explora/planners/coordinated.h"
 #include "planners/builtin.h"
 
 namespace explora {
@@ -35,7 +36,7 @@ class CoordinatedPlanner final : public DeliberativePlanner {
     if (m.type != "DEST" || m.values.size() < 2 || m.from < 0 || m.from >= n_) return;
     const Eigen::Vector2d t(m.values[0], m.values[1]);
     known_goal_[index(robot, m.from)] = t;
-    const CoordinatedConfig& cc = config().planner.coordinated;
+    const CoordinatedConfig& cc = config().planner.settings<CoordinatedConfig>();
     // the lower-numbered robot keeps its goal, so a clash is resolved in one exchange
     if (cc.replan_on_conflict && m.from < robot && goal_[robot] &&
         (*goal_[robot] - t).norm() < cc.influence_radius)
@@ -56,7 +57,7 @@ class CoordinatedPlanner final : public DeliberativePlanner {
       if (conflict_[r]) {
         replanning.push_back(r);
         conflict_[r] = 0;
-        events.push_back({view.step, r, "CONFLICT", {{"goal", {goal_[r]->x(), goal_[r]->y()}}}});
+        events.push_back(make_event(view.step, r, "CONFLICT", {{"goal", {goal_[r]->x(), goal_[r]->y()}}}));
       }
   }
 
@@ -71,12 +72,12 @@ class CoordinatedPlanner final : public DeliberativePlanner {
   }
 
  private:
-  bool sequential() const { return config().planner.coordinated.assignment == "sequential"; }
+  bool sequential() const { return config().planner.settings<CoordinatedConfig>().assignment == "sequential"; }
   std::size_t index(int robot, int other) const { return static_cast<std::size_t>(robot * n_ + other); }
 
   // P(d) of Burgard et al.: 1 - d/d_l within d_l, else 0
   double influence(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
-    const double dl = config().planner.coordinated.influence_radius;
+    const double dl = config().planner.settings<CoordinatedConfig>().influence_radius;
     const double d = (a - b).norm();
     return d < dl ? 1.0 - d / dl : 0.0;
   }
@@ -84,7 +85,7 @@ class CoordinatedPlanner final : public DeliberativePlanner {
   std::optional<Choice> greedy_goal(PlanContext& ctx) {
     if (ctx.clusters.empty()) return std::nullopt;
     const GridGeometry& geo = ctx.view.grid->geometry();
-    const double w = config().planner.coordinated.cost_weight;
+    const double w = config().planner.settings<CoordinatedConfig>().cost_weight;
     const auto& mask = representative_mask(ctx.clusters, geo.size());
     ctx.cost_map.compute(*ctx.view.grid, ctx.robot_cell, config().planner.path_cost, mask, 0);
     const double max_cost = ctx.cost_map.max_target_cost();
@@ -126,7 +127,7 @@ class CoordinatedPlanner final : public DeliberativePlanner {
 
   void assign_team(PlanContext& ctx, const std::vector<std::uint8_t>& mask) {
     const GridGeometry& geo = ctx.view.grid->geometry();
-    const double w = config().planner.coordinated.cost_weight;
+    const double w = config().planner.settings<CoordinatedConfig>().cost_weight;
     const std::size_t m = ctx.clusters.size();
     constexpr double kInf = std::numeric_limits<double>::infinity();
     // normalised costs C[i][t], infinite where robot i cannot reach target t
@@ -189,7 +190,10 @@ PlannerRegistration coordinated_registration() {
   return {"coordinated",
           "lowest normalised path cost, repelled by the other robots' broadcast goals within d_l "
           "(Burgard-style decreasing influence; option: sequential team assignment); reference 2.4",
-          [](const TrialConfig& config) { return std::make_unique<CoordinatedPlanner>(config); }};
+          [](const TrialConfig& config) { return std::make_unique<CoordinatedPlanner>(config); },
+          {},
+          "coordinated",
+          std::make_shared<SettingsOf<CoordinatedConfig>>()};
 }
 
 }  // namespace explora

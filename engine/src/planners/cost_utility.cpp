@@ -2,6 +2,7 @@
 // B(a) = w_U U(a) - lambda C(a), U(a) the visible unknown area around a (ray cast over the
 // estimated grid) over pi r^2, C(a) = L(a) / max L over every reachable representative.
 #include "explora/deliberative_planner.h"
+#include "explora/planners/cost_utility.h"
 #include "planners/builtin.h"
 #include "planners/visible_utility.h"
 
@@ -22,7 +23,7 @@ class CostUtilityPlanner final : public DeliberativePlanner {
  protected:
   std::optional<Choice> choose_goal(PlanContext& ctx) override {
     if (ctx.clusters.empty()) return std::nullopt;
-    const CostUtilityConfig& cu = config().planner.cost_utility;
+    const CostUtilityConfig& cu = config().planner.settings<CostUtilityConfig>();
     const OccupancyGrid& grid = *ctx.view.grid;
     const auto& mask = representative_mask(ctx.clusters, grid.geometry().size());
     // every reachable target is needed for max L (seed eq. 4), so the search settles them all
@@ -55,7 +56,10 @@ PlannerRegistration cost_utility_registration() {
   return {"cost-utility",
           "highest visible unknown area minus weighted normalised path cost (Gonzalez-Banos & Latombe style); "
           "reference 2.2",
-          [](const TrialConfig& config) { return std::make_unique<CostUtilityPlanner>(config); }};
+          [](const TrialConfig& config) { return std::make_unique<CostUtilityPlanner>(config); },
+          {},
+          "cost_utility",
+          std::make_shared<SettingsOf<CostUtilityConfig>>()};
 }
 
 }  // namespace explora

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 namespace explora {
 
@@ -54,7 +55,7 @@ void DeliberativePlanner::plan(const TeamView& view, Comms& comms, std::vector<R
       p.progress_since = view.time;
     } else if (pc.no_progress_time > 0.0 && view.time - p.progress_since >= pc.no_progress_time && p.goal_cell >= 0) {
       const Eigen::Vector2d g = geo.cell_center(p.goal_cell);
-      events.push_back({view.step, r, "NO_PROGRESS", {{"goal", {g.x(), g.y()}}, {"after_s", view.time - p.progress_since}}});
+      events.push_back(make_event(view.step, r, "NO_PROGRESS", {{"goal", {g.x(), g.y()}}, {"after_s", view.time - p.progress_since}}));
       blacklist_.push_back(p.goal_cell);
       p.has_plan = false;
       p.progress_anchor = here;
@@ -92,7 +93,7 @@ void DeliberativePlanner::plan(const TeamView& view, Comms& comms, std::vector<R
     if (!choice) {
       // no reachable target: this robot ends the team's exploration (reference 2.0)
       comms.send({r, -1, "END", {}, view.step});
-      events.push_back({view.step, r, "END", {{"reason", "no reachable frontier"}}});
+      events.push_back(make_event(view.step, r, "END", {{"reason", "no reachable frontier"}}));
       finished_ = true;
       for (auto& d : directives) d = RobotDirective{};
       return;
@@ -115,13 +116,13 @@ void DeliberativePlanner::plan(const TeamView& view, Comms& comms, std::vector<R
     d.goal = goal;
     d.has_goal = true;
     d.behaviour = "frontier";
-    events.push_back({view.step, r, "PLAN",
+    events.push_back(make_event(view.step, r, "PLAN",
                       {{"goal", {goal.x(), goal.y()}},
                        {"score", choice->score},
                        {"terms", choice->terms},
                        {"path_cells", p.path.size()},
                        {"path", std::move(path)},
-                       {"clusters", clusters.size()}}});
+                       {"clusters", clusters.size()}}));
   }
 }
 

@@ -17,6 +17,7 @@
 // the team's exploration for want of precise poses).
 #include <algorithm>
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <queue>
 
 #include "explora/config.h"
@@ -99,7 +100,7 @@ bool is_frontier(const OccupancyGrid& grid, int c) {
 class HybridPlanner final : public Planner {
  public:
   explicit HybridPlanner(const TrialConfig& config) : config_(config) {
-    const HybridConfig& hc = config_.planner.hybrid;
+    const HybridConfig& hc = config_.planner.settings<HybridConfig>();
     for (int r = 0; r < config.robots; ++r)
       robots_.push_back(RobotState{State::kExplore, -1, -1000000, 0, true, {hc.threshold_low, hc.threshold_high}, {}, {}, {}, 0.0, false});
   }
@@ -112,7 +113,7 @@ class HybridPlanner final : public Planner {
     for (int r = 0; r < n && !finished_; ++r)
       for (const Message& m : comms.inbox(r))
         if (m.type == "END") finished_ = true;
-    const HybridConfig& hc = config_.planner.hybrid;
+    const HybridConfig& hc = config_.planner.settings<HybridConfig>();
     const OccupancyGrid& grid = *view.grid;
     const GridGeometry& g = grid.geometry();
     for (int r = 0; r < n && !finished_; ++r) {
@@ -124,28 +125,28 @@ class HybridPlanner final : public Planner {
       s.precise.update(cell, disp, hc.threshold_low, hc.threshold_high, hc.precise_clear_cells);
       if (s.localisation.update(disp)) {
         const bool badly = s.localisation.badly_localised();
-        events.push_back({view.step, r, "LOCALISATION",
+        events.push_back(make_event(view.step, r, "LOCALISATION",
                           {{"badly_localised", badly}, {"dispersion", disp},
-                           {"threshold", badly ? hc.threshold_high : hc.threshold_low}}});
+                           {"threshold", badly ? hc.threshold_high : hc.threshold_low}}));
         s.replan = true;
         s.badly_since = view.time;
         s.gave_up_return = false;
       }
       if (hc.return_timeout > 0.0 && s.localisation.badly_localised() && !s.gave_up_return &&
           view.time - s.badly_since >= hc.return_timeout) {
-        events.push_back({view.step, r, "RETURN_GIVEN_UP", {{"dispersion", disp}, {"after_s", view.time - s.badly_since}}});
+        events.push_back(make_event(view.step, r, "RETURN_GIVEN_UP", {{"dispersion", disp}, {"after_s", view.time - s.badly_since}}));
         s.gave_up_return = true;
         s.replan = true;
       }
       if (s.stall.stalled(pose, view.time, hc.stall_time)) {
-        events.push_back({view.step, r, "STALLED", {{"state", state_name(s.state)}}});
+        events.push_back(make_event(view.step, r, "STALLED", {{"state", state_name(s.state)}}));
         if (s.target >= 0) s.dropped.push_back(s.target);
         s.replan = true;
       }
       if (s.replan || view.step - s.planned_step >= hc.planning_period) {
         if (!build_and_choose(view, r, cell, events)) {
           comms.send({r, -1, "END", {}, view.step});
-          events.push_back({view.step, r, "END", {{"reason", "root value 0 on consecutive plans"}}});
+          events.push_back(make_event(view.step, r, "END", {{"reason", "root value 0 on consecutive plans"}}));
           finished_ = true;
           break;
         }
@@ -190,7 +191,7 @@ class HybridPlanner final : public Planner {
   void set_state(const TeamView& view, int r, State to, const char* reason, std::vector<Event>& events) {
     RobotState& s = robots_[r];
     if (s.state == to) return;
-    events.push_back({view.step, r, "MODE", {{"from", state_name(s.state)}, {"to", state_name(to)}, {"reason", reason}}});
+    events.push_back(make_event(view.step, r, "MODE", {{"from", state_name(s.state)}, {"to", state_name(to)}, {"reason", reason}}));
     s.state = to;
   }
 
@@ -203,7 +204,7 @@ class HybridPlanner final : public Planner {
     build_tree(view, r, cell, badly);
     std::size_t best = choose_root_child(r);
     if (badly && (best == 0 || nodes_[best].value <= 0.0)) {
-      events.push_back({view.step, r, "TREE_FALLBACK", {{"reason", "no precise pose worth returning to"}}});
+      events.push_back(make_event(view.step, r, "TREE_FALLBACK", {{"reason", "no precise pose worth returning to"}}));
       badly = false;
       build_tree(view, r, cell, badly);
       best = choose_root_child(r);
@@ -230,9 +231,9 @@ class HybridPlanner final : public Planner {
                            {"root_children", std::move(children)}};
     if (best == 0 || !(root_value > 0.0)) {
       ++s.zero_plans;
-      events.push_back({view.step, r, "PLAN",
-                        {{"goal", nullptr}, {"score", 0.0}, {"terms", {{"zero_plans", s.zero_plans}}}, {"tree", std::move(tree)}}});
-      if (s.zero_plans >= config_.planner.hybrid.stop_after_zero_plans) return false;
+      events.push_back(make_event(view.step, r, "PLAN",
+                        {{"goal", nullptr}, {"score", 0.0}, {"terms", {{"zero_plans", s.zero_plans}}}, {"tree", std::move(tree)}}));
+      if (s.zero_plans >= config_.planner.settings<HybridConfig>().stop_after_zero_plans) return false;
       s.target = -1;
       set_state(view, r, State::kExplore, "root value 0", events);
       return true;
@@ -241,12 +242,12 @@ class HybridPlanner final : public Planner {
     const Node& b = nodes_[best];
     s.target = b.cell;
     const Eigen::Vector2d gp = g.cell_center(b.cell);
-    events.push_back({view.step, r, "PLAN",
+    events.push_back(make_event(view.step, r, "PLAN",
                       {{"goal", {gp.x(), gp.y()}},
                        {"score", b.value},
                        {"terms", {{"type", node_name(b.type)}, {"cost", b.cost}, {"points", b.points}, {"size", b.size},
                                   {"robots_in_zone", b.robots_in_zone}}},
-                       {"tree", std::move(tree)}}});
+                       {"tree", std::move(tree)}}));
     const State to = b.type == NodeType::kGateway ? State::kPlanned
                      : b.type == NodeType::kFrontier ? State::kExplore
                                                      : State::kActLoc;
@@ -255,7 +256,7 @@ class HybridPlanner final : public Planner {
   }
 
   void build_tree(const TeamView& view, int r, int cell, bool badly) {
-    const HybridConfig& hc = config_.planner.hybrid;
+    const HybridConfig& hc = config_.planner.settings<HybridConfig>();
     const OccupancyGrid& grid = *view.grid;
     const GridGeometry& g = grid.geometry();
     const double res = g.resolution;
@@ -387,7 +388,7 @@ class HybridPlanner final : public Planner {
   }
 
   void act(const TeamView& view, int r, const Pose2& pose, int cell, RobotDirective& d, std::vector<Event>& events) {
-    const HybridConfig& hc = config_.planner.hybrid;
+    const HybridConfig& hc = config_.planner.settings<HybridConfig>();
     const ControllerConfig& cc = config_.controller;
     const OccupancyGrid& grid = *view.grid;
     const GridGeometry& g = grid.geometry();
@@ -469,7 +470,10 @@ PlannerRegistration hybrid_registration() {
   return {"hybrid",
           "reactive layer in the visible safe zone, exploration tree over gateways, frontiers and precise poses, "
           "localisation hysteresis; reference 2.7",
-          [](const TrialConfig& config) { return std::make_unique<HybridPlanner>(config); }};
+          [](const TrialConfig& config) { return std::make_unique<HybridPlanner>(config); },
+          {},
+          "hybrid",
+          std::make_shared<SettingsOf<HybridConfig>>()};
 }
 
 }  // namespace explora

@@ -18,6 +18,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "explora/deliberative_planner.h"
 #include "explora/planners/integrated.h"
@@ -84,7 +85,7 @@ class IntegratedPlanner final : public DeliberativePlanner {
  protected:
   std::optional<Choice> choose_goal(PlanContext& ctx) override {
     if (ctx.clusters.empty()) return std::nullopt;
-    const IntegratedConfig& ic = config().planner.integrated;
+    const IntegratedConfig& ic = config().planner.settings<IntegratedConfig>();
     const OccupancyGrid& grid = *ctx.view.grid;
     const GridGeometry& g = grid.geometry();
     const auto& mask = representative_mask(ctx.clusters, g.size());
@@ -138,7 +139,10 @@ class IntegratedPlanner final : public DeliberativePlanner {
 PlannerRegistration integrated_registration() {
   return {"integrated",
           "cost-utility plus localisability from the mapped landmarks at the destination (Makarenko 2002); reference 2.6",
-          [](const TrialConfig& config) { return std::make_unique<IntegratedPlanner>(config); }};
+          [](const TrialConfig& config) { return std::make_unique<IntegratedPlanner>(config); },
+          {},
+          "integrated",
+          std::make_shared<SettingsOf<IntegratedConfig>>()};
 }
 
 }  // namespace explora

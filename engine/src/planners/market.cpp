@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "planners/builtin.h"
 
@@ -49,13 +50,13 @@ int MarketPlanner::robot_cell(const TeamView& view, int robot) const {
 
 bool MarketPlanner::same_frontier(const GridGeometry& geo, int a, int b) const {
   if (a == b) return true;
-  const double r = config().planner.market.match_radius / geo.resolution;
+  const double r = config().planner.settings<MarketConfig>().match_radius / geo.resolution;
   const double dx = geo.cell_x(a) - geo.cell_x(b), dy = geo.cell_y(a) - geo.cell_y(b);
   return dx * dx + dy * dy <= r * r;
 }
 
 double MarketPlanner::profit(double utility, double cost, double path_cost) const {
-  const MarketConfig& mc = config().planner.market;
+  const MarketConfig& mc = config().planner.settings<MarketConfig>();
   // the robot's own cell is no destination
   return path_cost <= 0.0 ? -1.0 : mc.utility_weight * utility - mc.cost_weight * cost;
 }
@@ -67,7 +68,7 @@ void MarketPlanner::remove_matching(const TeamView& view, int robot, int cell, c
   std::erase_if(rs.targets, [&](const MarketTarget& t) {
     if (!same_frontier(geo, t.cell, cell)) return false;
     if (t.cell == rs.goal_cell) rs.replan = true;
-    if (events) events->push_back({view.step, robot, "TARGET_DROP", {{"cell", point(geo, t.cell)}, {"reason", reason}}});
+    if (events) events->push_back(make_event(view.step, robot, "TARGET_DROP", {{"cell", point(geo, t.cell)}, {"reason", reason}}));
     return true;
   });
 }
@@ -105,8 +106,8 @@ void MarketPlanner::receive(int robot, const Message& m, const TeamView& view) {
         rs.targets.push_back(t);
         rs.replan = true;  // a new target: evaluate it against the others
       }
-      pending_events_.push_back({view.step, robot, "AUCTION_WON",
-                                 {{"cell", point(geo, cell)}, {"auctioneer", m.from}, {"profit", m.values[3]}, {"added", !held}}});
+      pending_events_.push_back(make_event(view.step, robot, "AUCTION_WON",
+                                 {{"cell", point(geo, cell)}, {"auctioneer", m.from}, {"profit", m.values[3]}, {"added", !held}}));
     } else {
       remove_matching(view, robot, cell, "won by another robot", &pending_events_);
     }
@@ -118,7 +119,7 @@ void MarketPlanner::answer_auctions(const TeamView& view, Comms& comms, int robo
   RobotState& rs = robots_[static_cast<std::size_t>(robot)];
   const OccupancyGrid& grid = *view.grid;
   const GridGeometry& geo = grid.geometry();
-  const MarketConfig& mc = config().planner.market;
+  const MarketConfig& mc = config().planner.settings<MarketConfig>();
   // the bidder normalises its cost as the auctioneer did: by the largest cost over the current
   // frontier targets, its own list and the auctioned cells
   mask_.assign(static_cast<std::size_t>(geo.size()), 0);
@@ -165,8 +166,8 @@ void MarketPlanner::before_planning(const TeamView& view, Comms& comms, std::vec
       if (t.auction_ends <= 0 || --t.auction_ends > 0) continue;
       const Eigen::Vector2d c = geo.cell_center(t.cell);
       comms.send({r, -1, "WINNER", {static_cast<double>(t.best_bidder), c.x(), c.y(), t.best_profit}, view.step});
-      events.push_back({view.step, r, "AUCTION_CLOSE",
-                        {{"cell", point(geo, t.cell)}, {"winner", t.best_bidder}, {"profit", t.best_profit}, {"bids", t.bids}}});
+      events.push_back(make_event(view.step, r, "AUCTION_CLOSE",
+                        {{"cell", point(geo, t.cell)}, {"winner", t.best_bidder}, {"profit", t.best_profit}, {"bids", t.bids}}));
       if (t.best_bidder != r) lost.push_back(t.cell);
     }
     for (int cell : lost) {
@@ -183,7 +184,7 @@ void MarketPlanner::before_planning(const TeamView& view, Comms& comms, std::vec
 std::optional<MarketPlanner::Choice> MarketPlanner::choose_goal(PlanContext& ctx) {
   const OccupancyGrid& grid = *ctx.view.grid;
   const GridGeometry& geo = grid.geometry();
-  const MarketConfig& mc = config().planner.market;
+  const MarketConfig& mc = config().planner.settings<MarketConfig>();
   RobotState& rs = robots_[static_cast<std::size_t>(ctx.robot)];
 
   // the frontiers are always in the search, for max L, and the list's targets with them
@@ -209,7 +210,7 @@ std::optional<MarketPlanner::Choice> MarketPlanner::choose_goal(PlanContext& ctx
       if (t.utility <= mc.min_utility) reason = "low utility";
     }
     if (reason)
-      ctx.events.push_back({ctx.view.step, ctx.robot, "TARGET_DROP", {{"cell", point(geo, t.cell)}, {"reason", reason}}});
+      ctx.events.push_back(make_event(ctx.view.step, ctx.robot, "TARGET_DROP", {{"cell", point(geo, t.cell)}, {"reason", reason}}));
     return reason != nullptr;
   });
 
@@ -222,7 +223,7 @@ std::optional<MarketPlanner::Choice> MarketPlanner::choose_goal(PlanContext& ctx
     const bool stalled = ctx.cost_map.reachable(rs.goal_cell) &&
                          cost_now > rs.checked_cost - config().planner.path_cost.straight_cost;
     if (stalled && std::erase_if(rs.targets, [&](const MarketTarget& t) { return t.cell == rs.goal_cell; }) > 0) {
-      ctx.events.push_back({ctx.view.step, ctx.robot, "TARGET_DROP", {{"cell", point(geo, rs.goal_cell)}, {"reason", "no progress"}}});
+      ctx.events.push_back(make_event(ctx.view.step, ctx.robot, "TARGET_DROP", {{"cell", point(geo, rs.goal_cell)}, {"reason", "no progress"}}));
       rs.given_up.push_back(rs.goal_cell);
       rs.needs_frontiers = true;
     }
@@ -256,8 +257,8 @@ std::optional<MarketPlanner::Choice> MarketPlanner::choose_goal(PlanContext& ctx
         t.best_profit = t.profit;
         const Eigen::Vector2d c = geo.cell_center(t.cell);
         ctx.comms.send({ctx.robot, -1, "AUCTION", {c.x(), c.y(), t.profit}, ctx.view.step});
-        ctx.events.push_back({ctx.view.step, ctx.robot, "AUCTION_OPEN",
-                              {{"cell", point(geo, t.cell)}, {"profit", t.profit}, {"closes", ctx.view.step + mc.auction_steps}}});
+        ctx.events.push_back(make_event(ctx.view.step, ctx.robot, "AUCTION_OPEN",
+                              {{"cell", point(geo, t.cell)}, {"profit", t.profit}, {"closes", ctx.view.step + mc.auction_steps}}));
       }
       rs.targets.push_back(t);
     }
@@ -290,7 +291,10 @@ PlannerRegistration market_registration() {
   return {"market",
           "auctions of frontier targets between the robots, each heading to its most profitable "
           "target (Zlot et al. 2002); reference 2.5",
-          [](const TrialConfig& config) { return std::make_unique<MarketPlanner>(config); }};
+          [](const TrialConfig& config) { return std::make_unique<MarketPlanner>(config); },
+          {},
+          "market",
+          std::make_shared<SettingsOf<MarketConfig>>()};
 }
 
 }  // namespace explora

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "explora/deliberative_planner.h"
+#include "explora/planners/market.h"
 #include "planners/visible_utility.h"
 
 namespace explora {

@@ -7,6 +7,7 @@
 // minimum while returning plans to the nearest precise pose. No path to a frontier: END.
 #include <algorithm>
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "explora/config.h"
 #include "explora/cost_map.h"
@@ -59,7 +60,7 @@ const char* mode_name(Mode m) {
 class ReactivePlanner final : public Planner {
  public:
   explicit ReactivePlanner(const TrialConfig& config) : config_(config) {
-    const ReactiveConfig& rc = config_.planner.reactive;
+    const ReactiveConfig& rc = config_.planner.settings<ReactiveConfig>();
     for (int r = 0; r < config.robots; ++r) robots_.push_back({Mode::kExploring, {}, -1, 0.0, {rc.threshold_low, rc.threshold_high}, {}, {}});
   }
 
@@ -75,7 +76,7 @@ class ReactivePlanner final : public Planner {
       for (auto& d : directives) d = RobotDirective{};
       return;
     }
-    const ReactiveConfig& rc = config_.planner.reactive;
+    const ReactiveConfig& rc = config_.planner.settings<ReactiveConfig>();
     const OccupancyGrid& grid = *view.grid;
     const GridGeometry& g = grid.geometry();
     frontier_cells_ = find_frontier_cells(grid);
@@ -92,9 +93,9 @@ class ReactivePlanner final : public Planner {
         s.precise.update(cell, disp, rc.threshold_low, rc.threshold_high, rc.precise_clear_cells);
         if (s.localisation.update(disp)) {
           const bool badly = s.localisation.badly_localised();
-          events.push_back({view.step, r, "LOCALISATION",
+          events.push_back(make_event(view.step, r, "LOCALISATION",
                             {{"badly_localised", badly}, {"dispersion", disp},
-                             {"threshold", badly ? rc.threshold_high : rc.threshold_low}}});
+                             {"threshold", badly ? rc.threshold_high : rc.threshold_low}}));
           set_mode(view, r, badly ? Mode::kReturning : Mode::kExploring, badly ? "badly localised" : "well localised",
                    events);
         }
@@ -102,7 +103,7 @@ class ReactivePlanner final : public Planner {
 
       RobotDirective& d = directives[r];
       const bool stalled = s.stall.stalled(pose, view.time, rc.stall_time);
-      if (stalled) events.push_back({view.step, r, "STALLED", {{"mode", mode_name(s.mode)}}});
+      if (stalled) events.push_back(make_event(view.step, r, "STALLED", {{"mode", mode_name(s.mode)}}));
       if (s.mode == Mode::kEscaping || s.mode == Mode::kReturningEscape) {
         const bool reached =
             !s.path.empty() && (g.cell_center(s.path.back()) - pose.position()).norm() <=
@@ -176,13 +177,13 @@ class ReactivePlanner final : public Planner {
   void set_mode(const TeamView& view, int r, Mode to, const char* reason, std::vector<Event>& events) {
     RobotState& s = robots_[r];
     if (s.mode == to) return;
-    events.push_back({view.step, r, "MODE", {{"from", mode_name(s.mode)}, {"to", mode_name(to)}, {"reason", reason}}});
+    events.push_back(make_event(view.step, r, "MODE", {{"from", mode_name(s.mode)}, {"to", mode_name(to)}, {"reason", reason}}));
     s.mode = to;
   }
 
   // the behaviours of the exploring / returning modes over the square of source cells
   Steering reactive_steering(const TeamView& view, int r, const Pose2& pose, bool returning) {
-    const ReactiveConfig& rc = config_.planner.reactive;
+    const ReactiveConfig& rc = config_.planner.settings<ReactiveConfig>();
     const OccupancyGrid& grid = *view.grid;
     const GridGeometry& g = grid.geometry();
     field_.reset(g, pose, config_.controller.window_cells);
@@ -226,7 +227,7 @@ class ReactivePlanner final : public Planner {
 
   // a Dijkstra path to the nearest frontier cluster (or precise pose); false when the team ends
   bool plan_escape(const TeamView& view, Comms& comms, int r, int cell, bool to_precise, std::vector<Event>& events) {
-    const ReactiveConfig& rc = config_.planner.reactive;
+    const ReactiveConfig& rc = config_.planner.settings<ReactiveConfig>();
     const OccupancyGrid& grid = *view.grid;
     const GridGeometry& g = grid.geometry();
     RobotState& s = robots_[r];
@@ -260,7 +261,7 @@ class ReactivePlanner final : public Planner {
     }();
     if (goal < 0) {
       comms.send({r, -1, "END", {}, view.step});
-      events.push_back({view.step, r, "END", {{"reason", "no reachable frontier"}}});
+      events.push_back(make_event(view.step, r, "END", {{"reason", "no reachable frontier"}}));
       finished_ = true;
       return false;
     }
@@ -274,12 +275,12 @@ class ReactivePlanner final : public Planner {
       path.push_back({c.x(), c.y()});
     }
     path.push_back({gp.x(), gp.y()});
-    events.push_back({view.step, r, "PLAN",
+    events.push_back(make_event(view.step, r, "PLAN",
                       {{"goal", {gp.x(), gp.y()}},
                        {"score", cost_map_.cost(goal)},
                        {"terms", {{"cost", cost_map_.cost(goal)}, {"target", to_precise ? "precise" : "frontier"}}},
                        {"path_cells", s.path.size()},
-                       {"path", std::move(path)}}});
+                       {"path", std::move(path)}}));
     return true;
   }
 
@@ -302,7 +303,10 @@ class ReactivePlanner final : public Planner {
 PlannerRegistration reactive_registration() {
   return {"reactive",
           "behaviour-based: Gaussian potentials toward frontiers, a planned escape from local minima; reference 2.3",
-          [](const TrialConfig& config) { return std::make_unique<ReactivePlanner>(config); }};
+          [](const TrialConfig& config) { return std::make_unique<ReactivePlanner>(config); },
+          {},
+          "reactive",
+          std::make_shared<SettingsOf<ReactiveConfig>>()};
 }
 
 }  // namespace explora

@@ -8,6 +8,22 @@
 
 namespace explora {
 
+void EkfConfig::validate(Validator& check) const {
+  check.one_of("association", association, {"appearance", "known", "nn", "jcbb"});
+  check.gt("descriptor_threshold", descriptor_threshold, 0.0);
+  check.one_of("nearest_by", nearest_by, {"descriptor", "mahalanobis"});
+  check.require(gate_quantile > 0.0 && gate_quantile < 1.0, "gate_quantile", Validator::str(gate_quantile),
+                "must be in (0, 1)");
+  check.require(new_landmark_quantile > 0.0 && new_landmark_quantile < 1.0, "new_landmark_quantile",
+                Validator::str(new_landmark_quantile), "must be in (0, 1)");
+  check.require(new_landmark_quantile >= gate_quantile, "new_landmark_quantile", Validator::str(new_landmark_quantile),
+                "must be >= gate_quantile");
+  check.ge("confirm_after", confirm_after, 1);
+  check.ge("max_landmarks", max_landmarks, 1);
+  check.one_of("measurement_space", measurement_space, {"pixel", "point"});
+  check.ge("new_landmark_max_depth", new_landmark_max_depth, 0.0);
+}
+
 JointEkfOptions ekf_options(const EkfConfig& config) {
   JointEkfOptions o;
   o.association = config.association == "known" ? Association::kKnown
@@ -81,15 +97,17 @@ void EkfSlam::export_estimate() {
 
 SlamRegistration ekf_registration() {
   return {"ekf", "joint EKF over the team's poses and one shared landmark map (appearance, known, nn or jcbb association)",
-          [](const TrialConfig& config) { return std::make_unique<EkfSlam>(config.slam.ekf, config.odometry, config.camera); },
+          [](const TrialConfig& config) { return std::make_unique<EkfSlam>(config.slam.settings<EkfConfig>(), config.odometry, config.camera); },
           [](const TrialConfig& config, double /*scenario_landmarks*/) {
             // the state grows to 3 per robot plus 3 per landmark, max_landmarks at most; the
             // covariance is copied once when its capacity doubles
-            const double n = 3.0 * config.robots + 3.0 * config.slam.ekf.max_landmarks;
+            const double n = 3.0 * config.robots + 3.0 * config.slam.settings<EkfConfig>().max_landmarks;
             return SlamMemory{2 * n * n * 8,
                               fmt::format("ekf covariance of {:.0f} x {:.0f} (max_landmarks {}, copied once as it grows)",
-                                          n, n, config.slam.ekf.max_landmarks)};
-          }};
+                                          n, n, config.slam.settings<EkfConfig>().max_landmarks)};
+          },
+          "ekf",
+          std::make_shared<SettingsOf<EkfConfig>>()};
 }
 
 }  // namespace explora

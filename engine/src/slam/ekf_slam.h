@@ -4,6 +4,7 @@
 
 #include "explora/robot.h"
 #include "explora/slam.h"
+#include "explora/slam/ekf.h"
 #include "slam/joint_ekf.h"
 
 namespace explora {

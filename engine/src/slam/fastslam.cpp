@@ -88,17 +88,19 @@ void PfSlam::export_estimate() {
 SlamRegistration pf_registration() {
   return {"pf", "FastSLAM 1.0 or 2.0 particle filter over the team's poses, one landmark map per particle (known or ml)",
           [](const TrialConfig& config) {
-            return std::make_unique<PfSlam>(config.slam.pf, config.odometry, config.camera, config.seed);
+            return std::make_unique<PfSlam>(config.slam.settings<PfConfig>(), config.odometry, config.camera, config.seed);
           },
           [](const TrialConfig& config, double scenario_landmarks) {
             // every particle may end up with a private copy of every landmark (copy-on-write after
             // resampling), twice while resampling; a landmark: id, 3D mean, 3 x 3 covariance,
             // sightings, map overhead
             constexpr double kLandmarkBytes = 8 + 3 * 8 + 9 * 8 + 8 + 16;
-            const double particles = config.slam.pf.particles;
+            const double particles = config.slam.settings<PfConfig>().particles;
             return SlamMemory{2 * particles * (config.robots * 12 * 8 + scenario_landmarks * kLandmarkBytes),
                               fmt::format("pf maps of {:.0f} particles x {:.0f} landmarks", particles, scenario_landmarks)};
-          }};
+          },
+          "pf",
+          std::make_shared<SettingsOf<PfConfig>>()};
 }
 
 }  // namespace explora

@@ -6,6 +6,7 @@
 
 #include "explora/robot.h"
 #include "explora/slam.h"
+#include "explora/slam/pf.h"
 #include "slam/particle_filter.h"
 
 namespace explora {

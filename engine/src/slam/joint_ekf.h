@@ -26,7 +26,7 @@ namespace explora {
 enum class Association { kKnown, kNearestNeighbour, kJcbb, kAppearance };
 enum class NearestBy { kDescriptor, kMahalanobis };
 
-// The filter's own defaults are the textbook EKF; EkfConfig (slam.h) holds the trial defaults.
+// The filter's own defaults are the textbook EKF; EkfConfig (explora/slam/ekf.h) holds the trial defaults.
 struct JointEkfOptions {
   Association association = Association::kNearestNeighbour;
   double gate_quantile = 0.99;            // individual (and joint) compatibility gate

@@ -224,7 +224,7 @@ class StoreRecorder final : public TrialRecorder {
         event.bind(3, e.step);
         event.bind(4, e.robot);
         event.bind(5, e.type);
-        event.bind(6, e.data.dump());
+        event.bind(6, e.data_json);
         event.run();
       }
     }

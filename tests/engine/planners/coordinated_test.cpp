@@ -2,6 +2,7 @@
 // through their DEST broadcasts or through the sequential team assignment; and whole trials.
 #include <gtest/gtest.h>
 
+#include "explora/planners/coordinated.h"
 #include "crafted_world.h"
 
 namespace explora {
@@ -13,8 +14,8 @@ using testing::CraftedTeam;
 CraftedTeam two_robots(const std::string& assignment, bool replan_on_conflict) {
   TrialConfig c;
   c.planner.name = "coordinated";
-  c.planner.coordinated.assignment = assignment;
-  c.planner.coordinated.replan_on_conflict = replan_on_conflict;
+  c.planner.settings<CoordinatedConfig>().assignment = assignment;
+  c.planner.settings<CoordinatedConfig>().replan_on_conflict = replan_on_conflict;
   return CraftedTeam(c, testing::crafted_corridor(false), {Pose2{5.0, 6.0, 0.0}, Pose2{5.5, 6.0, 0.0}});
 }
 
@@ -25,7 +26,7 @@ double goal_separation(const CraftedTeam& team) {
 
 TEST(Coordinated, RobotsStartingTogetherPickFrontiersAtLeastDlApart) {
   CraftedTeam team = two_robots("greedy", true);
-  const double dl = team.config.planner.coordinated.influence_radius;
+  const double dl = team.config.planner.settings<CoordinatedConfig>().influence_radius;
   // step 0: nobody has heard a DEST yet, both take the nearer frontier
   team.step();
   EXPECT_LT(team.directives[0].goal.x(), 3.0);
@@ -63,7 +64,7 @@ TEST(Coordinated, WithoutConflictReplanningBothKeepTheNearFrontierUntilTheirPeri
 TEST(Coordinated, SequentialAssignmentSpreadsTheTeamAtOnce) {
   CraftedTeam team = two_robots("sequential", true);
   team.step();
-  EXPECT_GE(goal_separation(team), team.config.planner.coordinated.influence_radius);
+  EXPECT_GE(goal_separation(team), team.config.planner.settings<CoordinatedConfig>().influence_radius);
   // robot 0 is the nearer to A, so (0, A) is the first pick; A's influence then leaves B to robot 1
   EXPECT_LT(team.directives[0].goal.x(), 3.0);
   EXPECT_GT(team.directives[1].goal.x(), 25.0);
@@ -71,7 +72,7 @@ TEST(Coordinated, SequentialAssignmentSpreadsTheTeamAtOnce) {
 
 TEST(Coordinated, RejectsAnUnknownAssignment) {
   TrialConfig c;
-  c.planner.coordinated.assignment = "hungarian";
+  c.planner.settings<CoordinatedConfig>().assignment = "hungarian";
   EXPECT_THROW(validate_config(c), InputError);
 }
 
@@ -83,7 +84,7 @@ TEST(Coordinated, ExploresSmallAloneAndInATeam) {
 TEST(Coordinated, SequentialExploresSmallInATeam) {
   TrialConfig c;
   c.planner.name = "coordinated";
-  c.planner.coordinated.assignment = "sequential";
+  c.planner.settings<CoordinatedConfig>().assignment = "sequential";
   c.robots = 3;
   const Scenario scenario = load_scenario("small");
   apply_scenario_defaults(c, scenario);

@@ -1,7 +1,9 @@
 // Cost-utility (reference 2.2): the choice between a near frontier with little unknown space
 // behind it and a far one with much, as lambda changes; and whole trials on `small`.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
+#include "explora/planners/cost_utility.h"
 #include "crafted_world.h"
 #include "explora/frontier.h"
 
@@ -14,12 +16,12 @@ using testing::CraftedTeam;
 Eigen::Vector2d goal_with(double lambda, nlohmann::json* terms = nullptr) {
   TrialConfig c;
   c.planner.name = "cost-utility";
-  c.planner.cost_utility.cost_weight = lambda;
+  c.planner.settings<CostUtilityConfig>().cost_weight = lambda;
   CraftedTeam team(c, testing::crafted_corridor(false), {Pose2{6.0, 6.0, 0.0}});
   const std::vector<Event> events = team.step();
   EXPECT_TRUE(team.directives[0].has_goal);
   for (const Event& e : events)
-    if (e.type == "PLAN" && terms) *terms = e.data["terms"];
+    if (e.type == "PLAN" && terms) *terms = nlohmann::json::parse(e.data_json)["terms"];
   return team.directives[0].goal;
 }
 
@@ -61,7 +63,7 @@ TEST(CostUtility, ATargetInTheRobotsRowIsACandidate) {
 
 TEST(CostUtility, RejectsBadWeights) {
   TrialConfig c;
-  c.planner.cost_utility.utility_radius = 0.0;
+  c.planner.settings<CostUtilityConfig>().utility_radius = 0.0;
   EXPECT_THROW(validate_config(c), InputError);
 }
 

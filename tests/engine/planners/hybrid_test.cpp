@@ -2,6 +2,7 @@
 // door, the return to precise poses above the high threshold and back to exploring below the
 // low one; whole trials.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 
@@ -111,8 +112,8 @@ TEST(Hybrid, FindsTheGatewayAtADoor) {
   drive.step(grid);
   const Event* plan = drive.find("PLAN");
   ASSERT_NE(plan, nullptr);
-  EXPECT_EQ(plan->data["terms"]["type"], "gateway") << plan->data.dump();
-  const double gx = plan->data["goal"][0].get<double>(), gy = plan->data["goal"][1].get<double>();
+  EXPECT_EQ(nlohmann::json::parse(plan->data_json)["terms"]["type"], "gateway") << plan->data_json;
+  const double gx = nlohmann::json::parse(plan->data_json)["goal"][0].get<double>(), gy = nlohmann::json::parse(plan->data_json)["goal"][1].get<double>();
   EXPECT_GT(gx, 4.0) << "the gateway opens room B, beyond the door";
   // the straight line to it crosses x = 4 m inside the door
   const double t = (4.0 - 1.5) / (gx - 1.5), y_at_door = 2.0 + t * (gy - 2.0);
@@ -140,11 +141,11 @@ TEST(Hybrid, ReturnsToPrecisePosesAboveTheHighThresholdUntilBelowTheLow) {
   drive.step(grid);
   const Event* loc = drive.find("LOCALISATION");
   ASSERT_NE(loc, nullptr);
-  EXPECT_TRUE(loc->data["badly_localised"].get<bool>());
+  EXPECT_TRUE(nlohmann::json::parse(loc->data_json)["badly_localised"].get<bool>());
   const Event* plan = drive.find("PLAN");
   ASSERT_NE(plan, nullptr);
-  EXPECT_EQ(plan->data["terms"]["type"], "precise") << plan->data.dump();
-  EXPECT_LT(plan->data["goal"][0].get<double>(), x_before);
+  EXPECT_EQ(nlohmann::json::parse(plan->data_json)["terms"]["type"], "precise") << plan->data_json;
+  EXPECT_LT(nlohmann::json::parse(plan->data_json)["goal"][0].get<double>(), x_before);
   EXPECT_EQ(drive.directives[0].behaviour, "act-loc");
   // between the thresholds (0.04 m^2): still returning, and it heads back west
   const double sigma2 = 0.04 / (9 * kPi);
@@ -160,10 +161,10 @@ TEST(Hybrid, ReturnsToPrecisePosesAboveTheHighThresholdUntilBelowTheLow) {
   drive.step(grid);
   loc = drive.find("LOCALISATION");
   ASSERT_NE(loc, nullptr);
-  EXPECT_FALSE(loc->data["badly_localised"].get<bool>());
+  EXPECT_FALSE(nlohmann::json::parse(loc->data_json)["badly_localised"].get<bool>());
   plan = drive.find("PLAN");
   ASSERT_NE(plan, nullptr);
-  EXPECT_NE(plan->data["terms"]["type"], "precise");
+  EXPECT_NE(nlohmann::json::parse(plan->data_json)["terms"]["type"], "precise");
   EXPECT_NE(drive.directives[0].behaviour, "act-loc");
 }
 

@@ -1,6 +1,7 @@
 // The integrated strategy (reference 2.6): an uncertain robot prefers the destination with
 // mapped landmarks in range, a well-localised one the cheaper destination; whole trials.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 
@@ -59,8 +60,8 @@ double chosen_goal_x(const Eigen::Matrix3d& covariance, nlohmann::json* terms = 
   planner->plan(view, comms, directives, events);
   for (const Event& e : events)
     if (e.type == "PLAN") {
-      if (terms) *terms = e.data["terms"];
-      return e.data["goal"][0].get<double>();
+      if (terms) *terms = nlohmann::json::parse(e.data_json)["terms"];
+      return nlohmann::json::parse(e.data_json)["goal"][0].get<double>();
     }
   ADD_FAILURE() << "no plan";
   return 0.0;

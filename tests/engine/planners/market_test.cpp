@@ -1,8 +1,10 @@
 // Market (reference 2.5): auctions close after their window, every auctioned frontier ends in
 // exactly one robot's list, targets of too little utility are dropped; and whole trials.
+#include "explora/planners/market.h"
 #include "planners/market_planner.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <set>
 
@@ -18,8 +20,8 @@ using testing::CraftedTeam;
 CraftedTeam two_traders(int auction_steps = 5, double min_utility = 0.0011) {
   TrialConfig c;
   c.planner.name = "market";
-  c.planner.market.auction_steps = auction_steps;
-  c.planner.market.min_utility = min_utility;
+  c.planner.settings<MarketConfig>().auction_steps = auction_steps;
+  c.planner.settings<MarketConfig>().min_utility = min_utility;
   return CraftedTeam(c, testing::crafted_corridor(true), {Pose2{5.0, 6.0, 0.0}, Pose2{23.0, 6.0, 0.0}});
 }
 
@@ -34,7 +36,7 @@ int holders(const CraftedTeam& team, const Eigen::Vector2d& p) {
   for (int r = 0; r < team.config.robots; ++r) {
     bool held = false;
     for (const MarketTarget& t : market(team).targets(r))
-      held = held || (g.cell_center(t.cell) - p).norm() <= team.config.planner.market.match_radius + 1e-9;
+      held = held || (g.cell_center(t.cell) - p).norm() <= team.config.planner.settings<MarketConfig>().match_radius + 1e-9;
     n += held;
   }
   return n;
@@ -56,7 +58,7 @@ TEST(Market, EveryAuctionedFrontierEndsInExactlyOneList) {
   for (int k = 0; k < 8; ++k) team.step();
   std::vector<Eigen::Vector2d> auctioned;
   for (const Event& e : team.events)
-    if (e.type == "AUCTION_OPEN") auctioned.push_back(cell_point(e.data["cell"]));
+    if (e.type == "AUCTION_OPEN") auctioned.push_back(cell_point(nlohmann::json::parse(e.data_json)["cell"]));
   // each robot takes its best frontier directly and auctions the two others
   ASSERT_EQ(auctioned.size(), 4u);
   int bids = 0, winners = 0;
@@ -91,12 +93,12 @@ TEST(Market, AuctionsCloseAfterTheirWindow) {
       if (e.type == "AUCTION_OPEN") {
         ++opened;
         EXPECT_EQ(e.step, 0);
-        EXPECT_EQ(e.data["closes"].get<int>(), window);
+        EXPECT_EQ(nlohmann::json::parse(e.data_json)["closes"].get<int>(), window);
       }
       if (e.type == "AUCTION_CLOSE") {
         ++closed;
         EXPECT_EQ(e.step, window) << "window " << window;
-        EXPECT_EQ(e.data["bids"].get<int>(), 1);  // the other robot's bid arrived in time
+        EXPECT_EQ(nlohmann::json::parse(e.data_json)["bids"].get<int>(), 1);  // the other robot's bid arrived in time
       }
     }
     EXPECT_EQ(opened, 4);
@@ -114,7 +116,7 @@ TEST(Market, DropsTargetsOfTooLittleUtility) {
   EXPECT_EQ(holders_of_a(team), 0);
   for (const Event& e : team.events) {
     if (e.type != "AUCTION_OPEN") continue;
-    EXPECT_GT(cell_point(e.data["cell"]).x(), 3.0);
+    EXPECT_GT(cell_point(nlohmann::json::parse(e.data_json)["cell"]).x(), 3.0);
   }
 
   // with the default minimum robot 0 holds A; once the pocket is mapped, its next evaluation drops it
@@ -128,7 +130,7 @@ TEST(Market, DropsTargetsOfTooLittleUtility) {
   for (int k = 0; k < period_steps + 1; ++k) mapped.step();
   bool dropped = false;
   for (const Event& e : mapped.events)
-    dropped = dropped || (e.type == "TARGET_DROP" && e.data["reason"] == "low utility" && cell_point(e.data["cell"]).x() < 3.0);
+    dropped = dropped || (e.type == "TARGET_DROP" && nlohmann::json::parse(e.data_json)["reason"] == "low utility" && cell_point(nlohmann::json::parse(e.data_json)["cell"]).x() < 3.0);
   EXPECT_TRUE(dropped);
   EXPECT_EQ(holders_of_a(mapped), 0);
   EXPECT_FALSE(mapped.planner->finished());  // B and C remain
@@ -136,7 +138,7 @@ TEST(Market, DropsTargetsOfTooLittleUtility) {
 
 TEST(Market, RejectsAnEmptyWindow) {
   TrialConfig c;
-  c.planner.market.auction_steps = 0;
+  c.planner.settings<MarketConfig>().auction_steps = 0;
   EXPECT_THROW(validate_config(c), InputError);
 }
 

@@ -1,9 +1,11 @@
 // The reactive behaviour-based strategy (reference 2.3): escape from a U-shaped trap through the
 // planned path to the nearest frontier, the optional return to precise poses, and whole trials.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 
+#include "explora/planners/reactive.h"
 #include "explora/config.h"
 #include "explora/planner.h"
 #include "explora/robot.h"
@@ -87,7 +89,7 @@ TEST(Reactive, EscapesAUShapedTrapThroughItsPlanner) {
     escaped = p.x > 6.5;
   }
   for (const Event& e : drive.events)
-    if (e.type == "MODE" && e.data["to"] == "escape" && e.data["reason"] == "local minimum") {
+    if (e.type == "MODE" && nlohmann::json::parse(e.data_json)["to"] == "escape" && nlohmann::json::parse(e.data_json)["reason"] == "local minimum") {
       trapped_inside = true;
       break;
     }
@@ -104,7 +106,7 @@ TEST(Reactive, ReturnsToPrecisePosesOnlyWhenIntegrated) {
   for (bool integrate : {false, true}) {
     TrialConfig c;
     c.planner.name = "reactive";
-    c.planner.reactive.integrate_slam = integrate;
+    c.planner.settings<ReactiveConfig>().integrate_slam = integrate;
     Drive drive(c, {2.0, 2.0, 0.0});
     for (int k = 1; k <= 20; ++k) drive.step(grid, k);  // well localised: precise poses behind it
     drive.estimate.pose_covariances[0] = Eigen::Vector3d(0.01, 0.01, 0.001).asDiagonal();  // 0.28 m^2

@@ -254,7 +254,7 @@ TEST(EkfSlam, AmbiguousObservationsAreRejected) {
 TEST(EkfSlam, RegisteredFactoryTakesTheTrialConfig) {
   TrialConfig config;
   config.slam.backend = "ekf";
-  config.slam.ekf.association = "jcbb";
+  config.slam.settings<EkfConfig>().association = "jcbb";
   const auto backend = ekf_registration().factory(config);
   EXPECT_EQ(backend->name(), "ekf");
   EXPECT_EQ(dynamic_cast<EkfSlam&>(*backend).filter().options().association, Association::kJcbb);

@@ -219,7 +219,7 @@ TEST(PfSlam, PureFunctionOfTheSeed) {
     c.robots = 2;
     c.seed = seed;
     c.slam.backend = "pf";
-    c.slam.pf.particles = 30;
+    c.slam.settings<PfConfig>().particles = 30;
     c.simulation.max_steps = 120;
     return run_trial(scenario, c);
   };
@@ -235,16 +235,16 @@ TEST(PfSlam, ConfigurationIsValidated) {
   TrialConfig c;
   c.slam.backend = "pf";
   EXPECT_NO_THROW(validate_config(c));
-  c.slam.pf.proposal = "fastslam3";
+  c.slam.settings<PfConfig>().proposal = "fastslam3";
   EXPECT_THROW(validate_config(c), InputError);
-  c.slam.pf.proposal = "fastslam1";
-  c.slam.pf.particles = 0;
+  c.slam.settings<PfConfig>().proposal = "fastslam1";
+  c.slam.settings<PfConfig>().particles = 0;
   EXPECT_THROW(validate_config(c), InputError);
-  c.slam.pf.particles = 10;
-  c.slam.pf.estimate = "median";
+  c.slam.settings<PfConfig>().particles = 10;
+  c.slam.settings<PfConfig>().estimate = "median";
   EXPECT_THROW(validate_config(c), InputError);
-  c.slam.pf.estimate = "best";
-  c.slam.pf.new_landmark_quantile = 0.5;  // below the gate
+  c.slam.settings<PfConfig>().estimate = "best";
+  c.slam.settings<PfConfig>().new_landmark_quantile = 0.5;  // below the gate
   EXPECT_THROW(validate_config(c), InputError);
 }
 

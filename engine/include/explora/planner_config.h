@@ -1,0 +1,45 @@
+// The strategy part of a trial's configuration: what every strategy reads (replanning, frontier
+// clusters, path costs, the no-progress rule) and the settings each registered strategy brings
+// with its registration (planner.<key>.*), which this header does not name.
+#pragma once
+
+#include <string>
+
+#include "explora/config_section.h"
+#include "explora/cost_map.h"
+#include "explora/validator.h"
+
+namespace explora {
+
+/// The defaults of the settings of every strategy registered now (register_planner).
+SettingsList registered_strategy_settings();
+
+struct PlannerConfig {
+  std::string name = "nearest-frontier";  // strategy (explora list)
+  double replanning_period = 15.0;  // s, a robot replans at least this often; typically 15
+  int cluster_min_size = 6;         // cells, smallest frontier cluster that is a target; typically 6
+  // s, a robot that gets no closer than no_progress_distance to where it was in this long drops
+  // its goal for good (the steering layer is caught in a local minimum, or the footprint does not
+  // fit where the inflated path goes); 0 = off; typically 30
+  double no_progress_time = 30.0;
+  double no_progress_distance = 0.5;  // m, the movement that counts as progress; typically 0.5
+  PathCostConfig path_cost;
+  SettingsList strategies = registered_strategy_settings();  // planner.cost_utility.*, planner.market.*, ...
+
+  /// The settings a strategy registered (MarketConfig, visited as planner.market.*, say).
+  template <class Config> Config& settings() { return strategies.get<Config>(); }
+  template <class Config> const Config& settings() const { return strategies.get<Config>(); }
+
+  template <class V> void visit(V& v) {
+    v.field("name", name, "", "exploration strategy");
+    v.field("replanning_period", replanning_period, "s", "longest time between two plans of a robot");
+    v.field("cluster_min_size", cluster_min_size, "cells", "smallest frontier cluster that is a target");
+    v.field("no_progress_time", no_progress_time, "s", "a robot that does not move no_progress_distance in this long drops its goal for good (0 = off)");
+    v.field("no_progress_distance", no_progress_distance, "m", "the movement that counts as progress toward a goal");
+    v.section("path_cost", path_cost);
+    strategies.visit(v);
+  }
+  void validate(Validator& check) const;
+};
+
+}  // namespace explora
