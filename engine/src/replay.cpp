@@ -139,7 +139,7 @@ void validate_replay_config(const ReplayConfig& config) {
 void apply_replay_override(ReplayConfig& config, const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0) throw InputError({"--set", 0, 0}, assignment, "", "must read key=value");
-  OverrideSetter setter{assignment.substr(0, eq), assignment.substr(eq + 1)};
+  OverrideSetter setter{assignment.substr(0, eq), assignment.substr(eq + 1), false, ""};
   config.visit(setter);
   if (!setter.found) throw InputError({"--set", 0, 0}, setter.key, setter.value, "is not a replay field (docs/replay.md)");
 }

@@ -88,7 +88,9 @@ TEST_F(StoreFailure, AFullFileSystemGivesAClearErrorAndNoHalfTrial) {
   std::printf("note: %s\n", removed ? "the partial trial was removed" : "the disk was too full to remove it: left 'running'");
 
   // room again (a larger file system, or no file-size limit): the same run records the trial once
-  if (mounted_) ASSERT_EQ(::mount("tmpfs", (dir_ / "mnt").c_str(), "tmpfs", MS_REMOUNT, "size=64m"), 0);
+  if (mounted_) {
+    ASSERT_EQ(::mount("tmpfs", (dir_ / "mnt").c_str(), "tmpfs", MS_REMOUNT, "size=64m"), 0);
+  }
   const Output again = sh(kHeavyRun + " --db " + db.string());
   EXPECT_EQ(again.status, 0) << again.text;
   EXPECT_EQ(query(db, "SELECT count(*) FROM trials"), "1");

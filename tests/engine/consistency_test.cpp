@@ -53,8 +53,11 @@ TEST(Consistency, SameResultWithOneOrTwoThreads) {
   o.threads = 2;
   const ConsistencyResult two = run_consistency(scenario, c, t, o);
   ASSERT_EQ(one.mean_nees.size(), two.mean_nees.size());
-  for (std::size_t i = 0; i < one.mean_nees.size(); ++i)
-    if (!std::isnan(one.mean_nees[i])) EXPECT_EQ(one.mean_nees[i], two.mean_nees[i]) << i;
+  for (std::size_t i = 0; i < one.mean_nees.size(); ++i) {
+    if (!std::isnan(one.mean_nees[i])) {
+      EXPECT_EQ(one.mean_nees[i], two.mean_nees[i]) << i;
+    }
+  }
   EXPECT_EQ(one.nees_mean, two.nees_mean);
 }
 

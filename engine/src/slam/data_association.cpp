@@ -7,6 +7,15 @@
 #include <tuple>
 
 namespace explora {
+
+void validate_association_quantiles(Validator& check, double gate_quantile, double new_landmark_quantile) {
+  check.require(gate_quantile > 0.0 && gate_quantile < 1.0, "gate_quantile", Validator::str(gate_quantile),
+                "must be in (0, 1)");
+  check.require(new_landmark_quantile > 0.0 && new_landmark_quantile < 1.0, "new_landmark_quantile",
+                Validator::str(new_landmark_quantile), "must be in (0, 1)");
+  check.require(new_landmark_quantile >= gate_quantile, "new_landmark_quantile", Validator::str(new_landmark_quantile),
+                "must be >= gate_quantile");
+}
 namespace {
 
 // series expansion, converges fast for x < a + 1

@@ -8,8 +8,13 @@
 #include <vector>
 
 #include "explora/chi_square.h"
+#include "explora/validator.h"
 
 namespace explora {
+
+/// The two quantiles every back end's association reads (gate_quantile, new_landmark_quantile):
+/// each in (0, 1), and a new landmark no easier to start than a match is to gate.
+void validate_association_quantiles(Validator& check, double gate_quantile, double new_landmark_quantile);
 
 /// Greedy nearest neighbour on a table d2(observation, landmark) of squared Mahalanobis distances
 /// (+inf where not computed): pairs in ascending distance below `gate`, each observation and each

@@ -5,6 +5,7 @@
 
 #include "explora/config.h"
 #include "explora/error.h"
+#include "slam/data_association.h"
 
 namespace explora {
 
@@ -12,12 +13,7 @@ void EkfConfig::validate(Validator& check) const {
   check.one_of("association", association, {"appearance", "known", "nn", "jcbb"});
   check.gt("descriptor_threshold", descriptor_threshold, 0.0);
   check.one_of("nearest_by", nearest_by, {"descriptor", "mahalanobis"});
-  check.require(gate_quantile > 0.0 && gate_quantile < 1.0, "gate_quantile", Validator::str(gate_quantile),
-                "must be in (0, 1)");
-  check.require(new_landmark_quantile > 0.0 && new_landmark_quantile < 1.0, "new_landmark_quantile",
-                Validator::str(new_landmark_quantile), "must be in (0, 1)");
-  check.require(new_landmark_quantile >= gate_quantile, "new_landmark_quantile", Validator::str(new_landmark_quantile),
-                "must be >= gate_quantile");
+  validate_association_quantiles(check, gate_quantile, new_landmark_quantile);
   check.ge("confirm_after", confirm_after, 1);
   check.ge("max_landmarks", max_landmarks, 1);
   check.one_of("measurement_space", measurement_space, {"pixel", "point"});

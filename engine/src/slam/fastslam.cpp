@@ -5,6 +5,7 @@
 
 #include "explora/config.h"
 #include "explora/error.h"
+#include "slam/data_association.h"
 #include "explora/rng.h"
 
 namespace explora {
@@ -15,12 +16,7 @@ void PfConfig::validate(Validator& check) const {
   check.require(resample_threshold >= 0.0 && resample_threshold <= 1.0, "resample_threshold",
                 Validator::str(resample_threshold), "must be in [0, 1]");
   check.one_of("association", association, {"known", "ml"});
-  check.require(gate_quantile > 0.0 && gate_quantile < 1.0, "gate_quantile", Validator::str(gate_quantile),
-                "must be in (0, 1)");
-  check.require(new_landmark_quantile > 0.0 && new_landmark_quantile < 1.0, "new_landmark_quantile",
-                Validator::str(new_landmark_quantile), "must be in (0, 1)");
-  check.require(new_landmark_quantile >= gate_quantile, "new_landmark_quantile", Validator::str(new_landmark_quantile),
-                "must be >= gate_quantile");
+  validate_association_quantiles(check, gate_quantile, new_landmark_quantile);
   check.one_of("estimate", estimate, {"mean", "best"});
   check.one_of("measurement_space", measurement_space, {"pixel", "point"});
   check.ge("proposal_inflation", proposal_inflation, 1.0);

@@ -1,4 +1,5 @@
 // Merging campaign shards: every completed trial of another store that this one lacks.
+#include <filesystem>
 #include <fmt/format.h>
 
 #include "store_internal.h"

@@ -1,6 +1,7 @@
 // The store's TrialRecorder: one trial's rows, batched into short transactions.
 #include <cassert>
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "store_internal.h"
 
