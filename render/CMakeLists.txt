@@ -1,6 +1,9 @@
 file(GLOB EXPLORA_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(explora_render ${EXPLORA_RENDER_SOURCES})
 add_library(explora::render ALIAS explora_render)
+# unity batches of 8 files: the Cairo, Eigen, fmt and json code they share is generated once per
+# batch (docs/benchmarks.md, "The build")
+set_target_properties(explora_render PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 # linked into the Python module as well as into programs
 set_target_properties(explora_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(explora_render PUBLIC

@@ -14,7 +14,7 @@ namespace explora::report {
 
 namespace {
 
-constexpr const char* kFont = "DejaVu Sans";  // fonts-dejavu-core, as the renderer
+constexpr const char* kChartFont = "DejaVu Sans";  // fonts-dejavu-core, as the renderer
 constexpr unsigned kPalette[] = {0x0072b2, 0xe69f00, 0x009e73, 0xd55e00, 0xcc79a7, 0x56b4e9, 0xf0e442, 0x000000};
 
 void set_rgb(cairo_t* cr, unsigned c, double alpha = 1.0) {
@@ -22,7 +22,7 @@ void set_rgb(cairo_t* cr, unsigned c, double alpha = 1.0) {
 }
 
 double text_width(cairo_t* cr, const std::string& s, double size, bool bold = false) {
-  cairo_select_font_face(cr, kFont, CAIRO_FONT_SLANT_NORMAL, bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_select_font_face(cr, kChartFont, CAIRO_FONT_SLANT_NORMAL, bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_font_size(cr, size);
   cairo_text_extents_t e;
   cairo_text_extents(cr, s.c_str(), &e);

@@ -17,7 +17,7 @@ namespace explora::report {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kNoNumber = std::numeric_limits<double>::quiet_NaN();
 
 // the laser range of the trial's configuration (the overlap radius); the default when the stored
 // configuration is one this build cannot read (an older build's)
@@ -32,7 +32,7 @@ double laser_range(const StoredTrial& t) {
 }  // namespace
 
 double overlap_fraction(const std::vector<std::vector<std::pair<double, double>>>& paths, double radius) {
-  if (paths.size() < 2 || !(radius > 0)) return kNaN;
+  if (paths.size() < 2 || !(radius > 0)) return kNoNumber;
   // buckets of radius x radius over the bounding box: a point within radius of a query lies in
   // the query's bucket or one of its eight neighbours
   double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
@@ -44,7 +44,7 @@ double overlap_fraction(const std::vector<std::vector<std::pair<double, double>>
       x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
     }
   }
-  if (!(x1 >= x0)) return kNaN;
+  if (!(x1 >= x0)) return kNoNumber;
   const int nx = static_cast<int>((x1 - x0) / radius) + 1, ny = static_cast<int>((y1 - y0) / radius) + 1;
   struct Visit {
     double x, y;
@@ -83,7 +83,7 @@ double overlap_fraction(const std::vector<std::vector<std::pair<double, double>>
       buckets[static_cast<std::size_t>(by) * nx + bx].push_back({x, y, static_cast<int>(r)});
     }
   }
-  return total > 0 ? shared / total : kNaN;
+  return total > 0 ? shared / total : kNoNumber;
 }
 
 std::string describe_code_versions(const Dataset& data) {
@@ -152,7 +152,7 @@ Dataset load_dataset(const std::vector<std::string>& databases, const LoadOption
       row.landmarks_rejected_full = static_cast<double>(m.landmarks_rejected_full);
 
       const std::vector<StoredTeamStep> team = store->team_steps(t.trial_id);
-      row.time_to_90_s = row.time_to_99_s = kNaN;
+      row.time_to_90_s = row.time_to_99_s = kNoNumber;
       for (const StoredTeamStep& s : team) {
         const double f = s.record.explored_fraction;
         if (std::isnan(row.time_to_90_s) && f >= kExploredThresholds[0]) row.time_to_90_s = s.record.time;
@@ -166,7 +166,7 @@ Dataset load_dataset(const std::vector<std::string>& databases, const LoadOption
         if (s.record.nees_dof >= kPoseDof)
           row.nees_steps.push_back({s.record.time, s.record.nees, s.record.nees_dof / kPoseDof});
 
-      row.overlap_fraction = kNaN;
+      row.overlap_fraction = kNoNumber;
       if (options.overlap && t.robots > 1) {
         std::vector<std::vector<std::pair<double, double>>> paths(static_cast<std::size_t>(t.robots));
         for (const StoredRobotStep& s : store->robot_steps(t.trial_id))

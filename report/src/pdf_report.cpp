@@ -17,7 +17,7 @@ namespace {
 
 constexpr double kPageWidth = 842, kPageHeight = 595;  // pt, A4 landscape
 constexpr double kMargin = 36;
-constexpr const char* kFont = "DejaVu Sans";
+constexpr const char* kPdfFont = "DejaVu Sans";
 
 class PdfWriter {
  public:
@@ -174,7 +174,7 @@ class PdfWriter {
     return title.size() > suffix.size() && title.ends_with(suffix) ? title : title + suffix;
   }
   void font(double size, bool bold) {
-    cairo_select_font_face(cr_, kFont, CAIRO_FONT_SLANT_NORMAL, bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+    cairo_select_font_face(cr_, kPdfFont, CAIRO_FONT_SLANT_NORMAL, bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
     cairo_set_font_size(cr_, size);
   }
   void ink(unsigned c) { cairo_set_source_rgb(cr_, ((c >> 16) & 0xff) / 255.0, ((c >> 8) & 0xff) / 255.0, (c & 0xff) / 255.0); }
@@ -264,7 +264,7 @@ std::vector<std::string> write_pdf_report(const Report& r, const std::string& pa
       const double x = 36 + cell_w * static_cast<double>(i % 3), y = pdf.y();
       if (!p.thumbnail.empty()) pdf.image((std::filesystem::path(dir) / p.thumbnail).string(), x, y, img_w, img_h);
       cairo_t* cr = pdf.cr();
-      cairo_select_font_face(cr, kFont, CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+      cairo_select_font_face(cr, kPdfFont, CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
       cairo_set_font_size(cr, 7.5);
       cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
       const std::string l1 = p.key.label();
