@@ -43,7 +43,14 @@ Event make_event(int step, int robot, std::string type, const nlohmann::json& da
   return {step, robot, std::move(type), data.dump()};
 }
 
-void register_planner(PlannerRegistration registration) { registry().add(std::move(registration)); }
+void register_planner(PlannerRegistration registration) {
+  PlannerConfig common;  // the fields every strategy shares: no strategy's settings may take their names
+  common.strategies = SettingsList();
+  detail::FieldNames own;
+  common.visit(own);
+  detail::check_settings_key(registration, registry().in_registration_order(), own.names, "planner");
+  registry().add(std::move(registration));
+}
 
 std::vector<PlannerRegistration> planners() { return registry().all(); }
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <mutex>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -47,5 +48,30 @@ template <class Registration> class Registry {
   mutable std::mutex mutex_;
   std::vector<Registration> entries_;
 };
+
+/// The names a config section visits (its fields and sections), for check_settings_key.
+struct FieldNames {
+  std::vector<std::string> names;
+  template <class T> void field(const char* name, T&, const char*, const char*) { names.emplace_back(name); }
+  template <class S> void section(const char* name, S&) { names.emplace_back(name); }
+};
+
+/// Refuses (std::invalid_argument) settings that could not be told apart from the rest of the
+/// section they join (`prefix`: planner, slam): settings without a key, a key that is one of
+/// the section's own names (`reserved`), or the key of another registration's settings.
+template <class Registration>
+void check_settings_key(const Registration& r, const std::vector<Registration>& registered,
+                        const std::vector<std::string>& reserved, const std::string& prefix) {
+  if (!r.settings) return;
+  const auto refuse = [&](const std::string& why) {
+    throw std::invalid_argument("the settings of " + prefix + " '" + r.name + "': " + why);
+  };
+  if (r.settings_key.empty()) refuse("settings need a settings_key");
+  for (const std::string& name : reserved)
+    if (name == r.settings_key) refuse(prefix + "." + r.settings_key + " is a field of " + prefix + " itself");
+  for (const Registration& e : registered)
+    if (e.name != r.name && e.settings && e.settings_key == r.settings_key)
+      refuse(prefix + "." + r.settings_key + " already holds the settings of '" + e.name + "'");
+}
 
 }  // namespace explora::detail

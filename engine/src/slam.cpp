@@ -37,7 +37,14 @@ void SlamConfig::validate(Validator& check) const {
   backends.validate(check);
 }
 
-void register_slam_backend(SlamRegistration registration) { registry().add(std::move(registration)); }
+void register_slam_backend(SlamRegistration registration) {
+  SlamConfig common;
+  common.backends = SettingsList();
+  detail::FieldNames own;
+  common.visit(own);
+  detail::check_settings_key(registration, registry().in_registration_order(), own.names, "slam");
+  registry().add(std::move(registration));
+}
 
 std::vector<SlamRegistration> slam_backends() { return registry().all(); }
 

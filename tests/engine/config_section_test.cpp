@@ -112,6 +112,23 @@ TEST(BackendSettings, BuiltInSectionsKeepTheirOrderAndARegisteredOneJoins) {
   EXPECT_DOUBLE_EQ(config_to_json(d)["slam"]["dead_reckoning"]["leg_length"].get<double>(), 2.0);
 }
 
+TEST(StrategySettings, AKeyThatCannotBeToldApartIsRefusedAtRegistration) {
+  const auto with_key = [](const std::string& name, const std::string& key) {
+    return PlannerRegistration{name, "test", [](const TrialConfig&) { return std::make_unique<Idle>(); }, {}, key,
+                               std::make_shared<SettingsOf<WanderConfig>>()};
+  };
+  EXPECT_THROW(register_planner(with_key("test-a", "")), std::invalid_argument);
+  EXPECT_THROW(register_planner(with_key("test-b", "path_cost")), std::invalid_argument);          // a shared field
+  EXPECT_THROW(register_planner(with_key("test-c", "replanning_period")), std::invalid_argument);
+  EXPECT_THROW(register_planner(with_key("test-d", "market")), std::invalid_argument);             // market's own
+  for (const PlannerRegistration& r : planners())  // a refused registration leaves nothing behind
+    EXPECT_TRUE(r.name != "test-a" && r.name != "test-b" && r.name != "test-c" && r.name != "test-d") << r.name;
+  EXPECT_NO_THROW(register_planner(with_key("test-f", "stroll")));
+  EXPECT_NO_THROW(register_planner(with_key("test-f", "stroll")));  // a strategy replacing itself keeps its key
+  EXPECT_THROW(register_slam_backend({"test-e", "test", nullptr, {}, "backend", std::make_shared<SettingsOf<WanderConfig>>()}),
+               std::invalid_argument);
+}
+
 TEST(StrategySettings, CopiesAreIndependent) {
   TrialConfig a;
   TrialConfig b = a;

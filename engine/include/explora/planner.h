@@ -81,7 +81,9 @@ struct PlannerRegistration {
   std::shared_ptr<const SettingsSection> settings = {};
 };
 
-/// Registers a strategy by name; a later registration under the same name replaces it.
+/// Registers a strategy by name; a later registration under the same name replaces it. Throws
+/// std::invalid_argument for settings without a settings_key, or with one that a field of
+/// PlannerConfig or another strategy's settings already use.
 void register_planner(PlannerRegistration registration);
 /// Registered strategies, sorted by name.
 std::vector<PlannerRegistration> planners();

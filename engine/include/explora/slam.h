@@ -110,7 +110,9 @@ struct SlamRegistration {
   std::shared_ptr<const SettingsSection> settings = {};
 };
 
-/// Registers a back end by name; a later registration under the same name replaces it.
+/// Registers a back end by name; a later registration under the same name replaces it. Throws
+/// std::invalid_argument for settings without a settings_key, or with one that a field of
+/// SlamConfig or another back end's settings already use.
 void register_slam_backend(SlamRegistration registration);
 /// Registered back ends, sorted by name.
 std::vector<SlamRegistration> slam_backends();
