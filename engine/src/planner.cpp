@@ -21,12 +21,7 @@ detail::Registry<PlannerRegistration>& registry() {
 
 }  // namespace
 
-SettingsList registered_strategy_settings() {
-  std::vector<SettingsPrototype> prototypes;
-  for (const PlannerRegistration& r : registry().in_registration_order())
-    if (r.settings) prototypes.push_back({r.settings_key, r.settings});
-  return SettingsList(prototypes);
-}
+SettingsList registered_strategy_settings() { return registry().settings(); }
 
 void PlannerConfig::validate(Validator& check) const {
   check.one_of("name", name, registry().names());
@@ -44,12 +39,7 @@ Event make_event(int step, int robot, std::string type, const nlohmann::json& da
 }
 
 void register_planner(PlannerRegistration registration) {
-  PlannerConfig common;  // the fields every strategy shares: no strategy's settings may take their names
-  common.strategies = SettingsList();
-  detail::FieldNames own;
-  common.visit(own);
-  detail::check_settings_key(registration, registry().in_registration_order(), own.names, "planner");
-  registry().add(std::move(registration));
+  registry().add_checked(std::move(registration), detail::own_names(&PlannerConfig::strategies), "planner");
 }
 
 std::vector<PlannerRegistration> planners() { return registry().all(); }

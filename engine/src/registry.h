@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "explora/config_section.h"
+
 namespace explora::detail {
 
 template <class Registration> class Registry {
@@ -36,6 +38,16 @@ template <class Registration> class Registry {
       if (e.name == name) return e;
     return std::nullopt;
   }
+  /// The defaults of every registration that has settings, in registration order.
+  SettingsList settings() const {
+    SettingsList out;
+    for (const Registration& r : in_registration_order())
+      if (r.settings) out.add(r.settings_key, *r.settings);
+    return out;
+  }
+  /// add() for a registration from outside: refuses settings that could not be told apart from
+  /// the rest of the section they join (check_settings_key).
+  void add_checked(Registration r, const std::vector<std::string>& reserved, const std::string& prefix);
   std::vector<std::string> names() const {
     std::lock_guard lock(mutex_);
     std::vector<std::string> out;
@@ -56,6 +68,16 @@ struct FieldNames {
   template <class S> void section(const char* name, S&) { names.emplace_back(name); }
 };
 
+/// The names of a config section's own fields and sections, without the registered settings it
+/// holds in `settings` (PlannerConfig::strategies, say).
+template <class Config> std::vector<std::string> own_names(SettingsList Config::*settings) {
+  Config config;
+  config.*settings = SettingsList();
+  FieldNames names;
+  config.visit(names);
+  return names.names;
+}
+
 /// Refuses (std::invalid_argument) settings that could not be told apart from the rest of the
 /// section they join (`prefix`: planner, slam): settings without a key, a key that is one of
 /// the section's own names (`reserved`), or the key of another registration's settings.
@@ -72,6 +94,13 @@ void check_settings_key(const Registration& r, const std::vector<Registration>& 
   for (const Registration& e : registered)
     if (e.name != r.name && e.settings && e.settings_key == r.settings_key)
       refuse(prefix + "." + r.settings_key + " already holds the settings of '" + e.name + "'");
+}
+
+template <class Registration>
+void Registry<Registration>::add_checked(Registration r, const std::vector<std::string>& reserved,
+                                         const std::string& prefix) {
+  check_settings_key(r, in_registration_order(), reserved, prefix);
+  add(std::move(r));
 }
 
 }  // namespace explora::detail

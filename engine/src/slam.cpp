@@ -25,12 +25,7 @@ detail::Registry<SlamRegistration>& registry() {
 
 }  // namespace
 
-SettingsList registered_backend_settings() {
-  std::vector<SettingsPrototype> prototypes;
-  for (const SlamRegistration& r : registry().in_registration_order())
-    if (r.settings) prototypes.push_back({r.settings_key, r.settings});
-  return SettingsList(prototypes);
-}
+SettingsList registered_backend_settings() { return registry().settings(); }
 
 void SlamConfig::validate(Validator& check) const {
   check.one_of("backend", backend, registry().names());
@@ -38,12 +33,7 @@ void SlamConfig::validate(Validator& check) const {
 }
 
 void register_slam_backend(SlamRegistration registration) {
-  SlamConfig common;
-  common.backends = SettingsList();
-  detail::FieldNames own;
-  common.visit(own);
-  detail::check_settings_key(registration, registry().in_registration_order(), own.names, "slam");
-  registry().add(std::move(registration));
+  registry().add_checked(std::move(registration), detail::own_names(&SlamConfig::backends), "slam");
 }
 
 std::vector<SlamRegistration> slam_backends() { return registry().all(); }

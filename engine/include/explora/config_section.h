@@ -12,7 +12,6 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
-#include <type_traits>
 #include <typeinfo>
 #include <utility>
 #include <vector>
@@ -46,12 +45,8 @@ class ConfigVisitor {
 
   /// A nested struct of the section (reactive's behaviour gains, say).
   template <class S> void section(const char* name, S& sub) {
-    if constexpr (std::is_base_of_v<VisitableSection, S>) {
-      section(name, static_cast<VisitableSection&>(sub));
-    } else {
-      Ref<S> ref(sub);
-      section(name, static_cast<VisitableSection&>(ref));
-    }
+    Ref<S> ref(sub);
+    section(name, static_cast<VisitableSection&>(ref));
   }
 
  private:
@@ -84,12 +79,8 @@ template <class V> class VisitorAdapter final : public ConfigVisitor {
 };
 
 template <class V> void VisitableSection::visit(V& visitor) {
-  if constexpr (std::is_base_of_v<ConfigVisitor, V>) {
-    accept(visitor);
-  } else {
-    VisitorAdapter<V> adapter(visitor);
-    accept(adapter);
-  }
+  VisitorAdapter<V> adapter(visitor);
+  accept(adapter);
 }
 
 /// A strategy's or back end's settings: a config struct of the protocol behind a virtual
@@ -110,20 +101,11 @@ template <class Config> class SettingsOf final : public SettingsSection {
   Config value;
 };
 
-/// A registered section: its key (the `market` of planner.market.*) and its defaults.
-struct SettingsPrototype {
-  std::string key;
-  std::shared_ptr<const SettingsSection> defaults;
-};
-
 /// The sections of every registration that has settings, in registration order (the order of
 /// the stored JSON and of `explora list`). Copies are deep.
 class SettingsList {
  public:
   SettingsList() = default;
-  explicit SettingsList(const std::vector<SettingsPrototype>& prototypes) {
-    for (const SettingsPrototype& p : prototypes) entries_.push_back({p.key, p.defaults->clone()});
-  }
   SettingsList(const SettingsList& other) {
     for (const Entry& e : other.entries_) entries_.push_back({e.key, e.section->clone()});
   }
@@ -134,14 +116,13 @@ class SettingsList {
   SettingsList(SettingsList&&) noexcept = default;
   SettingsList& operator=(SettingsList&&) noexcept = default;
 
+  /// Appends a copy of `defaults` as the section `key` (the `market` of planner.market.*).
+  void add(std::string key, const SettingsSection& defaults) { entries_.push_back({std::move(key), defaults.clone()}); }
+
   /// The settings of type Config (MarketConfig, say); throws std::logic_error when no
   /// registration brought them.
-  template <class Config> Config& get() {
-    for (Entry& e : entries_)
-      if (auto* s = dynamic_cast<SettingsOf<Config>*>(e.section.get())) return s->value;
-    throw std::logic_error(std::string("no registration has settings of type ") + typeid(Config).name());
-  }
-  template <class Config> const Config& get() const { return const_cast<SettingsList*>(this)->get<Config>(); }
+  template <class Config> Config& get() { return find<Config>(*this); }
+  template <class Config> const Config& get() const { return find<Config>(*this); }
 
   template <class V> void visit(V& v) {
     for (Entry& e : entries_) v.section(e.key.c_str(), *e.section);
@@ -158,6 +139,12 @@ class SettingsList {
     std::string key;
     std::unique_ptr<SettingsSection> section;
   };
+  // for a const and a mutable list alike (get() const hands the result out as const)
+  template <class Config, class Self> static auto& find(Self& self) {
+    for (auto& e : self.entries_)
+      if (auto* s = dynamic_cast<SettingsOf<Config>*>(e.section.get())) return s->value;
+    throw std::logic_error(std::string("no registration has settings of type ") + typeid(Config).name());
+  }
   std::vector<Entry> entries_;
 };
 

@@ -26,6 +26,7 @@ class CoordinatedPlanner final : public DeliberativePlanner {
  public:
   explicit CoordinatedPlanner(const TrialConfig& config)
       : DeliberativePlanner(config),
+        coordinated_(this->config().planner.settings<CoordinatedConfig>()),
         n_(config.robots),
         known_goal_(static_cast<std::size_t>(n_ * n_)),
         goal_(static_cast<std::size_t>(n_)),
@@ -36,7 +37,7 @@ class CoordinatedPlanner final : public DeliberativePlanner {
     if (m.type != "DEST" || m.values.size() < 2 || m.from < 0 || m.from >= n_) return;
     const Eigen::Vector2d t(m.values[0], m.values[1]);
     known_goal_[index(robot, m.from)] = t;
-    const CoordinatedConfig& cc = config().planner.settings<CoordinatedConfig>();
+    const CoordinatedConfig& cc = coordinated_;
     // the lower-numbered robot keeps its goal, so a clash is resolved in one exchange
     if (cc.replan_on_conflict && m.from < robot && goal_[robot] &&
         (*goal_[robot] - t).norm() < cc.influence_radius)
@@ -72,12 +73,12 @@ class CoordinatedPlanner final : public DeliberativePlanner {
   }
 
  private:
-  bool sequential() const { return config().planner.settings<CoordinatedConfig>().assignment == "sequential"; }
+  bool sequential() const { return coordinated_.assignment == "sequential"; }
   std::size_t index(int robot, int other) const { return static_cast<std::size_t>(robot * n_ + other); }
 
   // P(d) of Burgard et al.: 1 - d/d_l within d_l, else 0
   double influence(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
-    const double dl = config().planner.settings<CoordinatedConfig>().influence_radius;
+    const double dl = coordinated_.influence_radius;
     const double d = (a - b).norm();
     return d < dl ? 1.0 - d / dl : 0.0;
   }
@@ -85,7 +86,7 @@ class CoordinatedPlanner final : public DeliberativePlanner {
   std::optional<Choice> greedy_goal(PlanContext& ctx) {
     if (ctx.clusters.empty()) return std::nullopt;
     const GridGeometry& geo = ctx.view.grid->geometry();
-    const double w = config().planner.settings<CoordinatedConfig>().cost_weight;
+    const double w = coordinated_.cost_weight;
     const auto& mask = representative_mask(ctx.clusters, geo.size());
     ctx.cost_map.compute(*ctx.view.grid, ctx.robot_cell, config().planner.path_cost, mask, 0);
     const double max_cost = ctx.cost_map.max_target_cost();
@@ -127,7 +128,7 @@ class CoordinatedPlanner final : public DeliberativePlanner {
 
   void assign_team(PlanContext& ctx, const std::vector<std::uint8_t>& mask) {
     const GridGeometry& geo = ctx.view.grid->geometry();
-    const double w = config().planner.settings<CoordinatedConfig>().cost_weight;
+    const double w = coordinated_.cost_weight;
     const std::size_t m = ctx.clusters.size();
     constexpr double kInf = std::numeric_limits<double>::infinity();
     // normalised costs C[i][t], infinite where robot i cannot reach target t
@@ -176,6 +177,7 @@ class CoordinatedPlanner final : public DeliberativePlanner {
     int order = -1;   // position in the sequential assignment
   };
 
+  const CoordinatedConfig& coordinated_;  // planner.coordinated.*, looked up once (read per candidate)
   int n_;
   std::vector<std::optional<Eigen::Vector2d>> known_goal_;  // [robot * n + other]: other's last DEST
   std::vector<std::optional<Eigen::Vector2d>> goal_;        // each robot's own current goal

@@ -37,7 +37,10 @@ nlohmann::json point(const GridGeometry& geo, int cell) {
 }  // namespace
 
 MarketPlanner::MarketPlanner(const TrialConfig& config)
-    : DeliberativePlanner(config), n_(config.robots), robots_(static_cast<std::size_t>(config.robots)) {}
+    : DeliberativePlanner(config),
+      market_(this->config().planner.settings<MarketConfig>()),
+      n_(config.robots),
+      robots_(static_cast<std::size_t>(config.robots)) {}
 
 int MarketPlanner::robot_cell(const TeamView& view, int robot) const {
   const GridGeometry& geo = view.grid->geometry();
@@ -50,13 +53,13 @@ int MarketPlanner::robot_cell(const TeamView& view, int robot) const {
 
 bool MarketPlanner::same_frontier(const GridGeometry& geo, int a, int b) const {
   if (a == b) return true;
-  const double r = config().planner.settings<MarketConfig>().match_radius / geo.resolution;
+  const double r = market_.match_radius / geo.resolution;
   const double dx = geo.cell_x(a) - geo.cell_x(b), dy = geo.cell_y(a) - geo.cell_y(b);
   return dx * dx + dy * dy <= r * r;
 }
 
 double MarketPlanner::profit(double utility, double cost, double path_cost) const {
-  const MarketConfig& mc = config().planner.settings<MarketConfig>();
+  const MarketConfig& mc = market_;
   // the robot's own cell is no destination
   return path_cost <= 0.0 ? -1.0 : mc.utility_weight * utility - mc.cost_weight * cost;
 }
@@ -119,7 +122,7 @@ void MarketPlanner::answer_auctions(const TeamView& view, Comms& comms, int robo
   RobotState& rs = robots_[static_cast<std::size_t>(robot)];
   const OccupancyGrid& grid = *view.grid;
   const GridGeometry& geo = grid.geometry();
-  const MarketConfig& mc = config().planner.settings<MarketConfig>();
+  const MarketConfig& mc = market_;
   // the bidder normalises its cost as the auctioneer did: by the largest cost over the current
   // frontier targets, its own list and the auctioned cells
   mask_.assign(static_cast<std::size_t>(geo.size()), 0);
@@ -184,7 +187,7 @@ void MarketPlanner::before_planning(const TeamView& view, Comms& comms, std::vec
 std::optional<MarketPlanner::Choice> MarketPlanner::choose_goal(PlanContext& ctx) {
   const OccupancyGrid& grid = *ctx.view.grid;
   const GridGeometry& geo = grid.geometry();
-  const MarketConfig& mc = config().planner.settings<MarketConfig>();
+  const MarketConfig& mc = market_;
   RobotState& rs = robots_[static_cast<std::size_t>(ctx.robot)];
 
   // the frontiers are always in the search, for max L, and the list's targets with them

@@ -56,6 +56,8 @@ class MarketPlanner final : public DeliberativePlanner {
   void answer_auctions(const TeamView& view, Comms& comms, int robot, const std::vector<FrontierCluster>& clusters);
   void remove_matching(const TeamView& view, int robot, int cell, const char* reason, std::vector<Event>* events);
 
+  // planner.market.*, looked up once: same_frontier and profit run for every pair of targets
+  const MarketConfig& market_;
   int n_;
   std::vector<RobotState> robots_;
   std::vector<Event> pending_events_;  // decisions taken in receive(), flushed in before_planning
