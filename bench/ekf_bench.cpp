@@ -1,7 +1,8 @@
 // The joint EKF back end `ekf` through the public SlamBackend seam:
 //  - BM_EkfStep/M/N/assoc: one step (prediction of N robots from odometry, then each robot's
-//    update with kObservationsPerRobot stereo points) with M landmarks in the state; assoc 0 =
-//    known ids, 1 = nearest neighbour (adds the gated distance table over all landmarks);
+//    update with kObservationsPerRobot stereo observations, pixels as the camera reports them)
+//    with M landmarks in the state, the other settings the trial defaults; assoc 0 = known ids,
+//    1 = nearest neighbour (adds the gated distance table over all landmarks);
 //  - BM_BlocksEkf/N: a whole `blocks` trial with --slam ekf and N robots, capped at kBlocksSteps
 //    steps; counter sim_x_realtime = simulated seconds per wall second.
 // Run: build/bench/ekf_bench  (figures in docs/benchmarks.md, section SLAM)
@@ -12,6 +13,7 @@
 #include "explora/config.h"
 #include "explora/slam.h"
 #include "explora/slam/ekf.h"
+#include "explora/stereo_camera.h"
 #include "explora/trial.h"
 
 namespace {
@@ -21,9 +23,10 @@ using namespace explora;
 constexpr int kObservationsPerRobot = 10;  // a stereo camera sees about this many at a time
 constexpr int kBlocksSteps = 600;          // 300 s simulated at 0.5 s
 
-// M landmarks on a ring around the team, all mapped by a first step that sees them all
+// M landmarks on arcs in front of the team, all mapped by a first step that sees them all
 struct EkfScene {
   std::unique_ptr<SlamBackend> slam;
+  CameraConfig camera;
   std::vector<Pose2> truth;
   std::vector<Eigen::Vector3d> landmarks;
   int robots = 0;
@@ -35,12 +38,16 @@ struct EkfScene {
     config.slam.backend = "ekf";
     config.slam.settings<EkfConfig>().association = association;
     config.slam.settings<EkfConfig>().max_landmarks = std::max(m, 1000);
+    // the arcs reach 12 m; the trial default starts no landmark deeper than 3 m
+    config.slam.settings<EkfConfig>().new_landmark_max_depth = 0.0;
+    camera = config.camera;
     slam = make_slam_backend(config);
-    for (int r = 0; r < n; ++r) truth.push_back({0.3 * r, 0.0, 0.4 * r});
+    for (int r = 0; r < n; ++r) truth.push_back({-0.3 * r, 0.1 * r, 0.05 * r});
     for (int i = 0; i < m; ++i) {
-      // several rings, 1.5 m apart, so the landmarks stay apart for nearest neighbour
-      const double a = 2.0 * M_PI * i / std::min(m, 100), radius = 4.0 + 1.5 * (i / 100);
-      landmarks.emplace_back(radius * std::cos(a), radius * std::sin(a), 1.0 + 0.01 * (i % 7));
+      // arcs of 100 within +-0.5 rad of the x axis, 1 m apart, so that every camera sees every
+      // landmark and they stay apart for nearest neighbour
+      const double a = -0.5 + 1.0 * (i % 100) / 99.0, radius = 3.0 + 1.0 * (i / 100);
+      landmarks.emplace_back(radius * std::cos(a), radius * std::sin(a), 0.3 + 0.01 * (i % 7));
     }
     slam->initialize(truth);
     SlamStepInput first = input({});
@@ -49,26 +56,30 @@ struct EkfScene {
     slam->step(first);
   }
 
-  // the exact point in robot r's frame, with the stereo camera's typical covariance
+  // the exact pixels of landmark i in robot r's camera, and what the camera derives from them
   StereoObservation observe(int r, int i) const {
     const Pose2& p = truth[r];
     const Eigen::Vector3d d = landmarks[i] - Eigen::Vector3d(p.x, p.y, 0.0);
     const double c = std::cos(p.theta), s = std::sin(p.theta);
+    const Eigen::Vector3d offset(camera.offset_x, camera.offset_y, camera.offset_z);
+    const Eigen::Vector3d in_camera = Eigen::Vector3d(c * d.x() + s * d.y(), -s * d.x() + c * d.y(), d.z()) - offset;
     StereoObservation o;
     o.landmark_id = i;
-    o.point = {c * d.x() + s * d.y(), -s * d.x() + c * d.y(), d.z()};
-    o.covariance = Eigen::Vector3d(0.02, 0.005, 0.005).asDiagonal();
+    o.pixel = stereo_project(in_camera, camera);
+    o.point = stereo_back_project(o.pixel, camera) + offset;
+    o.covariance = stereo_covariance(o.pixel, camera);
     return o;
   }
 
-  // every robot turns on the spot by 0.01 rad, then sees kObservationsPerRobot landmarks
+  // every robot turns on the spot by 0.01 rad, back and forth, then sees kObservationsPerRobot landmarks
   SlamStepInput input(const std::vector<int>& seen) {
     SlamStepInput in;
     in.step = ++step;
-    in.odometry.assign(robots, OdometryIncrement{0.01, 0.0, 0.0});
+    const double turn = step % 2 ? 0.01 : -0.01;
+    in.odometry.assign(robots, OdometryIncrement{turn, 0.0, 0.0});
     in.observations.resize(robots);
     for (int r = 0; r < robots; ++r) {
-      truth[r].theta = wrap_angle(truth[r].theta + 0.01);
+      truth[r].theta = wrap_angle(truth[r].theta + turn);
       for (int i : seen) in.observations[r].push_back(observe(r, i));
     }
     return in;

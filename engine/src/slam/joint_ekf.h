@@ -3,7 +3,9 @@
 // [x_r0, ..., x_r(N-1), m_0, ..., m_(M-1)]. Costs: a prediction touches only its robot's rows and
 // columns (O(n)); an update of one robot's q matched observations is one batch: B = P H^T is formed
 // from the robot and landmark columns only (H is never dense), and P changes by one symmetric
-// rank-2kq pass over its lower triangle, mirrored to the upper one.
+// rank-2kq pass over its lower triangle. Only the lower triangle of P is kept: the accessors below
+// read it as the symmetric matrix (mirroring the whole matrix after every update was 15-19 % of a
+// whole 5-robot trial).
 #pragma once
 
 #include <Eigen/Cholesky>
@@ -95,17 +97,17 @@ template <class Model> class JointEkf {
   const Model& model() const { return model_; }
 
   Pose2 pose(int robot) const { return {x_[3 * robot], x_[3 * robot + 1], x_[3 * robot + 2]}; }
-  Eigen::Matrix3d pose_covariance(int robot) const { return P_.template block<3, 3>(3 * robot, 3 * robot); }
+  Eigen::Matrix3d pose_covariance(int robot) const { return symmetric_block<3, 3>(3 * robot, 3 * robot); }
   LandmarkVector landmark(int i) const { return x_.template segment<kD>(landmark_row(i)); }
   LandmarkCovariance landmark_covariance(int i) const {
-    return P_.template block<kD, kD>(landmark_row(i), landmark_row(i));
+    return symmetric_block<kD, kD>(landmark_row(i), landmark_row(i));
   }
   int landmark_true_id(int i) const { return landmarks_[i].true_id; }
   int landmark_sightings(int i) const { return landmarks_[i].sightings; }
   bool landmark_confirmed(int i) const { return landmarks_[i].sightings >= options_.confirm_after; }
-  /// The state mean and covariance (views of the used part).
+  /// The state mean (a view of the used part) and covariance (a full symmetric copy, O(n^2)).
   auto mean() const { return x_.head(n_); }
-  auto covariance() const { return P_.topLeftCorner(n_, n_); }
+  Eigen::MatrixXd covariance() const { return P_.topLeftCorner(n_, n_).template selfadjointView<Eigen::Lower>(); }
 
   /// Prediction from an odometry increment with the rot1-trans-rot2 noise model (reference 1.3).
   void predict(int robot, const OdometryIncrement& inc, const OdometryConfig& noise);
@@ -160,14 +162,16 @@ template <class Model> class JointEkf {
                         Eigen::VectorXd& nu, Eigen::MatrixXd& s, Eigen::MatrixXd* b) const;
   EkfUpdateStats batch_update(int robot, const std::vector<Observation>& obs, const std::vector<Pairing>& pairs);
   void add_landmark(int robot, const Observation& obs);
-  void mirror_lower();
+  // reads of the symmetric P from its lower triangle: a small block anywhere, and whole columns
+  template <int R, int C> Eigen::Matrix<double, R, C> symmetric_block(int row, int col) const;
+  Eigen::MatrixXd symmetric_columns(int col, int width) const;
 
   JointEkfOptions options_;
   Model model_;
   int robots_ = 0;
   int n_ = 0;
   Eigen::VectorXd x_;
-  Eigen::MatrixXd P_;  // capacity x capacity; only the top-left n_ x n_ is used
+  Eigen::MatrixXd P_;  // capacity x capacity; only the lower triangle of the top-left n_ x n_ is used
   std::vector<LandmarkInfo> landmarks_;
   std::map<int, int> by_true_id_;  // for known association
   std::vector<Eigen::Vector3d> propagated_;  // per robot, the pose its last prediction gave
@@ -212,10 +216,10 @@ void JointEkf<Model>::predict(int robot, const Pose2& new_pose, const Eigen::Mat
     f(1, 2) = new_pose.x - propagated_[robot].x();
   }
   propagated_[robot] << new_pose.x, new_pose.y, new_pose.theta;
-  // rows of the robot: F P_r,: (covers the other robots and every landmark), then the columns by symmetry
-  const Eigen::MatrixXd rows = f * P_.block(r, 0, 3, n_);
-  P_.block(r, 0, 3, n_) = rows;
-  P_.block(0, r, n_, 3) = rows.transpose();
+  // rows of the robot: F P_r,: (covers the other robots and every landmark), stored in the lower triangle
+  const Eigen::MatrixXd rows = f * symmetric_columns(r, 3).transpose();
+  P_.block(r, 0, 3, r) = rows.leftCols(r);
+  P_.block(r + 3, r, n_ - r - 3, 3) = rows.rightCols(n_ - r - 3).transpose();
   Eigen::Matrix3d prr = rows.template block<3, 3>(0, r) * f.transpose() + q;
   P_.template block<3, 3>(r, r) = 0.5 * (prr + prr.transpose());
   x_.template segment<3>(r) << new_pose.x, new_pose.y, new_pose.theta;
@@ -261,15 +265,16 @@ void JointEkf<Model>::individual_distances(int robot, const std::vector<Observat
   d2.setConstant(q, m, std::numeric_limits<double>::infinity());
   const int r = 3 * robot;
   const Eigen::Vector3d xr = pose_vector(robot);
-  const Eigen::Matrix3d prr = P_.template block<3, 3>(r, r);
+  const Eigen::Matrix3d prr = pose_covariance(robot);
   for (int j = 0; j < m; ++j) {
     const int l = landmark_row(j);
     const auto pred = predict_landmark(robot, xr, j);
     if (!pred.valid) continue;
-    const Eigen::Matrix<double, kK, kD> cross = pred.h_r * P_.template block<3, kD>(r, l) * pred.h_m.transpose();
+    const Eigen::Matrix<double, 3, kD> prl = P_.template block<kD, 3>(l, r).transpose();
+    const Eigen::Matrix<double, kK, kD> cross = pred.h_r * prl * pred.h_m.transpose();
     // S without R depends only on the pose and the landmark, so it is shared by every observation
     const Eigen::Matrix<double, kK, kK> s0 = pred.h_r * prr * pred.h_r.transpose() + cross + cross.transpose() +
-                                             pred.h_m * P_.template block<kD, kD>(l, l) * pred.h_m.transpose();
+                                             pred.h_m * landmark_covariance(j) * pred.h_m.transpose();
     const double trace0 = s0.trace();
     for (int i = 0; i < q; ++i) {
       const auto nu = model_.innovation(model_.measurement(obs[i]), pred.h);
@@ -298,10 +303,11 @@ void JointEkf<Model>::joint_innovation(int robot, const std::vector<Observation>
   if (b) {
     // B = P H^T from the robot and the landmark columns only
     b->resize(n_, kK * q);
+    const Eigen::MatrixXd robot_columns = symmetric_columns(r, 3);
     for (int a = 0; a < q; ++a) {
       const int l = landmark_row(pairs[a].landmark);
-      b->middleCols(kK * a, kK).noalias() = P_.block(0, r, n_, 3) * preds[a].h_r.transpose();
-      b->middleCols(kK * a, kK).noalias() += P_.block(0, l, n_, kD) * preds[a].h_m.transpose();
+      b->middleCols(kK * a, kK).noalias() = robot_columns * preds[a].h_r.transpose();
+      b->middleCols(kK * a, kK).noalias() += symmetric_columns(l, kD) * preds[a].h_m.transpose();
     }
     for (int a = 0; a < q; ++a) {
       const int l = landmark_row(pairs[a].landmark);
@@ -318,10 +324,10 @@ void JointEkf<Model>::joint_innovation(int robot, const std::vector<Observation>
         const auto& pa = preds[a];
         const auto& pc = preds[c];
         s.template block<kK, kK>(kK * a, kK * c) =
-            pa.h_r * P_.template block<3, 3>(r, r) * pc.h_r.transpose() +
-            pa.h_r * P_.template block<3, kD>(r, lc) * pc.h_m.transpose() +
-            pa.h_m * P_.template block<kD, 3>(la, r) * pc.h_r.transpose() +
-            pa.h_m * P_.template block<kD, kD>(la, lc) * pc.h_m.transpose();
+            pa.h_r * symmetric_block<3, 3>(r, r) * pc.h_r.transpose() +
+            pa.h_r * symmetric_block<3, kD>(r, lc) * pc.h_m.transpose() +
+            pa.h_m * symmetric_block<kD, 3>(la, r) * pc.h_r.transpose() +
+            pa.h_m * symmetric_block<kD, kD>(la, lc) * pc.h_m.transpose();
       }
     }
   }
@@ -471,22 +477,26 @@ EkfUpdateStats JointEkf<Model>::batch_update(int robot, const std::vector<Observ
     c_ = llt.matrixL().solve(b_.transpose()).transpose();
     p.template selfadjointView<Eigen::Lower>().rankUpdate(c_, -1.0);
   }
-  mirror_lower();
   return stats;
 }
 
-template <class Model> void JointEkf<Model>::mirror_lower() {
-  // blocked, so that reading rows of the column-major matrix stays in cache
-  constexpr int kBlock = 32;
-  for (int jb = 0; jb < n_; jb += kBlock) {
-    const int nj = std::min(kBlock, n_ - jb);
-    for (int ib = 0; ib < jb; ib += kBlock) {
-      const int ni = std::min(kBlock, n_ - ib);
-      P_.block(ib, jb, ni, nj) = P_.block(jb, ib, nj, ni).transpose();
-    }
-    for (int j = jb; j < jb + nj; ++j)
-      for (int i = jb; i < j; ++i) P_(i, j) = P_(j, i);
-  }
+template <class Model>
+template <int R, int C>
+Eigen::Matrix<double, R, C> JointEkf<Model>::symmetric_block(int row, int col) const {
+  Eigen::Matrix<double, R, C> m;
+  for (int b = 0; b < C; ++b)
+    for (int a = 0; a < R; ++a) m(a, b) = row + a >= col + b ? P_(row + a, col + b) : P_(col + b, row + a);
+  return m;
+}
+
+template <class Model> Eigen::MatrixXd JointEkf<Model>::symmetric_columns(int col, int width) const {
+  Eigen::MatrixXd c(n_, width);
+  const int below = n_ - col - width;
+  c.topRows(col) = P_.block(col, 0, width, col).transpose();
+  for (int b = 0; b < width; ++b)
+    for (int a = 0; a < width; ++a) c(col + a, b) = a >= b ? P_(col + a, col + b) : P_(col + b, col + a);
+  c.bottomRows(below) = P_.block(col + width, col, below, width);
+  return c;
 }
 
 template <class Model> void JointEkf<Model>::add_landmark(int robot, const Observation& obs) {
@@ -500,10 +510,9 @@ template <class Model> void JointEkf<Model>::add_landmark(int robot, const Obser
     inv.j_r(1, 2) = inv.m.x() - propagated_[robot].x();
   }
   // P_m,x = J_r P_r,x and P_mm = J_r P_rr J_r^T + J_z R J_z^T (reference 4.1)
-  const Eigen::Matrix<double, kD, Eigen::Dynamic> cross = inv.j_r * P_.block(r, 0, 3, n_);
+  const Eigen::Matrix<double, kD, Eigen::Dynamic> cross = inv.j_r * symmetric_columns(r, 3).transpose();
   n_ += kD;
   P_.block(l, 0, kD, l) = cross;
-  P_.block(0, l, l, kD) = cross.transpose();
   LandmarkCovariance pmm = cross.template block<kD, 3>(0, r) * inv.j_r.transpose() +
                            inv.j_z * model_.covariance(obs) * inv.j_z.transpose();
   P_.template block<kD, kD>(l, l) = 0.5 * (pmm + pmm.transpose());
@@ -523,7 +532,7 @@ template <class Model> std::string JointEkf<Model>::health_problem() const {
   // the marginal of every robot and every landmark must stay a covariance; the whole matrix is
   // not factorised each step (O(n^3) for up to 3000 rows), its blocks are (O(n))
   for (int r = 0; r < robots_; ++r)
-    if (const std::string p = covariance_problem(P_.template block<3, 3>(3 * r, 3 * r)); !p.empty())
+    if (const std::string p = covariance_problem(pose_covariance(r)); !p.empty())
       return "pose covariance of robot " + std::to_string(r) + " " + p;
   for (int i = 0; i < landmarks(); ++i)
     if (const std::string p = covariance_problem(landmark_covariance(i)); !p.empty())
