@@ -1,8 +1,12 @@
 include(GoogleTest)
-# one test executable per unit, mirroring the sources: tests/engine/foo_test.cpp tests engine/src/foo.cpp
-function(explora_add_test source)
-  get_filename_component(name ${source} NAME_WE)
-  add_executable(${name} ${source})
+# The test files mirror the sources (tests/engine/foo_test.cpp tests engine/src/foo.cpp); they are
+# linked into one executable per module (engine_tests, cli_tests, render_tests, report_tests) and
+# compiled in unity batches, which halves their compile time (gtest, Eigen and json instantiated
+# once per batch, not once per file; docs/benchmarks.md "The build"). So a test file's helpers
+# must not share a name with another's of its module: shared ones live in tests/support/.
+# ctest still runs each test on its own (gtest_discover_tests), under the same names.
+function(explora_add_test name)
+  add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE explora::engine explora::render explora::report explora_options
     GTest::gtest_main GTest::gmock SQLite::SQLite3 ZLIB::ZLIB PkgConfig::CAIRO)
   # engine/src for the internal headers a unit test needs, tests/ for support/
@@ -14,6 +18,7 @@ function(explora_add_test source)
     # for the builds a test starts itself (the install test): the same compiler and sanitizers
     EXPLORA_CXX_COMPILER="${CMAKE_CXX_COMPILER}"
     EXPLORA_SANITIZER_FLAGS="${EXPLORA_SANITIZER_FLAGS}")
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
   add_dependencies(${name} explora)
   # one precompiled header for every test (same flags): gtest, json and Eigen dominate their parse
   if(NOT EXPLORA_TEST_PCH_OWNER)
@@ -26,7 +31,7 @@ function(explora_add_test source)
   set(properties TIMEOUT 600)
   if(EXPLORA_SANITIZE AND name STREQUAL "gl_view_test")
     # Mesa's EGL driver leaks inside a module it unloads, where no suppression can name it;
-    # AddressSanitizer still checks every access of these tests
+    # AddressSanitizer still checks every access of these tests (so they have their own executable)
     list(APPEND properties ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:strict_string_checks=1")
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
@@ -41,9 +46,13 @@ if(NOT EXISTS ${EXPLORA_CTEST_COSTS})
   configure_file(${CMAKE_CURRENT_SOURCE_DIR}/ctest_costs.txt ${EXPLORA_CTEST_COSTS} COPYONLY)
 endif()
 
-file(GLOB_RECURSE EXPLORA_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-foreach(source ${EXPLORA_TEST_SOURCES})
-  explora_add_test(${source})
+foreach(module engine cli render report examples)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
+  if(module STREQUAL "render")
+    list(FILTER sources EXCLUDE REGEX "/gl_view_test\\.cpp$")
+    explora_add_test(gl_view_test ${CMAKE_CURRENT_SOURCE_DIR}/render/gl_view_test.cpp)
+  endif()
+  explora_add_test(${module}_tests ${sources})
 endforeach()
 
 # the viewer page in a real browser: Debian's Chromium driven by playwright-core (node, npm; no

@@ -18,11 +18,14 @@
 
 #include "explora/campaign.h"
 #include "explora/store.h"
-#include "shell.h"
+#include "support/shell.h"
+#include "support/stored_trials.h"
 #include "support/raw_sql.h"
 
 namespace explora {
 namespace {
+
+using testing::trial_digests;
 
 namespace fs = std::filesystem;
 
@@ -83,13 +86,6 @@ std::string integrity(const fs::path& db) {
   std::string out = sqlite3_step(s) == SQLITE_ROW ? reinterpret_cast<const char*>(sqlite3_column_text(s, 0)) : "";
   sqlite3_finalize(s);
   sqlite3_close(h);
-  return out;
-}
-
-std::map<std::string, std::string> digests(const fs::path& path) {
-  auto store = Store::open(path.string(), OpenMode::kReadOnly);
-  std::map<std::string, std::string> out;
-  for (const StoredTrial& t : store->trials()) out[t.trial_id] = t.status + ":" + store->content_digest(t.trial_id);
   return out;
 }
 
@@ -176,9 +172,9 @@ TEST_F(CampaignCli, RunsInParallelResumesAndMergesShardsToTheSameTrials) {
   ASSERT_EQ(m2.status, 0) << m2.text;
   EXPECT_NE(m2.text.find("0 trials merged from 2 shards, 4 already present"), std::string::npos) << m2.text;
 
-  const auto expected = digests(db);
+  const auto expected = trial_digests(db);
   ASSERT_EQ(expected.size(), 4u);
-  EXPECT_EQ(digests(dir_ / "merged.db"), expected);
+  EXPECT_EQ(trial_digests(dir_ / "merged.db"), expected);
   EXPECT_EQ(integrity(dir_ / "merged.db"), "ok");
 }
 
@@ -231,7 +227,7 @@ TEST_F(CampaignCli, KillNineLosesOnlyTheRunningTrialsAndARerunCompletesEachOnce)
   // what was killed and resumed is what one uninterrupted run records
   const Output whole = run("campaign run " + file.string() + " --db " + (dir_ / "whole.db").string() + " --jobs 2");
   ASSERT_EQ(whole.status, 0) << whole.text;
-  EXPECT_EQ(digests(db), digests(dir_ / "whole.db"));
+  EXPECT_EQ(trial_digests(db), trial_digests(dir_ / "whole.db"));
 }
 
 TEST_F(CampaignCli, SigintStopsTakingTrialsAndLetsTheRunningOnesFinish) {

@@ -13,7 +13,7 @@
 #include <sstream>
 #include <string>
 
-#include "shell.h"
+#include "support/shell.h"
 #include "support/raw_sql.h"
 
 namespace {

@@ -16,10 +16,13 @@
 #include <thread>
 
 #include "explora/store.h"
-#include "shell.h"
+#include "support/shell.h"
+#include "support/stored_trials.h"
 
 namespace explora {
 namespace {
+
+using testing::trial_digests;
 
 namespace fs = std::filesystem;
 
@@ -30,13 +33,6 @@ Output shell(const std::string& cmd) { return explora::testing::run_shell(cmd); 
 std::string read(const fs::path& p) {
   std::ifstream in(p);
   return std::string((std::istreambuf_iterator<char>(in)), {});
-}
-
-std::map<std::string, std::string> digests(const fs::path& path) {
-  auto store = Store::open(path.string(), OpenMode::kReadOnly);
-  std::map<std::string, std::string> out;
-  for (const StoredTrial& t : store->trials()) out[t.trial_id] = t.status + ":" + store->content_digest(t.trial_id);
-  return out;
 }
 
 const std::string kScript = std::string(EXPLORA_SOURCE_DIR) + "/tools/slurm/local-slurm.sh";
@@ -108,9 +104,9 @@ TEST(Slurm, AnArrayJobAndItsMergeJobRecordWhatOneMachineRecords) {
 
   const Output local = shell(explora + " campaign run " + campaign.string() + " --db " + (dir / "local.db").string());
   ASSERT_EQ(local.status, 0) << local.text;
-  const auto expected = digests(dir / "local.db");
+  const auto expected = trial_digests(dir / "local.db");
   ASSERT_EQ(expected.size(), 4u);
-  EXPECT_EQ(digests(out / "campaign.db"), expected);
+  EXPECT_EQ(trial_digests(out / "campaign.db"), expected);
   slurm.stop();
   fs::remove_all(dir);
 }

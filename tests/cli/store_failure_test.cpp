@@ -13,7 +13,7 @@
 #include <filesystem>
 #include <string>
 
-#include "shell.h"
+#include "support/shell.h"
 
 namespace {
 

@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "cli/shell.h"
+#include "support/shell.h"
 #include "render/tiny_trial.h"
 
 namespace {

@@ -7,19 +7,14 @@
 #include "explora/slam/ekf.h"
 #include "explora/store.h"
 #include "explora/trial.h"
+#include "support/files.h"
 
 namespace explora {
 namespace {
 
-namespace fs = std::filesystem;
+using testing::temp_db;
 
-fs::path temp_db(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("explora_association_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const fs::path p = dir / name;
-  fs::remove(p);
-  return p;
-}
+namespace fs = std::filesystem;
 
 TrialConfig ekf(int robots) {
   TrialConfig c;

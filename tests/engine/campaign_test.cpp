@@ -199,7 +199,7 @@ TEST_F(CampaignTest, PathsAreRelativeToTheCampaignFile) {
   EXPECT_EQ(specs[1].config.simulation.max_steps, 33);
 }
 
-struct BadCase {
+struct CampaignBadCase {
   const char* text;
   int line;
   int column;
@@ -208,7 +208,7 @@ struct BadCase {
 };
 
 TEST_F(CampaignTest, BadFilesGivePreciseErrors) {
-  const BadCase cases[] = {
+  const CampaignBadCase cases[] = {
       {"name: b\nscenarios: [small]\nplaners: [nearest-frontier]\n", 3, 1, "planers", "unknown key"},
       {"scenarios: [small]\n", 1, 1, "name", "is required"},
       {"name: b\n", 1, 1, "scenarios", "is required"},
@@ -226,7 +226,7 @@ TEST_F(CampaignTest, BadFilesGivePreciseErrors) {
       {"name: b\nscenarios: [small]\nsweep:\n  simulation.max_steps: 5\n", 4, 25, "sweep.simulation.max_steps", "non-empty list"},
       {"name: b\nscenarios: [small]\nconfig: missing.yaml\n", 3, 9, "config", "no such file"},
   };
-  for (const BadCase& c : cases) {
+  for (const CampaignBadCase& c : cases) {
     try {
       expand_text(c.text);
       ADD_FAILURE() << "accepted:\n" << c.text;

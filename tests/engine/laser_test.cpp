@@ -5,16 +5,12 @@
 #include <cmath>
 
 #include "explora/world.h"
+#include "support/worlds.h"
 
 namespace explora {
 namespace {
 
-Scenario box_scenario(double w, double h) {
-  Scenario s;
-  s.bounds = {0.0, 0.0, w, h};
-  s.walls = {{{0, 0}, {w, 0}}, {{w, 0}, {w, h}}, {{w, h}, {0, h}}, {{0, h}, {0, 0}}};
-  return s;
-}
+using testing::box_scenario;
 
 TEST(Laser, BeamAnglesAreEvenlySpacedInclusive) {
   LaserConfig c;

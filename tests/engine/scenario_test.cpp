@@ -379,7 +379,7 @@ TEST(Scenario, SyntaxErrorsAreLocated) {
   }
 }
 
-struct BadCase {
+struct ScenarioBadCase {
   const char* what;      // label
   std::string yaml;
   int line;
@@ -396,7 +396,7 @@ std::string with_robots(const std::string& head, const std::string& starts) {
 const char* const kHead = "name: t\nbounds: [0, 0, 10, 10]\nwalls:\n  - [0, 0, 10, 0]\n";
 
 TEST(Scenario, EveryRuleIsReportedWithItsLocation) {
-  const std::vector<BadCase> cases = {
+  const std::vector<ScenarioBadCase> cases = {
       {"unknown top-level key", std::string("colour: red\n") + kMinimal, 1, 1, "colour", "red", "unknown key"},
       {"unknown nested key", std::string(kHead) + "robots:\n  speed: 2\n  starts: [[5, 5, 0]]\n", 6, 3,
        "robots.speed", "2", "unknown key"},
@@ -463,7 +463,7 @@ TEST(Scenario, EveryRuleIsReportedWithItsLocation) {
       {"ros map file missing", std::string(kMinimal) + "map: building.yaml\n", 8, 6, "map", "building.yaml",
        "cannot read the map file"},
   };
-  for (const BadCase& c : cases) {
+  for (const ScenarioBadCase& c : cases) {
     SCOPED_TRACE(c.what);
     try {
       parse_scenario(c.yaml, "case.yaml");

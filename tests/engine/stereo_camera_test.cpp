@@ -7,16 +7,12 @@
 
 #include "explora/scenario.h"
 #include "explora/world.h"
+#include "support/worlds.h"
 
 namespace explora {
 namespace {
 
-Scenario box_scenario(double w, double h) {
-  Scenario s;
-  s.bounds = {0.0, 0.0, w, h};
-  s.walls = {{{0, 0}, {w, 0}}, {{w, 0}, {w, h}}, {{w, h}, {0, h}}, {{0, h}, {0, 0}}};
-  return s;
-}
+using testing::box_scenario;
 
 // world position of a point given in the camera frame of a robot at `pose`
 Eigen::Vector3d camera_to_world(const Pose2& pose, const CameraConfig& c, const Eigen::Vector3d& cam) {

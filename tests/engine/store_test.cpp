@@ -183,7 +183,7 @@ void expect_trial_read_back(const Store& store, const std::string& id) {
   ASSERT_EQ(robots.size(), std::size_t(kSteps * kRobots));
   for (std::size_t i = 0; i < robots.size(); ++i) {
     const int step = 1 + int(i) / kRobots, robot = int(i) % kRobots;
-    SCOPED_TRACE(testing::Message() << "step " << step << " robot " << robot);
+    SCOPED_TRACE(::testing::Message() << "step " << step << " robot " << robot);
     ASSERT_EQ(robots[i].step, step);
     ASSERT_EQ(robots[i].robot, robot);
     const RobotStepRecord want = make_robot(step, robot);

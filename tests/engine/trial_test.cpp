@@ -6,19 +6,14 @@
 #include <filesystem>
 
 #include "explora/store.h"
+#include "support/files.h"
 
 namespace explora {
 namespace {
 
-namespace fs = std::filesystem;
+using testing::temp_db;
 
-fs::path temp_db(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("explora_trial_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const fs::path p = dir / name;
-  fs::remove(p);
-  return p;
-}
+namespace fs = std::filesystem;
 
 TrialConfig small_config(int robots, std::uint64_t seed) {
   TrialConfig c;

@@ -5,21 +5,13 @@
 #include <cmath>
 
 #include "explora/rng.h"
+#include "support/worlds.h"
 
 namespace explora {
 namespace {
 
-std::vector<Segment> box_walls(double x0, double y0, double x1, double y1) {
-  return {{{x0, y0}, {x1, y0}}, {{x1, y0}, {x1, y1}}, {{x1, y1}, {x0, y1}}, {{x0, y1}, {x0, y0}}};
-}
-
-Scenario box_scenario(double w, double h) {
-  Scenario s;
-  s.name = "box";
-  s.bounds = {0.0, 0.0, w, h};
-  s.walls = box_walls(0.0, 0.0, w, h);
-  return s;
-}
+using testing::box_scenario;
+using testing::box_walls;
 
 // the nearest hit over every segment, the reference the bucket walk must reproduce
 double brute_force_ray(const std::vector<Segment>& segs, const Eigen::Vector2d& o, double angle, double max_range) {

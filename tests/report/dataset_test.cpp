@@ -12,9 +12,12 @@
 #include "explora/error.h"
 #include "explora/store.h"
 #include "support/raw_sql.h"
+#include "support/files.h"
 
 namespace explora::report {
 namespace {
+
+using testing::TempDir;
 
 namespace fs = std::filesystem;
 using Path = std::vector<std::pair<double, double>>;
@@ -38,12 +41,6 @@ TEST(Overlap, RobotsCrossingHalfway) {
   EXPECT_DOUBLE_EQ(overlap_fraction({a, far}, 6.0), 0.0);
   EXPECT_TRUE(std::isnan(overlap_fraction({a}, 6.0)));  // one robot: no overlap to speak of
 }
-
-struct TempDir {
-  fs::path path = fs::temp_directory_path() / ("explora_dataset_" + std::to_string(::getpid()));
-  TempDir() { fs::create_directories(path); }
-  ~TempDir() { fs::remove_all(path); }
-};
 
 void record(Store& store, const std::string& id, const std::string& status, const std::vector<double>& explored,
             bool finish = true) {
@@ -82,7 +79,7 @@ void record(Store& store, const std::string& id, const std::string& status, cons
 }
 
 TEST(Dataset, ReadsMetricsThresholdsAndOverlapFromStores) {
-  TempDir dir;
+  const TempDir dir("explora_dataset");
   const std::string db1 = (dir.path / "one.db").string(), db2 = (dir.path / "two.db").string();
   {
     auto store = Store::open(db1, OpenMode::kReadWrite);
@@ -137,7 +134,7 @@ TEST(Dataset, ReadsMetricsThresholdsAndOverlapFromStores) {
 }
 
 TEST(Dataset, RefusesAFileThatIsNotAStore) {
-  TempDir dir;
+  const TempDir dir("explora_dataset");
   const fs::path bogus = dir.path / "bogus.db";
   { std::ofstream(bogus) << "not sqlite"; }
   EXPECT_THROW(load_dataset({bogus.string()}), InputError);

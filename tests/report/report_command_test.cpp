@@ -9,31 +9,20 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "support/files.h"
+#include "support/shell.h"
+
 namespace {
 
+using explora::testing::shell;
+using explora::testing::TempDir;
+
 namespace fs = std::filesystem;
-
-int shell(const std::string& command, std::string* output = nullptr) {
-  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return -1;
-  char buffer[4096];
-  std::string out;
-  while (std::fgets(buffer, sizeof buffer, pipe)) out += buffer;
-  const int status = ::pclose(pipe);
-  if (output) *output = out;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-struct TempDir {
-  fs::path path = fs::temp_directory_path() / ("explora_report_cli_" + std::to_string(::getpid()));
-  TempDir() { fs::create_directories(path); }
-  ~TempDir() { fs::remove_all(path); }
-};
 
 const std::string kExplora = EXPLORA_BINARY;
 
 TEST(ReportCommand, WritesHtmlPdfAndJson) {
-  TempDir dir;
+  const TempDir dir("explora_report_cli");
   const std::string db = (dir.path / "c.db").string();
   for (int seed : {1, 2}) {
     std::string out;
@@ -57,7 +46,7 @@ TEST(ReportCommand, WritesHtmlPdfAndJson) {
 }
 
 TEST(ReportCommand, LinksAViewerPagePerRepresentativeTrialUnlessToldNot) {
-  TempDir dir;
+  const TempDir dir("explora_report_cli");
   const std::string db = (dir.path / "v.db").string();
   for (const char* planner : {"nearest-frontier", "reactive"}) {
     std::string out;
@@ -88,7 +77,7 @@ TEST(ReportCommand, LinksAViewerPagePerRepresentativeTrialUnlessToldNot) {
 }
 
 TEST(ReportCommand, BadInputExitsWithTwoNamingTheFile) {
-  TempDir dir;
+  const TempDir dir("explora_report_cli");
   const fs::path bogus = dir.path / "notes.db";
   { std::ofstream(bogus) << "this is not a database"; }
   std::string out;

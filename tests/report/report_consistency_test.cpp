@@ -20,29 +20,18 @@
 #include "explora/report/format.h"
 #include "explora/report/report.h"
 #include "explora/report/tables.h"
+#include "support/files.h"
+#include "support/shell.h"
 
 namespace explora::report {
 namespace {
 
+using testing::read_file;
+using testing::shell;
+
 namespace fs = std::filesystem;
 
-const std::vector<int> kSeeds = {1, 2, 3};
-
-int shell(const std::string& command, std::string* output) {
-  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return -1;
-  char buffer[4096];
-  while (std::fgets(buffer, sizeof buffer, pipe)) *output += buffer;
-  const int status = ::pclose(pipe);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+const std::vector<int> kEkfSeeds = {1, 2, 3};
 
 void run_trial(const std::string& db, const std::string& slam, int seed, const std::string& extra = "") {
   const std::string cmd = std::string(EXPLORA_BINARY) + " run small --robots 1 --slam " + slam + " --seed " +
@@ -52,10 +41,10 @@ void run_trial(const std::string& db, const std::string& slam, int seed, const s
 }
 
 // a read-only connection to a store, opened once: the NEES check runs a query per time
-class Sql {
+class StoreQuery {
  public:
-  explicit Sql(const std::string& path) { EXPECT_EQ(sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK); }
-  ~Sql() { sqlite3_close(db_); }
+  explicit StoreQuery(const std::string& path) { EXPECT_EQ(sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK); }
+  ~StoreQuery() { sqlite3_close(db_); }
   // one row of doubles (NaN for NULL) of a query, ?1 = slam, ?2 = time
   std::vector<double> row(const std::string& sql, const std::string& slam, double time = 0) {
     sqlite3_stmt* s = nullptr;
@@ -77,7 +66,7 @@ class Sql {
 // COUNT and AVG of a metrics_json value over the finished trials of one back end
 std::vector<double> metric_sql(const std::string& db, const std::string& metric, const std::string& slam) {
   const std::string v = "json_extract(metrics_json, '$." + metric + "')";
-  return Sql(db).row("SELECT COUNT(" + v + "), AVG(" + v + ") FROM trials WHERE status = 'finished' AND slam = ?1", slam);
+  return StoreQuery(db).row("SELECT COUNT(" + v + "), AVG(" + v + ") FROM trials WHERE status = 'finished' AND slam = ?1", slam);
 }
 
 // at time ?2, per finished trial of back end ?1 still running (its last NEES step at or after
@@ -105,7 +94,7 @@ class ReportConsistencyTest : public ::testing::Test {
     fs::remove_all(root_);
     fs::create_directories(root_);
     db_ = (root_ / "ekf.db").string();
-    for (int seed : kSeeds) run_trial(db_, "ekf", seed);
+    for (int seed : kEkfSeeds) run_trial(db_, "ekf", seed);
     run_trial(db_, "none", 1);
     capped_db_ = (root_ / "capped.db").string();
     run_trial(capped_db_, "ekf", 1, "--set slam.ekf.max_landmarks=5");
@@ -117,7 +106,7 @@ class ReportConsistencyTest : public ::testing::Test {
     PictureOptions pictures;
     pictures.thumbnails = pictures.video = false;  // not what this test reads
     write_report(*report_, dir_.string(), pictures);
-    json_ = nlohmann::json::parse(read(dir_ / "report.json"));
+    json_ = nlohmann::json::parse(read_file(dir_ / "report.json"));
     options.databases = {capped_db_};
     capped_ = new Report(build_report(options));
   }
@@ -148,7 +137,7 @@ TEST_F(ReportConsistencyTest, NeesOverTimeIsTheMeanOfTheStepsSqlFindsWithItsBand
   const auto& nees = group_of(json_, "ekf")["nees_over_time"];
   ASSERT_GE(nees["time_s"].size(), 10u);
   int full = 0;
-  Sql store(db_);
+  StoreQuery store(db_);
   for (std::size_t k = 0; k < nees["time_s"].size(); ++k) {
     const double t = nees["time_s"][k].get<double>();
     const std::vector<double> sql = store.row(kNeesAt, "ekf", t);
@@ -159,8 +148,8 @@ TEST_F(ReportConsistencyTest, NeesOverTimeIsTheMeanOfTheStepsSqlFindsWithItsBand
     const Interval band = nees_band(count);
     EXPECT_DOUBLE_EQ(number(nees["low"][k]), band.low);
     EXPECT_DOUBLE_EQ(number(nees["high"][k]), band.high);
-    EXPECT_LE(count, static_cast<int>(kSeeds.size()));  // one robot per trial
-    full += count == static_cast<int>(kSeeds.size());
+    EXPECT_LE(count, static_cast<int>(kEkfSeeds.size()));  // one robot per trial
+    full += count == static_cast<int>(kEkfSeeds.size());
   }
   EXPECT_GT(full, 0);  // early on every trial is running
   // SLAM none has no NEES: nothing over time, and no chart
@@ -241,13 +230,13 @@ TEST_F(ReportConsistencyTest, TableStatesTheBoundsAndShowsTheTrialsMetrics) {
                                      std::pair{"assoc. recall", "association_recall"},
                                      std::pair{"NEES in [0.216, 9.35] (consistent: 95%)", "nees_in_bounds_fraction"}}) {
     const std::vector<double> sql = metric_sql(db_, metric, "ekf");
-    EXPECT_EQ(sql[0], static_cast<double>(kSeeds.size())) << metric;
+    EXPECT_EQ(sql[0], static_cast<double>(kEkfSeeds.size())) << metric;
     EXPECT_EQ(row[column(t, name)], format_value(sql[1], metric_info(metric))) << metric;
   }
   EXPECT_EQ(row[column(t, "NEES mean (consistent: 3)")],
             format_number(metric_sql(db_, "nees_mean", "ekf")[1], metric_info("nees_mean")));
 
-  const std::string html = read(dir_ / "index.html");
+  const std::string html = read_file(dir_ / "index.html");
   EXPECT_NE(html.find("<h2 id=\"consistency\">"), std::string::npos);
   EXPECT_NE(html.find("<th>NEES in [0.216, 9.35] (consistent: 95%)</th>"), std::string::npos);
   bool pdf_page = false;
@@ -276,7 +265,7 @@ TEST_F(ReportConsistencyTest, JsonCarriesPrecisionAndRecallOfTheTrials) {
     EXPECT_NEAR(number(m["mean"]), sql[1], 1e-12 * std::max(1.0, std::fabs(sql[1]))) << metric;
   }
   // precision and recall are fractions of real matches: defined for every EKF trial here
-  EXPECT_EQ(group_of(json_, "ekf")["metrics"]["association_precision"]["n"], kSeeds.size());
+  EXPECT_EQ(group_of(json_, "ekf")["metrics"]["association_precision"]["n"], kEkfSeeds.size());
   const auto& none = group_of(json_, "none")["metrics"]["association_precision"];
   EXPECT_EQ(none["n"].get<double>(), metric_sql(db_, "association_precision", "none")[0]);
 }

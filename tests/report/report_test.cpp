@@ -20,33 +20,20 @@
 #include "explora/render/video.h"
 #include "explora/store.h"
 #include "support/raw_sql.h"
+#include "support/files.h"
+#include "support/shell.h"
 
 namespace explora::report {
 namespace {
+
+using testing::read_file;
+using testing::shell;
 
 namespace fs = std::filesystem;
 
 const std::vector<std::string> kPlanners = {"nearest-frontier", "market"};
 const std::vector<int> kTeams = {1, 2};
 const std::vector<int> kSeeds = {1, 2, 3};
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-int shell(const std::string& command, std::string* output = nullptr) {
-  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return -1;
-  char buffer[4096];
-  std::string out;
-  while (std::fgets(buffer, sizeof buffer, pipe)) out += buffer;
-  const int status = ::pclose(pipe);
-  if (output) *output = out;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
 
 std::string strip_spaces(const std::string& s) {
   std::string out;
@@ -125,7 +112,7 @@ class ReportTest : public ::testing::Test {
     report_ = new Report(build_report(options));
     dir_ = root_ / "out";
     write_report(*report_, dir_.string());
-    json_ = nlohmann::json::parse(read(dir_ / "report.json"));
+    json_ = nlohmann::json::parse(read_file(dir_ / "report.json"));
   }
   static void TearDownTestSuite() {
     delete report_;
@@ -258,7 +245,7 @@ TEST_F(ReportTest, ComparisonsUseTheGroupMeansAndHolm) {
   std::map<std::tuple<std::string, int>, double> mean_time;
   for (const auto& g : json_["groups"])
     mean_time[{g["planner"].get<std::string>(), g["robots"].get<int>()}] = json_number(g["metrics"]["exploration_time_s"]["mean"]);
-  const std::string html = read(dir_ / "index.html");
+  const std::string html = read_file(dir_ / "index.html");
   for (const auto& c : json_["comparisons"]) {
     EXPECT_GE(c["p_holm"].get<double>(), c["p"].get<double>());
     EXPECT_LE(c["p_holm"].get<double>(), 1.0);
@@ -282,7 +269,7 @@ TEST_F(ReportTest, ComparisonsUseTheGroupMeansAndHolm) {
 }
 
 TEST_F(ReportTest, HtmlIsOfflineEscapedAndItsAssetsExist) {
-  const std::string html = read(dir_ / "index.html");
+  const std::string html = read_file(dir_ / "index.html");
   EXPECT_EQ(html.find("<script"), std::string::npos);
   EXPECT_NE(html.find("Nightly &lt;campaign&gt; &amp; &quot;friends&quot;"), std::string::npos);
   EXPECT_EQ(html.find("<campaign>"), std::string::npos);
@@ -379,7 +366,7 @@ TEST_F(ReportTest, PdfHasTheExpectedPagesAndText) {
   const fs::path txt = root_ / "report.txt";
   std::string out;
   ASSERT_EQ(shell("pdftotext " + (dir_ / "report.pdf").string() + " " + txt.string(), &out), 0) << out;
-  const std::string text = read(txt);
+  const std::string text = read_file(txt);
   std::vector<std::string> pages;
   std::size_t start = 0;
   for (std::size_t ff = text.find('\f'); ff != std::string::npos; ff = text.find('\f', start)) {
@@ -451,7 +438,7 @@ TEST_F(ReportTest, BaselineFlagsOnlyWhatChangedBeyondItsInterval) {
   PictureOptions no_pictures;
   no_pictures.thumbnails = no_pictures.video = false;
   write_report(r, out.string(), no_pictures);
-  const auto j = nlohmann::json::parse(read(out / "report.json"));
+  const auto j = nlohmann::json::parse(read_file(out / "report.json"));
   bool flagged = false;
   for (const auto& c : j["baseline"]["changes"]) {
     if (c["metric"] == "exploration_time_s" && c["planner"] == "nearest-frontier" && c["robots"] == 1) {
@@ -461,7 +448,7 @@ TEST_F(ReportTest, BaselineFlagsOnlyWhatChangedBeyondItsInterval) {
   }
   EXPECT_TRUE(flagged);
   EXPECT_EQ(j["baseline"]["only_current"].size(), kPlanners.size() * kTeams.size() - 1);
-  EXPECT_NE(read(out / "index.html").find("CHANGED, better"), std::string::npos);
+  EXPECT_NE(read_file(out / "index.html").find("CHANGED, better"), std::string::npos);
 }
 
 }  // namespace

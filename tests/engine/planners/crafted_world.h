@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -17,6 +19,31 @@
 #include "explora/trial.h"
 
 namespace explora::testing {
+
+// known free inside [0, w) x [0, h) m with a wall ring; cells with x >= unknown_x unknown
+inline OccupancyGrid walled_grid(double w, double h, double unknown_x) {
+  GridGeometry g;
+  g.resolution = 0.1;
+  g.width = static_cast<int>(std::lround(w / 0.1));
+  g.height = static_cast<int>(std::lround(h / 0.1));
+  OccupancyGrid grid(g, GridConfig{});
+  for (int y = 0; y < g.height; ++y)
+    for (int x = 0; x < g.width; ++x) {
+      const bool ring = x == 0 || y == 0 || x == g.width - 1 || y == g.height - 1;
+      grid.set_state(g.index(x, y), g.cell_center(x, y).x() >= unknown_x ? CellState::kUnknown
+                                    : ring                                ? CellState::kOccupied
+                                                                          : CellState::kFree);
+    }
+  return grid;
+}
+
+inline void wall(OccupancyGrid& grid, double x0, double y0, double x1, double y1) {
+  const GridGeometry& g = grid.geometry();
+  // a wall up to the grid's edge ends in its last row (y1 = 4.0 m is row 40 of 40 rows)
+  for (int y = g.world_to_cell_y(y0); y <= std::min(g.world_to_cell_y(y1), g.height - 1); ++y)
+    for (int x = g.world_to_cell_x(x0); x <= std::min(g.world_to_cell_x(x1), g.width - 1); ++x)
+      grid.set_state(g.index(x, y), CellState::kOccupied);
+}
 
 inline GridGeometry crafted_geometry() { return GridGeometry{0.0, 0.0, 0.1, 300, 120}; }
 

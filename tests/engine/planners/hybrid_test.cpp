@@ -19,30 +19,8 @@
 namespace explora {
 namespace {
 
-// known free inside [0, w) x [0, h) m with a wall ring; cells with x >= unknown_x unknown
-OccupancyGrid walled_grid(double w, double h, double unknown_x) {
-  GridGeometry g;
-  g.resolution = 0.1;
-  g.width = static_cast<int>(std::lround(w / 0.1));
-  g.height = static_cast<int>(std::lround(h / 0.1));
-  OccupancyGrid grid(g, GridConfig{});
-  for (int y = 0; y < g.height; ++y)
-    for (int x = 0; x < g.width; ++x) {
-      const bool ring = x == 0 || y == 0 || x == g.width - 1 || y == g.height - 1;
-      grid.set_state(g.index(x, y), g.cell_center(x, y).x() >= unknown_x ? CellState::kUnknown
-                                    : ring                                ? CellState::kOccupied
-                                                                          : CellState::kFree);
-    }
-  return grid;
-}
-
-void wall(OccupancyGrid& grid, double x0, double y0, double x1, double y1) {
-  const GridGeometry& g = grid.geometry();
-  // a wall up to the grid's edge ends in its last row (y1 = 4.0 m is row 40 of 40 rows)
-  for (int y = g.world_to_cell_y(y0); y <= std::min(g.world_to_cell_y(y1), g.height - 1); ++y)
-    for (int x = g.world_to_cell_x(x0); x <= std::min(g.world_to_cell_x(x1), g.width - 1); ++x)
-      grid.set_state(g.index(x, y), CellState::kOccupied);
-}
+using testing::wall;
+using testing::walled_grid;
 
 // room A (x < 4 m) and room B joined by a 1 m door at y 1.5-2.5 m; unknown beyond x = 15 m
 OccupancyGrid two_rooms() {
@@ -52,7 +30,7 @@ OccupancyGrid two_rooms() {
   return grid;
 }
 
-struct Drive {
+struct HybridDrive {
   TrialConfig config;
   std::unique_ptr<Planner> planner;
   TeamEstimate estimate;
@@ -62,7 +40,7 @@ struct Drive {
   std::vector<Event> events;
   int k = 0;
 
-  explicit Drive(Pose2 start) {
+  explicit HybridDrive(Pose2 start) {
     config.planner.name = "hybrid";
     planner = make_planner(config);
     estimate.poses = {start};
@@ -108,7 +86,7 @@ TEST(SafeZone, StopsAtDilatedObstaclesNotAtUnknownCells) {
 
 TEST(Hybrid, FindsTheGatewayAtADoor) {
   const OccupancyGrid grid = two_rooms();
-  Drive drive({1.5, 2.0, 0.0});
+  HybridDrive drive({1.5, 2.0, 0.0});
   drive.step(grid);
   const Event* plan = drive.find("PLAN");
   ASSERT_NE(plan, nullptr);
@@ -131,7 +109,7 @@ TEST(Hybrid, FindsTheGatewayAtADoor) {
 
 TEST(Hybrid, ReturnsToPrecisePosesAboveTheHighThresholdUntilBelowTheLow) {
   const OccupancyGrid grid = walled_grid(12, 4, 10.0);
-  Drive drive({1.0, 2.0, 0.0});
+  HybridDrive drive({1.0, 2.0, 0.0});
   for (int i = 0; i < 40; ++i) drive.step(grid);  // well localised: precise poses along the way
   EXPECT_EQ(drive.directives[0].behaviour, "explore");
   const double x_before = drive.estimate.poses[0].x;

@@ -16,31 +16,10 @@
 namespace explora {
 namespace {
 
-// a hand-made known world: free inside [0, w) x [0, h) m with a wall ring, cells with x >= unknown_x unknown
-OccupancyGrid walled_grid(double w, double h, double unknown_x) {
-  GridGeometry g;
-  g.resolution = 0.1;
-  g.width = static_cast<int>(std::lround(w / 0.1));
-  g.height = static_cast<int>(std::lround(h / 0.1));
-  OccupancyGrid grid(g, GridConfig{});
-  for (int y = 0; y < g.height; ++y)
-    for (int x = 0; x < g.width; ++x) {
-      const Eigen::Vector2d c = g.cell_center(x, y);
-      const bool ring = x == 0 || y == 0 || x == g.width - 1 || y == g.height - 1;
-      grid.set_state(g.index(x, y), c.x() >= unknown_x ? CellState::kUnknown
-                                    : ring             ? CellState::kOccupied
-                                                       : CellState::kFree);
-    }
-  return grid;
-}
+using testing::wall;
+using testing::walled_grid;
 
-void wall(OccupancyGrid& grid, double x0, double y0, double x1, double y1) {
-  const GridGeometry& g = grid.geometry();
-  for (int y = g.world_to_cell_y(y0); y <= g.world_to_cell_y(y1); ++y)
-    for (int x = g.world_to_cell_x(x0); x <= g.world_to_cell_x(x1); ++x) grid.set_state(g.index(x, y), CellState::kOccupied);
-}
-
-struct Drive {
+struct ReactiveDrive {
   TrialConfig config;
   std::unique_ptr<Planner> planner;
   TeamEstimate estimate;
@@ -49,7 +28,7 @@ struct Drive {
   std::vector<ControlOutput> control;
   std::vector<Event> events;
 
-  Drive(const TrialConfig& c, Pose2 start) : config(c), planner(make_planner(c)), directives(1), control(1) {
+  ReactiveDrive(const TrialConfig& c, Pose2 start) : config(c), planner(make_planner(c)), directives(1), control(1) {
     estimate.poses = {start};
     estimate.pose_covariances = {Eigen::Matrix3d::Zero()};
   }
@@ -79,7 +58,7 @@ TEST(Reactive, EscapesAUShapedTrapThroughItsPlanner) {
   wall(grid, 5.95, 1.95, 6.05, 4.05);  // closed end
   TrialConfig c;
   c.planner.name = "reactive";
-  Drive drive(c, {4.8, 3.0, 0.0});
+  ReactiveDrive drive(c, {4.8, 3.0, 0.0});
   const GridGeometry& g = grid.geometry();
   bool trapped_inside = false, escaped = false;
   for (int k = 1; k <= 600 && !escaped; ++k) {
@@ -107,7 +86,7 @@ TEST(Reactive, ReturnsToPrecisePosesOnlyWhenIntegrated) {
     TrialConfig c;
     c.planner.name = "reactive";
     c.planner.settings<ReactiveConfig>().integrate_slam = integrate;
-    Drive drive(c, {2.0, 2.0, 0.0});
+    ReactiveDrive drive(c, {2.0, 2.0, 0.0});
     for (int k = 1; k <= 20; ++k) drive.step(grid, k);  // well localised: precise poses behind it
     drive.estimate.pose_covariances[0] = Eigen::Vector3d(0.01, 0.01, 0.001).asDiagonal();  // 0.28 m^2
     drive.step(grid, 21);

@@ -18,7 +18,7 @@ Eigen::Vector3d vec(const Pose2& p) { return {p.x, p.y, p.theta}; }
 Pose2 pose(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
 // central differences of a pose-valued function, wrapping the heading difference
-template <int Cols, class F> Eigen::Matrix<double, 3, Cols> numeric_jacobian(F f, const Eigen::Matrix<double, Cols, 1>& x) {
+template <int Cols, class F> Eigen::Matrix<double, 3, Cols> numeric_pose_jacobian(F f, const Eigen::Matrix<double, Cols, 1>& x) {
   constexpr double h = 1e-6;
   Eigen::Matrix<double, 3, Cols> j;
   for (int c = 0; c < Cols; ++c) {
@@ -43,8 +43,8 @@ TEST(EkfSlam, PredictionPropagatesWithTheMotionJacobians) {
   ekf.predict(0, b, noise);
 
   // F and G of the second step by numerical differentiation of apply_increment
-  const auto f = numeric_jacobian<3>([&](const Eigen::Vector3d& x) { return vec(apply_increment(pose(x), b)); }, vec(x1));
-  const auto g = numeric_jacobian<3>(
+  const auto f = numeric_pose_jacobian<3>([&](const Eigen::Vector3d& x) { return vec(apply_increment(pose(x), b)); }, vec(x1));
+  const auto g = numeric_pose_jacobian<3>(
       [&](const Eigen::Vector3d& u) { return vec(apply_increment(x1, {u.x(), u.y(), u.z()})); },
       Eigen::Vector3d(b.rot1, b.trans, b.rot2));
   const Eigen::Vector3d sd = odometry_noise_stddev(b, noise);
@@ -58,8 +58,8 @@ TEST(EkfSlam, PredictionPropagatesWithTheMotionJacobians) {
   const Pose2 x2 = ekf.pose(0);
   const Eigen::Matrix3d p2 = ekf.pose_covariance(0);
   ekf.predict_velocity(0, v, w, dt, m);
-  const auto fv = numeric_jacobian<3>([&](const Eigen::Vector3d& x) { return vec(unicycle_step(pose(x), v, w, dt)); }, vec(x2));
-  const auto gv = numeric_jacobian<2>([&](const Eigen::Vector2d& u) { return vec(unicycle_step(x2, u.x(), u.y(), dt)); },
+  const auto fv = numeric_pose_jacobian<3>([&](const Eigen::Vector3d& x) { return vec(unicycle_step(pose(x), v, w, dt)); }, vec(x2));
+  const auto gv = numeric_pose_jacobian<2>([&](const Eigen::Vector2d& u) { return vec(unicycle_step(x2, u.x(), u.y(), dt)); },
                                       Eigen::Vector2d(v, w));
   EXPECT_LT((ekf.pose_covariance(0) - (fv * p2 * fv.transpose() + gv * m * gv.transpose())).norm(), 1e-9);
 }

@@ -1,4 +1,4 @@
-// The CLI tests run commands as a user would: a shell command line, its exit status and its
+// Tests that run commands as a user would: a shell command line, its exit status and its
 // standard output and error together.
 #pragma once
 
@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdio>
 #include <string>
+#include <utility>
 
 namespace explora::testing {
 
@@ -24,6 +25,13 @@ inline CommandOutput run_shell(const std::string& command) {
   const int status = pclose(pipe);
   out.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return out;
+}
+
+/// The exit status of `command` (-1 when it did not exit normally); its output into `output`.
+inline int shell(const std::string& command, std::string* output = nullptr) {
+  CommandOutput out = run_shell(command);
+  if (output) *output = std::move(out.text);
+  return out.status;
 }
 
 }  // namespace explora::testing
