@@ -69,6 +69,9 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 add_library(explora_options INTERFACE)
 target_compile_options(explora_options INTERFACE
   -Wall -Wextra -Wpedantic -ffp-contract=off -fno-fast-math
+  # in a unity batch each .cpp is an included file, where g++ takes a class holding a type of the
+  # file's anonymous namespace for a header's mistake; it is not one here
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-subobject-linkage>
   $<$<BOOL:${EXPLORA_WARNINGS_AS_ERRORS}>:-Werror>)
 
 add_subdirectory(engine)

@@ -19,7 +19,13 @@ target_link_libraries(explora_engine
 target_compile_definitions(explora_engine PRIVATE
   EXPLORA_VERSION="${PROJECT_VERSION}"
   EXPLORA_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
-set_target_properties(explora_engine PROPERTIES OUTPUT_NAME explora_engine POSITION_INDEPENDENT_CODE ON)
+set_target_properties(explora_engine PROPERTIES OUTPUT_NAME explora_engine POSITION_INDEPENDENT_CODE ON
+  UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+# compiled alone: the two filters' instantiations are the longest files and build beside the
+# batches; the code version changes at every commit and would rebuild its batch
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/slam/joint_ekf.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/slam/particle_filter.cpp ${EXPLORA_CODE_VERSION_CPP}
+  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 # the headers most engine files parse (json reaches them through config.h, planner.h and metrics.h;
 # Eigen through geometry.h), parsed once (docs/benchmarks.md, "The build")
 target_precompile_headers(explora_engine PRIVATE <Eigen/Core> <Eigen/Cholesky> <nlohmann/json.hpp> <fmt/format.h>
@@ -35,5 +41,5 @@ if(EXPLORA_FUZZ)
   list(TRANSFORM EXPLORA_FUZZED_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/src/)
   # their own flags: the engine's precompiled header, built without them, does not fit
   set_source_files_properties(${EXPLORA_FUZZED_SOURCES}
-    PROPERTIES COMPILE_OPTIONS "${EXPLORA_FUZZ_COVERAGE}" SKIP_PRECOMPILE_HEADERS ON)
+    PROPERTIES COMPILE_OPTIONS "${EXPLORA_FUZZ_COVERAGE}" SKIP_PRECOMPILE_HEADERS ON SKIP_UNITY_BUILD_INCLUSION ON)
 endif()

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "explora/trial.h"
+#include "yaml_location.h"
 
 namespace explora {
 namespace {
@@ -23,18 +24,6 @@ constexpr const char* kKnownKeys[] = {"name", "scenarios", "planners", "slam", "
 // a seeds: {count: K} beyond this is surely a typo (and would expand into millions of trials)
 constexpr long long kMaxSeedCount = 100000;
 
-SourceLocation location_of(const YAML::Node& node, const std::string& source) {
-  const YAML::Mark mark = node.Mark();
-  if (mark.is_null()) return {source, 0, 0};
-  return {source, mark.line + 1, mark.column + 1};
-}
-
-std::string yaml_text(const YAML::Node& node) {
-  YAML::Emitter out;
-  out << YAML::Flow << node;
-  return out.c_str();
-}
-
 std::string read_text(const std::string& path, const SourceLocation& where, const std::string& key) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(where, key, path, "cannot read this file");
@@ -43,9 +32,9 @@ std::string read_text(const std::string& path, const SourceLocation& where, cons
   return ss.str();
 }
 
-class Parser {
+class CampaignParser {
  public:
-  Parser(std::string source, std::string base_dir) : source_(std::move(source)), base_dir_(std::move(base_dir)) {}
+  CampaignParser(std::string source, std::string base_dir) : source_(std::move(source)), base_dir_(std::move(base_dir)) {}
 
   Campaign parse(const std::string& text) {
     YAML::Node root;
@@ -223,7 +212,7 @@ class Parser {
 }  // namespace
 
 Campaign parse_campaign(const std::string& text, const std::string& path_for_errors, const std::string& base_dir) {
-  return Parser(path_for_errors, base_dir).parse(text);
+  return CampaignParser(path_for_errors, base_dir).parse(text);
 }
 
 Campaign load_campaign(const std::string& path) {

@@ -3,6 +3,7 @@
 #include "explora/config.h"
 
 #include "explora/scenario.h"
+#include "yaml_location.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -14,18 +15,6 @@
 
 namespace explora {
 namespace {
-
-SourceLocation location_of(const YAML::Node& node, const std::string& source) {
-  const YAML::Mark mark = node.Mark();
-  if (mark.is_null()) return {source, 0, 0};
-  return {source, mark.line + 1, mark.column + 1};
-}
-
-std::string yaml_text(const YAML::Node& node) {
-  YAML::Emitter out;
-  out << YAML::Flow << node;
-  return out.c_str();
-}
 
 std::string join_path(const std::string& prefix, const std::string& name) {
   return prefix.empty() ? name : prefix + "." + name;

@@ -1,6 +1,7 @@
 // Path following (reference 2.0): carrot in line of sight, Gaussian potentials on a small window
 // around the robot, unicycle law.
 #include "explora/controller.h"
+#include "unit_range.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +12,6 @@ namespace explora {
 
 namespace {
 
-constexpr auto kOccupied = static_cast<std::uint8_t>(CellState::kOccupied);
 
 // True when every cell of the Bresenham line after (x0, y0) up to (x1, y1) lies in the grid and
 // is not occupied; unknown cells do not block sight, nor does the robot's own cell.
@@ -25,7 +25,7 @@ bool line_of_sight(const OccupancyGrid& grid, int x0, int y0, int x1, int y1) {
     const int e2 = 2 * err;
     if (e2 >= dy) { err += dy; x += sx; }
     if (e2 <= dx) { err += dx; y += sy; }
-    if (!g.in_bounds(x, y) || st[g.index(x, y)] == kOccupied) return false;
+    if (!g.in_bounds(x, y) || st[g.index(x, y)] == kOccupiedCell) return false;
   }
   return true;
 }
@@ -44,12 +44,6 @@ const std::vector<double>& gaussian_table(double sigma_cells, int max_d2) {
 }
 
 // min-max normalisation to [0, 1]; a constant field becomes all 0
-void normalise(std::vector<double>& f) {
-  const auto [lo, hi] = std::minmax_element(f.begin(), f.end());
-  const double min = *lo, range = *hi - *lo;
-  for (double& v : f) v = range > 0.0 ? (v - min) / range : 0.0;
-}
-
 }  // namespace
 
 void ControllerConfig::validate(Validator& check) const {
@@ -130,7 +124,7 @@ ControlOutput steer_to(const OccupancyGrid& grid, const Pose2& pose, const Eigen
   const int oy0 = std::max(0, ry - reach), oy1 = std::min(g.height - 1, ry + reach);
   for (int oy = oy0; oy <= oy1; ++oy) {
     for (int ox = ox0; ox <= ox1; ++ox) {
-      if (st[g.index(ox, oy)] != kOccupied) continue;
+      if (st[g.index(ox, oy)] != kOccupiedCell) continue;
       for (int j = 0; j < side; ++j) {
         const int ddy = ry - half + j - oy;
         for (int i = 0; i < side; ++i) {
@@ -156,8 +150,8 @@ ControlOutput steer_to(const OccupancyGrid& grid, const Pose2& pose, const Eigen
   }
   for (double& v : pg) v = -std::exp(-(v - d2_min) / (2.0 * goal_sigma_cells * goal_sigma_cells));
 
-  normalise(po);
-  normalise(pg);
+  normalise_to_unit_range(po);
+  normalise_to_unit_range(pg);
   std::size_t arg_min = 0;
   for (std::size_t k = 0; k < p.size(); ++k) {
     p[k] = config.avoid_weight * po[k] + config.goal_weight * pg[k];

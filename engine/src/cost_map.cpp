@@ -10,11 +10,9 @@ namespace explora {
 
 namespace {
 
-constexpr auto kFree = static_cast<std::uint8_t>(CellState::kFree);
-constexpr auto kOccupied = static_cast<std::uint8_t>(CellState::kOccupied);
 
-constexpr std::array<int, 8> kDx = {1, -1, 0, 0, 1, -1, 1, -1};
-constexpr std::array<int, 8> kDy = {0, 0, 1, -1, 1, 1, -1, -1};
+constexpr std::array<int, 8> kMoveDx = {1, -1, 0, 0, 1, -1, 1, -1};
+constexpr std::array<int, 8> kMoveDy = {0, 0, 1, -1, 1, 1, -1, -1};
 
 // summed-area table: sum[(y + 1) * (w + 1) + (x + 1)] = sum of v over cells [0, x] x [0, y]
 template <class F> void build_sum(std::vector<std::int32_t>& sum, int w, int h, F value) {
@@ -52,7 +50,7 @@ void CostMap::compute_penalties(const OccupancyGrid& grid, const PathCostConfig&
   const std::uint8_t* pct = grid.percents().data();
   const std::uint8_t* st = grid.states().data();
   build_sum(percent_sum_, w, h, [pct](int c) { return static_cast<std::int32_t>(pct[c]); });
-  build_sum(occupied_sum_, w, h, [st](int c) { return static_cast<std::int32_t>(st[c] == kOccupied); });
+  build_sum(occupied_sum_, w, h, [st](int c) { return static_cast<std::int32_t>(st[c] == kOccupiedCell); });
 
   const int area = (2 * r + 1) * (2 * r + 1);
   const double weight = config.proximity_weight / area;
@@ -130,13 +128,13 @@ void CostMap::compute(const OccupancyGrid& grid, int start, const PathCostConfig
       }
       const int x = c % w, y = c / w;
       for (int k = 0; k < 8; ++k) {
-        const int dx = kDx[static_cast<std::size_t>(k)], dy = kDy[static_cast<std::size_t>(k)];
+        const int dx = kMoveDx[static_cast<std::size_t>(k)], dy = kMoveDy[static_cast<std::size_t>(k)];
         const int nx = x + dx, ny = y + dy;
         if (!g.in_bounds(nx, ny)) continue;
         const int m = ny * w + nx;
-        if (st[m] != kFree) continue;
+        if (st[m] != kFreeCell) continue;
         // no corner cutting between two blocked orthogonal neighbours
-        if (k >= 4 && st[y * w + nx] != kFree && st[ny * w + x] != kFree) continue;
+        if (k >= 4 && st[y * w + nx] != kFreeCell && st[ny * w + x] != kFreeCell) continue;
         const double nd = d + step[static_cast<std::size_t>(k)] + penalty_[static_cast<std::size_t>(m)];
         if (nd < cost_[static_cast<std::size_t>(m)]) {
           cost_[static_cast<std::size_t>(m)] = nd;

@@ -9,13 +9,9 @@ namespace explora {
 
 namespace {
 
-constexpr auto kUnknown = static_cast<std::uint8_t>(CellState::kUnknown);
-constexpr auto kFree = static_cast<std::uint8_t>(CellState::kFree);
-constexpr auto kOccupied = static_cast<std::uint8_t>(CellState::kOccupied);
-
 // neighbour order used everywhere here: increasing index offset
-constexpr std::array<int, 8> kDx = {-1, 0, 1, -1, 1, -1, 0, 1};
-constexpr std::array<int, 8> kDy = {-1, -1, -1, 0, 0, 1, 1, 1};
+constexpr std::array<int, 8> kNeighbourDx = {-1, 0, 1, -1, 1, -1, 0, 1};
+constexpr std::array<int, 8> kNeighbourDy = {-1, -1, -1, 0, 0, 1, 1, 1};
 
 }  // namespace
 
@@ -40,7 +36,7 @@ std::vector<int> find_frontier_cells(const GridGeometry& g, const std::vector<st
       out[x] = static_cast<std::uint8_t>(left | (1u << in[x]) | right);
     }
   }
-  static_assert(kUnknown == 0 && kFree == 1 && kOccupied == 2);
+  static_assert(kUnknownCell == 0 && kFreeCell == 1 && kOccupiedCell == 2);
   std::vector<int> out;
   for (int y = 0; y < h; ++y) {
     const std::uint8_t* mid = r + static_cast<std::ptrdiff_t>(y) * w;
@@ -48,7 +44,7 @@ std::vector<int> find_frontier_cells(const GridGeometry& g, const std::vector<st
     const std::uint8_t* above = y + 1 < h ? mid + w : nullptr;
     const std::uint8_t* st = s + static_cast<std::ptrdiff_t>(y) * w;
     for (int x = 0; x < w; ++x) {
-      if (st[x] != kFree) continue;
+      if (st[x] != kFreeCell) continue;
       const unsigned bits = mid[x] | (below ? below[x] : 0u) | (above ? above[x] : 0u);
       if ((bits & 1u) && !(bits & 4u)) out.push_back(y * w + x);
     }
@@ -83,9 +79,9 @@ std::vector<FrontierCluster> cluster_frontiers(const OccupancyGrid& grid, const 
       mark[static_cast<std::size_t>(c)] = 2;
       visit.push_back(c);
       const int x = g.cell_x(c), y = g.cell_y(c);
-      // pushed in reverse so the first neighbour in kDx/kDy order is visited first
+      // pushed in reverse so the first neighbour in kNeighbourDx/kNeighbourDy order is visited first
       for (int k = 7; k >= 0; --k) {
-        const int nx = x + kDx[static_cast<std::size_t>(k)], ny = y + kDy[static_cast<std::size_t>(k)];
+        const int nx = x + kNeighbourDx[static_cast<std::size_t>(k)], ny = y + kNeighbourDy[static_cast<std::size_t>(k)];
         if (!g.in_bounds(nx, ny)) continue;
         const int n = g.index(nx, ny);
         if (mark[static_cast<std::size_t>(n)] == 1) stack.push_back(n);

@@ -9,6 +9,7 @@
 #include "explora/error.h"
 #include "explora/scenario.h"
 #include "explora/slam.h"
+#include "explora/world.h"
 
 namespace explora {
 namespace {
@@ -18,7 +19,6 @@ constexpr double kMiB = 1024.0 * 1024.0;
 // scan and change marks), explored bookkeeping 2, and two planner cost maps of 24 each (cost 8,
 // parent 4, penalty 4, two summed-area tables 8)
 constexpr double kBytesPerCell = 1 + 10 + 2 + 2 * 24;
-constexpr double kBucketSize = 1.0;  // m, as the World's ray-casting index
 
 }  // namespace
 
@@ -45,7 +45,7 @@ MemoryEstimate estimate_trial_memory(const Scenario& scenario, const TrialConfig
 
   // the ray-casting buckets span the bounds, every wall and every landmark
   const Bounds extent = scenario.extent();
-  const double buckets = std::ceil(extent.width() / kBucketSize + 1) * std::ceil(extent.height() / kBucketSize + 1);
+  const double buckets = std::ceil(extent.width() / World::kBucketSize + 1) * std::ceil(extent.height() / World::kBucketSize + 1);
   e.index_bytes = 2 * 4 * buckets;  // CSR offsets of walls and of landmarks
 
   // the back end's own estimate, registered beside it (engine/src/slam/*.cpp)

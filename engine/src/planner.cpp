@@ -10,7 +10,7 @@
 namespace explora {
 namespace {
 
-detail::Registry<PlannerRegistration>& registry() {
+detail::Registry<PlannerRegistration>& planner_registry() {
   static detail::Registry<PlannerRegistration>* r = [] {
     auto* reg = new detail::Registry<PlannerRegistration>();
     for (auto& b : builtin_planners()) reg->add(std::move(b));
@@ -21,10 +21,10 @@ detail::Registry<PlannerRegistration>& registry() {
 
 }  // namespace
 
-SettingsList registered_strategy_settings() { return registry().settings(); }
+SettingsList registered_strategy_settings() { return planner_registry().settings(); }
 
 void PlannerConfig::validate(Validator& check) const {
-  check.one_of("name", name, registry().names());
+  check.one_of("name", name, planner_registry().names());
   check.gt("replanning_period", replanning_period, 0.0);
   check.ge("cluster_min_size", cluster_min_size, 1);
   check.ge("no_progress_time", no_progress_time, 0.0);
@@ -39,21 +39,21 @@ Event make_event(int step, int robot, std::string type, const nlohmann::json& da
 }
 
 void register_planner(PlannerRegistration registration) {
-  registry().add_checked(std::move(registration), detail::own_names(&PlannerConfig::strategies), "planner");
+  planner_registry().add_checked(std::move(registration), detail::own_names(&PlannerConfig::strategies), "planner");
 }
 
-std::vector<PlannerRegistration> planners() { return registry().all(); }
+std::vector<PlannerRegistration> planners() { return planner_registry().all(); }
 
 std::string planner_source_hash(const std::string& name) {
-  const std::optional<PlannerRegistration> r = registry().find(name);
+  const std::optional<PlannerRegistration> r = planner_registry().find(name);
   return r ? r->source_hash : std::string();
 }
 
 std::unique_ptr<Planner> make_planner(const TrialConfig& config) {
-  const std::optional<PlannerRegistration> r = registry().find(config.planner.name);
+  const std::optional<PlannerRegistration> r = planner_registry().find(config.planner.name);
   if (!r) {
     std::string names;
-    for (const auto& n : registry().names()) names += (names.empty() ? "" : ", ") + n;
+    for (const auto& n : planner_registry().names()) names += (names.empty() ? "" : ", ") + n;
     throw InputError({"configuration", 0, 0}, "planner.name", config.planner.name, "must be one of: " + names);
   }
   return r->factory(config);

@@ -29,11 +29,11 @@ namespace explora {
 namespace {
 
 // writes each field of a ReplayConfig into JSON
-struct JsonWriter {
+struct ReplayJsonWriter {
   nlohmann::ordered_json& out;
   template <class T> void field(const char* name, T& value, const char*, const char*) { out[name] = value; }
   template <class S> void section(const char* name, S& sub) {
-    JsonWriter w{out[name]};
+    ReplayJsonWriter w{out[name]};
     sub.visit(w);
   }
 };
@@ -146,7 +146,7 @@ void apply_replay_override(ReplayConfig& config, const std::string& assignment) 
 
 nlohmann::ordered_json replay_config_to_json(const ReplayConfig& config) {
   nlohmann::ordered_json j;
-  JsonWriter w{j};
+  ReplayJsonWriter w{j};
   const_cast<ReplayConfig&>(config).visit(w);
   return j;
 }

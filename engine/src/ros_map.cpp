@@ -142,7 +142,7 @@ GrayImage read_png(const std::string& bytes, const std::string& path, bool avera
   return image;
 }
 
-std::string value_text(const YAML::Node& node) {
+std::string ros_value_text(const YAML::Node& node) {
   if (!node.IsDefined() || node.IsNull()) return "";
   if (node.IsScalar()) return node.Scalar();
   YAML::Emitter out;
@@ -173,9 +173,9 @@ OccupancyMap load_ros_map(const std::string& yaml_path) {
     return m.line < 0 ? SourceLocation{yaml_path, 0, 0} : SourceLocation{yaml_path, m.line + 1, m.column + 1};
   };
   auto fail = [&](const YAML::Node& n, const std::string& key, const std::string& rule) -> void {
-    throw InputError(where(n), key, value_text(n), rule);
+    throw InputError(where(n), key, ros_value_text(n), rule);
   };
-  if (!root.IsMap()) throw InputError(where(root), "", value_text(root), "a map.yaml must be a YAML mapping");
+  if (!root.IsMap()) throw InputError(where(root), "", ros_value_text(root), "a map.yaml must be a YAML mapping");
   for (auto it = root.begin(); it != root.end(); ++it) {
     const std::string key = it->first.Scalar();
     static const char* const kAllowed[] = {"image", "resolution", "origin", "negate", "occupied_thresh", "free_thresh", "mode"};

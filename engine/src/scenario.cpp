@@ -67,9 +67,9 @@ std::string join(std::initializer_list<const char*> names) {
 }
 
 // walks the YAML tree; keeps the file name and turns rule breaks into located InputErrors
-class Parser {
+class ScenarioParser {
  public:
-  explicit Parser(std::string file) : file_(std::move(file)) {}
+  explicit ScenarioParser(std::string file) : file_(std::move(file)) {}
 
   [[noreturn]] void fail(const YAML::Node& at, const std::string& key, const std::string& rule) const {
     throw InputError(where(at.Mark()), key, value_text(at), rule);
@@ -208,7 +208,7 @@ std::vector<Landmark> generate_landmarks(const Scenario& s, const GenerateOption
   return landmarks;
 }
 
-void parse_landmarks(const Parser& parser, const YAML::Node& node, Scenario& s, const OccupancyMap* map) {
+void parse_landmarks(const ScenarioParser& parser, const YAML::Node& node, Scenario& s, const OccupancyMap* map) {
   parser.check_mapping(node, "landmarks", {"points", "generate"});
   const YAML::Node points = node["points"];
   const YAML::Node generate = node["generate"];
@@ -269,7 +269,7 @@ void parse_landmarks(const Parser& parser, const YAML::Node& node, Scenario& s, 
   }
 }
 
-void parse_robots(const Parser& parser, const YAML::Node& node, Scenario& s) {
+void parse_robots(const ScenarioParser& parser, const YAML::Node& node, Scenario& s) {
   parser.check_mapping(node, "robots",
                        {"starts", "placement", "max_distance", "min_separation", "min_visible_cells",
                         "min_landmarks_seen", "clearance"});
@@ -342,7 +342,7 @@ void parse_robots(const Parser& parser, const YAML::Node& node, Scenario& s) {
 // stores it) still finds a relative map: "# explora map base: DIR"
 constexpr const char* kMapBaseMarker = "# explora map base: ";
 
-OccupancyMap load_map(const Parser& parser, const YAML::Node& node, const std::string& base_dir) {
+OccupancyMap load_map(const ScenarioParser& parser, const YAML::Node& node, const std::string& base_dir) {
   const std::string name = parser.text(node, "map");
   if (name.empty()) parser.fail(node, "map", "must name a map.yaml file");
   std::filesystem::path path(name);
@@ -354,7 +354,7 @@ OccupancyMap load_map(const Parser& parser, const YAML::Node& node, const std::s
   return load_ros_map(path.lexically_normal().string());
 }
 
-Scenario parse_tree(const Parser& parser, const YAML::Node& root, Scenario s, const std::string& base_dir) {
+Scenario parse_tree(const ScenarioParser& parser, const YAML::Node& root, Scenario s, const std::string& base_dir) {
   if (!root.IsMap()) parser.fail(root, "", "a scenario must be a YAML mapping");
   parser.check_mapping(root, "", {"name", "bounds", "walls", "polygons", "landmarks", "robots", "defaults", "map"});
   const YAML::Mark top = root.Mark();
@@ -497,7 +497,7 @@ Bounds Scenario::extent() const {
 }
 
 Scenario parse_scenario(const std::string& text, const std::string& path_for_errors) {
-  const Parser parser(path_for_errors);
+  const ScenarioParser parser(path_for_errors);
   Scenario s;
   s.source_path = path_for_errors;
   s.content = text;

@@ -12,7 +12,7 @@ namespace {
 
 // built-ins are registered on first use, not by static initialisers (a static library would
 // drop those objects)
-detail::Registry<SlamRegistration>& registry() {
+detail::Registry<SlamRegistration>& backend_registry() {
   static detail::Registry<SlamRegistration>* r = [] {
     auto* reg = new detail::Registry<SlamRegistration>();
     reg->add(ground_truth_registration());
@@ -25,31 +25,31 @@ detail::Registry<SlamRegistration>& registry() {
 
 }  // namespace
 
-SettingsList registered_backend_settings() { return registry().settings(); }
+SettingsList registered_backend_settings() { return backend_registry().settings(); }
 
 void SlamConfig::validate(Validator& check) const {
-  check.one_of("backend", backend, registry().names());
+  check.one_of("backend", backend, backend_registry().names());
   backends.validate(check);
 }
 
 void register_slam_backend(SlamRegistration registration) {
-  registry().add_checked(std::move(registration), detail::own_names(&SlamConfig::backends), "slam");
+  backend_registry().add_checked(std::move(registration), detail::own_names(&SlamConfig::backends), "slam");
 }
 
-std::vector<SlamRegistration> slam_backends() { return registry().all(); }
+std::vector<SlamRegistration> slam_backends() { return backend_registry().all(); }
 
 std::unique_ptr<SlamBackend> make_slam_backend(const TrialConfig& config) {
-  const std::optional<SlamRegistration> r = registry().find(config.slam.backend);
+  const std::optional<SlamRegistration> r = backend_registry().find(config.slam.backend);
   if (!r) {
     std::string names;
-    for (const auto& n : registry().names()) names += (names.empty() ? "" : ", ") + n;
+    for (const auto& n : backend_registry().names()) names += (names.empty() ? "" : ", ") + n;
     throw InputError({"configuration", 0, 0}, "slam.backend", config.slam.backend, "must be one of: " + names);
   }
   return r->factory(config);
 }
 
 SlamMemory slam_memory_estimate(const TrialConfig& config, double scenario_landmarks) {
-  const std::optional<SlamRegistration> r = registry().find(config.slam.backend);
+  const std::optional<SlamRegistration> r = backend_registry().find(config.slam.backend);
   if (r && r->memory) return r->memory(config, scenario_landmarks);
   return {0.0, config.slam.backend + " state (not estimated)"};
 }

@@ -12,7 +12,6 @@
 namespace explora {
 namespace {
 
-constexpr double kBucketSize = 1.0;  // m; a few walls per bucket in building-like scenarios
 constexpr double kBucketEps = 1e-6;  // m; segments on a bucket edge go into both buckets
 
 // Liang-Barsky: narrows [t0, t1] of a + t d to the box; false when nothing is left.

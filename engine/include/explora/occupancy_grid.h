@@ -38,6 +38,10 @@ struct GridConfig {
 };
 
 enum class CellState : std::uint8_t { kUnknown = 0, kFree = 1, kOccupied = 2 };
+/// The raw values of CellState as the grid's state array holds them, for loops over that array.
+inline constexpr std::uint8_t kUnknownCell = static_cast<std::uint8_t>(CellState::kUnknown);
+inline constexpr std::uint8_t kFreeCell = static_cast<std::uint8_t>(CellState::kFree);
+inline constexpr std::uint8_t kOccupiedCell = static_cast<std::uint8_t>(CellState::kOccupied);
 
 class OccupancyGrid {
  public:

@@ -14,6 +14,9 @@ namespace explora {
 
 class World {
  public:
+  /// Side of the buckets of the ray-casting index; a few walls per bucket in building-like scenarios.
+  static constexpr double kBucketSize = 1.0;  // m
+
   /// Compiles the scenario at the given raster resolution (m/cell), with `margin` metres of
   /// raster beyond the scenario bounds.
   World(const Scenario& scenario, double resolution, double margin);

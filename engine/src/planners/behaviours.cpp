@@ -5,18 +5,13 @@
 #include <limits>
 
 #include "explora/planners/reactive.h"
+#include "unit_range.h"
 
 namespace explora {
 
 namespace {
 
 // min-max normalisation to [0, 1]; a constant field becomes all 0
-void normalise(std::vector<double>& f) {
-  const auto [lo, hi] = std::minmax_element(f.begin(), f.end());
-  const double min = *lo, range = *hi - *lo;
-  for (double& v : f) v = range > 0.0 ? (v - min) / range : 0.0;
-}
-
 }  // namespace
 
 void BehaviourField::reset(const GridGeometry& geometry, const Pose2& pose, int window_cells) {
@@ -30,7 +25,7 @@ void BehaviourField::reset(const GridGeometry& geometry, const Pose2& pose, int 
 }
 
 void BehaviourField::accumulate(double weight) {
-  normalise(field_);
+  normalise_to_unit_range(field_);
   for (std::size_t k = 0; k < total_.size(); ++k) total_[k] += weight * field_[k];
 }
 
