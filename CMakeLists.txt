@@ -9,6 +9,9 @@ option(EXPLORA_SANITIZE "Build everything with AddressSanitizer and UndefinedBeh
 option(EXPLORA_FUZZ "Also build the libFuzzer targets of fuzz/ (clang only)" OFF)
 option(EXPLORA_PYTHON "Build the Python module (python/, docs/python.md; needs pybind11-dev, python3-dev)" ON)
 
+# static and object libraries compile without waiting for the libraries they use (docs/benchmarks.md,
+# "The build"): only executables and shared objects need those built, to link
+set(CMAKE_OPTIMIZE_DEPENDENCIES ON)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)

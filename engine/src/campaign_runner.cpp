@@ -133,7 +133,10 @@ CampaignRunResult run_campaign(const std::vector<TrialSpec>& specs, const Campai
 
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(); };
   std::vector<std::thread> threads;
-  for (int i = 0; i < workers_left; ++i) threads.emplace_back(worker);
+  // the count is read before any worker starts: a worker that finds nothing to do lowers
+  // workers_left at once, and a loop reading it would start too few and wait for ever
+  const int workers = workers_left;
+  for (int i = 0; i < workers; ++i) threads.emplace_back(worker);
   {
     std::unique_lock lock(mutex);
     while (workers_left > 0) {

@@ -7,9 +7,13 @@
 #include <sqlite3.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <map>
 #include <set>
 
@@ -425,6 +429,26 @@ TEST_F(CampaignTest, ResumesAfterAStopAndAKilledProcessWithEachTrialOnce) {
   // the resumed store holds what an uninterrupted run records
   run(specs, db("whole.db"), 1);
   EXPECT_EQ(digests(db("r.db")), digests(db("whole.db")));
+}
+
+// Workers that find nothing to do (a stop already set) leave at once, while the others are still
+// being started; the runner once read the count of workers left as its start loop's bound, started
+// too few and waited for ever (about one run in 30 with 2 workers). A hang fails here after 20 s.
+TEST_F(CampaignTest, WorkersThatLeaveAtOnceDoNotKeepTheRunWaiting) {
+  const std::vector<TrialSpec> specs = expand_text(kTiny);
+  std::atomic<bool> stop{true};
+  for (int attempt = 0; attempt < 200; ++attempt) {
+    CampaignRunOptions o;
+    o.db_path = db("w.db");
+    o.jobs = 4;
+    o.stop = &stop;
+    auto done = std::async(std::launch::async, [&] { return run_campaign(specs, o).progress.finished; });
+    if (done.wait_for(std::chrono::seconds(20)) != std::future_status::ready) {
+      ADD_FAILURE() << "run_campaign still waiting after 20 s (attempt " << attempt << ")";
+      std::_Exit(1);  // the runner's thread cannot be joined
+    }
+    ASSERT_EQ(done.get(), 0);
+  }
 }
 
 TEST_F(CampaignTest, ATrialSkippedOnResumeThatAnotherBuildRecordedIsReported) {
