@@ -26,7 +26,12 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cpp
           -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_assets.cmake
   DEPENDS ${EXPLORA_VIEWER_ASSET_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/embed_assets.cmake
   COMMENT "Embedding the viewer page assets" VERBATIM)
-target_sources(explora_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cpp)
-target_include_directories(explora_render PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# an object library of its own, its object put into the render library: a library with a generated
+# source keeps the targets that use it waiting for it (CMAKE_OPTIMIZE_DEPENDENCIES)
+add_library(explora_viewer_assets OBJECT ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cpp)
+target_include_directories(explora_viewer_assets PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+set_target_properties(explora_viewer_assets PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # one long literal per asset, by design
-set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cpp PROPERTIES COMPILE_OPTIONS -Wno-overlength-strings)
+target_compile_options(explora_viewer_assets PRIVATE -Wno-overlength-strings)
+target_sources(explora_render PRIVATE $<TARGET_OBJECTS:explora_viewer_assets>)
+target_include_directories(explora_render PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
