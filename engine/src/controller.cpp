@@ -1,17 +1,17 @@
 // Path following (reference 2.0): carrot in line of sight, Gaussian potentials on a small window
 // around the robot, unicycle law.
 #include "explora/controller.h"
-#include "unit_range.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
 
+#include "unit_range.h"
+
 namespace explora {
 
 namespace {
-
 
 // True when every cell of the Bresenham line after (x0, y0) up to (x1, y1) lies in the grid and
 // is not occupied; unknown cells do not block sight, nor does the robot's own cell.
@@ -43,7 +43,6 @@ const std::vector<double>& gaussian_table(double sigma_cells, int max_d2) {
   return table;
 }
 
-// min-max normalisation to [0, 1]; a constant field becomes all 0
 }  // namespace
 
 void ControllerConfig::validate(Validator& check) const {

@@ -9,11 +9,6 @@
 
 namespace explora {
 
-namespace {
-
-// min-max normalisation to [0, 1]; a constant field becomes all 0
-}  // namespace
-
 void BehaviourField::reset(const GridGeometry& geometry, const Pose2& pose, int window_cells) {
   geometry_ = geometry;
   side_ = window_cells;
