@@ -71,7 +71,7 @@ TEST_P(TrialGolden, RecordsTheSameBitsInEveryBuild) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Small, TrialGolden,
-                         ::testing::Values(Golden{"none", "154eb35fdd00d93d"}, Golden{"ekf", "c14dc2d2f28d8dab"}),
+                         ::testing::Values(Golden{"none", "cd4c37eff6287d41"}, Golden{"ekf", "0d01bc58cda026f7"}),
                          [](const auto& info) { return std::string(info.param.slam); });
 
 }  // namespace

@@ -14,7 +14,8 @@
 // Beyond the reference (each recorded as an event): a local minimum in EXPLORE or ACT_LOC turns
 // to PLANNED toward the chosen leaf, and one in PLANNED replans at once; a badly localised robot
 // whose tree finds no precise pose worth going to plans as a well-localised one (it must not end
-// the team's exploration for want of precise poses).
+// the team's exploration for want of precise poses); an excursion that taught the grid nothing
+// before the robot became badly localised raises its thresholds (AdaptiveLocalisation).
 #include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -54,6 +55,8 @@ void HybridConfig::validate(Validator& check) const {
   check.require(threshold_high >= threshold_low, "threshold_high", Validator::str(threshold_high),
                 "must be >= threshold_low (" + Validator::str(threshold_low) + ")");
   check.ge("precise_clear_cells", precise_clear_cells, 1);
+  check.ge("threshold_growth", threshold_growth, 1.0);
+  check.ge("excursion_min_gain", excursion_min_gain, 0.0);
   check.ge("stall_time", stall_time, 0.0);
   check.ge("return_timeout", return_timeout, 0.0);
 }
@@ -102,7 +105,9 @@ class HybridPlanner final : public Planner {
   explicit HybridPlanner(const TrialConfig& config) : config_(config) {
     const HybridConfig& hc = config_.planner.settings<HybridConfig>();
     for (int r = 0; r < config.robots; ++r)
-      robots_.push_back(RobotState{State::kExplore, -1, -1000000, 0, true, {hc.threshold_low, hc.threshold_high}, {}, {}, {}, 0.0, false});
+      robots_.push_back(RobotState{State::kExplore, -1, -1000000, 0, true,
+                                   {hc.threshold_low, hc.threshold_high, hc.threshold_growth, min_gain_cells(hc, config)},
+                                   {}, {}, {}, 0.0, false});
   }
 
   bool finished() const override { return finished_; }
@@ -122,16 +127,24 @@ class HybridPlanner final : public Planner {
       const int cell = robot_cell(g, pose);
       if (s.precise.mask().empty()) s.precise.reset(g);
       const double disp = pose_dispersion(view.estimate->pose_covariances[r]);
-      s.precise.update(cell, disp, hc.threshold_low, hc.threshold_high, hc.precise_clear_cells);
-      if (s.localisation.update(disp)) {
+      const AdaptiveLocalisation::Change change = s.localisation.update(disp, grid.known_cells());
+      const double area_per_cell = g.resolution * g.resolution;
+      if (change == AdaptiveLocalisation::Change::kRaised) {
+        events.push_back(make_event(view.step, r, "THRESHOLDS_RAISED",
+                                    {{"dispersion", disp}, {"excursion_gain_m2", s.localisation.last_excursion_gain() * area_per_cell},
+                                     {"scale", s.localisation.scale()}, {"threshold_low", s.localisation.low()},
+                                     {"threshold_high", s.localisation.high()}}));
+      } else if (change != AdaptiveLocalisation::Change::kNone) {
         const bool badly = s.localisation.badly_localised();
-        events.push_back(make_event(view.step, r, "LOCALISATION",
-                          {{"badly_localised", badly}, {"dispersion", disp},
-                           {"threshold", badly ? hc.threshold_high : hc.threshold_low}}));
+        nlohmann::json data = {{"badly_localised", badly}, {"dispersion", disp},
+                               {"threshold", badly ? s.localisation.high() : s.localisation.low()}};
+        if (badly) data["excursion_gain_m2"] = s.localisation.last_excursion_gain() * area_per_cell;
+        events.push_back(make_event(view.step, r, "LOCALISATION", data));
         s.replan = true;
         s.badly_since = view.time;
         s.gave_up_return = false;
       }
+      s.precise.update(cell, disp, s.localisation.low(), s.localisation.high(), hc.precise_clear_cells);
       if (hc.return_timeout > 0.0 && s.localisation.badly_localised() && !s.gave_up_return &&
           view.time - s.badly_since >= hc.return_timeout) {
         events.push_back(make_event(view.step, r, "RETURN_GIVEN_UP", {{"dispersion", disp}, {"after_s", view.time - s.badly_since}}));
@@ -164,7 +177,7 @@ class HybridPlanner final : public Planner {
     int planned_step;  // step of the last tree
     int zero_plans;    // consecutive plans with root value 0
     bool replan;
-    LocalisationHysteresis localisation;
+    AdaptiveLocalisation localisation;
     PrecisePoseMap precise;
     StallWatch stall;
     std::vector<int> dropped;  // targets it stalled on: not chosen again
@@ -182,6 +195,11 @@ class HybridPlanner final : public Planner {
     int robots_in_zone = 0;  // gateways
     bool expanded = false;
   };
+
+  static int min_gain_cells(const HybridConfig& hc, const TrialConfig& config) {
+    const double cell_area = config.grid.resolution * config.grid.resolution;
+    return static_cast<int>(std::ceil(hc.excursion_min_gain / cell_area));
+  }
 
   static int robot_cell(const GridGeometry& g, const Pose2& pose) {
     return g.index(std::clamp(g.world_to_cell_x(pose.x), 0, g.width - 1),

@@ -22,6 +22,27 @@ bool LocalisationHysteresis::update(double dispersion) {
   return badly_ != before;
 }
 
+AdaptiveLocalisation::Change AdaptiveLocalisation::update(double dispersion, int known_cells) {
+  if (excursion_start_ < 0) excursion_start_ = known_cells;
+  if (!hysteresis_.update(dispersion)) return Change::kNone;
+  if (!hysteresis_.badly_localised()) {
+    excursion_start_ = known_cells;
+    return Change::kWell;
+  }
+  last_gain_ = known_cells - excursion_start_;
+  if (growth_ <= 1.0 || last_gain_ >= min_gain_cells_) return Change::kBadly;
+  // raise until the dispersion is under the high threshold again, so the excursion goes on
+  double low = hysteresis_.low(), high = hysteresis_.high();
+  do {
+    scale_ *= growth_;
+    low *= growth_;
+    high *= growth_;
+  } while (dispersion > high);
+  hysteresis_ = LocalisationHysteresis(low, high);
+  excursion_start_ = known_cells;
+  return Change::kRaised;
+}
+
 void PrecisePoseMap::reset(const GridGeometry& geometry) {
   geometry_ = geometry;
   mask_.assign(static_cast<std::size_t>(geometry.size()), 0);

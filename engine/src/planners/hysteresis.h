@@ -25,11 +25,43 @@ class LocalisationHysteresis {
   /// Feeds one dispersion (m^2); true when the state changed.
   bool update(double dispersion);
   bool badly_localised() const { return badly_; }
+  double low() const { return low_; }
+  double high() const { return high_; }
 
  private:
   double low_;
   double high_;
   bool badly_ = false;
+};
+
+/// The hysteresis with thresholds that grow when they keep a robot from exploring (beyond the
+/// reference). An excursion runs from the moment the robot is well localised to the moment it is
+/// badly localised again. One that taught the team's grid fewer than min_gain_cells known cells
+/// says that the robot's dispersion reaches the high threshold before the robot reaches any
+/// frontier: a single robot with an honest covariance would shuttle between its precise poses and
+/// the same fringe for ever. Then both thresholds are multiplied by growth and the excursion goes
+/// on, so that the thresholds end up at the dispersion that the building lets a robot keep.
+class AdaptiveLocalisation {
+ public:
+  enum class Change { kNone, kBadly, kWell, kRaised };
+  /// growth 1 keeps the reference's fixed thresholds.
+  AdaptiveLocalisation(double low, double high, double growth, int min_gain_cells)
+      : hysteresis_(low, high), growth_(growth), min_gain_cells_(min_gain_cells) {}
+  /// Feeds one dispersion (m^2) and the grid's known cells at the same step.
+  Change update(double dispersion, int known_cells);
+  bool badly_localised() const { return hysteresis_.badly_localised(); }
+  double low() const { return hysteresis_.low(); }
+  double high() const { return hysteresis_.high(); }
+  double scale() const { return scale_; }
+  int last_excursion_gain() const { return last_gain_; }  ///< cells, of the excursion that just ended
+
+ private:
+  LocalisationHysteresis hysteresis_;
+  double growth_;
+  int min_gain_cells_;
+  double scale_ = 1.0;
+  int excursion_start_ = -1;  // known cells when the current excursion began; -1 before the first step
+  int last_gain_ = 0;
 };
 
 /// Cells of a robot's precise poses (the original updatePPMap): the robot's cell is marked when

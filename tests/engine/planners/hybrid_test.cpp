@@ -1,6 +1,6 @@
 // The hybrid strategy (reference 2.7): the safe zone and its gateways, the gateway chosen at a
 // door, the return to precise poses above the high threshold and back to exploring below the
-// low one; whole trials.
+// low one, the thresholds raised after an excursion that taught the grid nothing; whole trials.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -10,6 +10,7 @@
 
 #include "explora/config.h"
 #include "explora/planner.h"
+#include "explora/planners/hybrid.h"
 #include "explora/robot.h"
 #include "explora/trial.h"
 
@@ -40,8 +41,9 @@ struct HybridDrive {
   std::vector<Event> events;
   int k = 0;
 
-  explicit HybridDrive(Pose2 start) {
+  explicit HybridDrive(Pose2 start, double threshold_growth = HybridConfig{}.threshold_growth) {
     config.planner.name = "hybrid";
+    config.planner.settings<HybridConfig>().threshold_growth = threshold_growth;
     planner = make_planner(config);
     estimate.poses = {start};
     estimate.pose_covariances = {Eigen::Matrix3d::Zero()};
@@ -107,13 +109,22 @@ TEST(Hybrid, FindsTheGatewayAtADoor) {
   EXPECT_GE(drive.estimate.poses[0].x, 5.0);
 }
 
+// marks the cells of [x0, x1) x [y0, y1) m free, as if the laser had just seen them
+void learn_free(OccupancyGrid& grid, double x0, double y0, double x1, double y1) {
+  const GridGeometry& g = grid.geometry();
+  for (int y = g.world_to_cell_y(y0); y < g.world_to_cell_y(y1); ++y)
+    for (int x = g.world_to_cell_x(x0); x < g.world_to_cell_x(x1); ++x) grid.set_state(g.index(x, y), CellState::kFree);
+}
+
 TEST(Hybrid, ReturnsToPrecisePosesAboveTheHighThresholdUntilBelowTheLow) {
-  const OccupancyGrid grid = walled_grid(12, 4, 10.0);
+  OccupancyGrid grid = walled_grid(12, 4, 10.0);
   HybridDrive drive({1.0, 2.0, 0.0});
   for (int i = 0; i < 40; ++i) drive.step(grid);  // well localised: precise poses along the way
   EXPECT_EQ(drive.directives[0].behaviour, "explore");
   const double x_before = drive.estimate.poses[0].x;
   ASSERT_GT(x_before, 3.0);
+  // the excursion taught the grid 3 m^2 (more than excursion_min_gain): a return, not a raise
+  learn_free(grid, 10.0, 0.5, 11.0, 3.5);
   // dispersion 9 pi sigma^2: 0.28 m^2 > 0.06
   drive.estimate.pose_covariances[0] = Eigen::Vector3d(0.01, 0.01, 0.001).asDiagonal();
   drive.step(grid);
@@ -144,6 +155,36 @@ TEST(Hybrid, ReturnsToPrecisePosesAboveTheHighThresholdUntilBelowTheLow) {
   ASSERT_NE(plan, nullptr);
   EXPECT_NE(nlohmann::json::parse(plan->data_json)["terms"]["type"], "precise");
   EXPECT_NE(drive.directives[0].behaviour, "act-loc");
+}
+
+TEST(Hybrid, RaisesItsThresholdsInsteadOfReturningWhenTheExcursionTaughtTheGridNothing) {
+  const OccupancyGrid grid = walled_grid(12, 4, 10.0);  // nothing new is ever seen
+  for (const double growth : {2.0, 1.0}) {
+    HybridDrive drive({1.0, 2.0, 0.0}, growth);
+    for (int i = 0; i < 40; ++i) drive.step(grid);
+    const double x_before = drive.estimate.poses[0].x;
+    drive.estimate.pose_covariances[0] = Eigen::Vector3d(0.01, 0.01, 0.001).asDiagonal();  // 0.28 m^2
+    drive.step(grid);
+    if (growth == 1.0) {  // the reference: back to the precise poses
+      ASSERT_NE(drive.find("LOCALISATION"), nullptr);
+      EXPECT_EQ(drive.find("THRESHOLDS_RAISED"), nullptr);
+      EXPECT_EQ(drive.directives[0].behaviour, "act-loc");
+      continue;
+    }
+    EXPECT_EQ(drive.find("LOCALISATION"), nullptr);
+    const Event* raised = drive.find("THRESHOLDS_RAISED");
+    ASSERT_NE(raised, nullptr);
+    const nlohmann::json data = nlohmann::json::parse(raised->data_json);
+    EXPECT_DOUBLE_EQ(data["scale"].get<double>(), 8.0) << raised->data_json;  // 0.06 -> 0.48 m^2
+    EXPECT_DOUBLE_EQ(data["threshold_high"].get<double>(), 0.48);
+    EXPECT_DOUBLE_EQ(data["excursion_gain_m2"].get<double>(), 0.0);
+    // it goes on exploring east, toward the frontier
+    for (int i = 0; i < 20; ++i) {
+      drive.step(grid);
+      EXPECT_NE(drive.directives[0].behaviour, "act-loc");
+    }
+    EXPECT_GT(drive.estimate.poses[0].x, x_before);
+  }
 }
 
 TEST(Hybrid, FinishesSmall) {

@@ -1,5 +1,6 @@
-// The localisation state of the integrated behaviours: dispersion, two-threshold hysteresis and
-// the precise-pose map (reference 2.7).
+// The localisation state of the integrated behaviours: dispersion, two-threshold hysteresis (and
+// the hybrid's thresholds that grow when they stop it exploring) and the precise-pose map
+// (reference 2.7).
 #include "planners/hysteresis.h"
 
 #include <gtest/gtest.h>
@@ -39,6 +40,45 @@ TEST(LocalisationHysteresis, SwitchesOnlyPastTheOuterThresholds) {
   EXPECT_FALSE(h.update(0.06));  // the threshold itself is not past it
   EXPECT_TRUE(h.update(0.019));
   EXPECT_FALSE(h.badly_localised());
+}
+
+TEST(AdaptiveLocalisation, RaisesBothThresholdsAfterAnExcursionThatTaughtTheGridNothing) {
+  using Change = AdaptiveLocalisation::Change;
+  AdaptiveLocalisation a(0.02, 0.06, 2.0, 100);
+  EXPECT_EQ(a.update(0.01, 1000), Change::kNone);  // the first excursion starts at 1000 known cells
+  // it learnt 150 cells before crossing the high threshold: progress, so an ordinary return
+  EXPECT_EQ(a.update(0.07, 1150), Change::kBadly);
+  EXPECT_EQ(a.last_excursion_gain(), 150);
+  EXPECT_TRUE(a.badly_localised());
+  EXPECT_EQ(a.update(0.03, 1200), Change::kNone);
+  EXPECT_EQ(a.update(0.01, 1210), Change::kWell);  // the next excursion starts at 1210
+  // 99 cells: no progress; the thresholds double and the excursion goes on, well localised
+  EXPECT_EQ(a.update(0.065, 1309), Change::kRaised);
+  EXPECT_EQ(a.last_excursion_gain(), 99);
+  EXPECT_FALSE(a.badly_localised());
+  EXPECT_DOUBLE_EQ(a.scale(), 2.0);
+  EXPECT_DOUBLE_EQ(a.low(), 0.04);
+  EXPECT_DOUBLE_EQ(a.high(), 0.12);
+  EXPECT_EQ(a.update(0.11, 1309), Change::kNone);  // under the raised threshold
+  // a jump far past it raises as often as it takes to get under it: 0.12 -> 0.24 -> 0.48
+  EXPECT_EQ(a.update(0.3, 1350), Change::kRaised);
+  EXPECT_DOUBLE_EQ(a.scale(), 8.0);
+  EXPECT_DOUBLE_EQ(a.high(), 0.48);
+  EXPECT_FALSE(a.badly_localised());
+  // with progress since the last raise it returns, at the raised thresholds
+  EXPECT_EQ(a.update(0.5, 1450), Change::kBadly);
+  EXPECT_EQ(a.update(0.2, 1450), Change::kNone);  // above the raised low threshold (0.16)
+  EXPECT_EQ(a.update(0.15, 1450), Change::kWell);
+}
+
+TEST(AdaptiveLocalisation, GrowthOneIsTheReferenceHysteresis) {
+  using Change = AdaptiveLocalisation::Change;
+  AdaptiveLocalisation a(0.02, 0.06, 1.0, 100);
+  EXPECT_EQ(a.update(0.01, 0), Change::kNone);
+  EXPECT_EQ(a.update(0.07, 0), Change::kBadly);  // nothing learnt, yet no raise
+  EXPECT_DOUBLE_EQ(a.scale(), 1.0);
+  EXPECT_DOUBLE_EQ(a.high(), 0.06);
+  EXPECT_EQ(a.update(0.019, 0), Change::kWell);
 }
 
 TEST(PrecisePoseMap, MarksUnmarksAndClears) {

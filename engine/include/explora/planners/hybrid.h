@@ -29,6 +29,11 @@ struct HybridConfig {
   double threshold_high = 0.06;   // m^2, dispersion above which a robot is badly localised; typically 0.06
   double threshold_low = 0.02;    // m^2, dispersion below which it is well localised again; typically 0.02
   int precise_clear_cells = 7;    // cells, side of the square of precise poses cleared when badly localised; typically 7
+  // factor on both thresholds when an excursion (well -> badly localised) taught the team's grid
+  // less than excursion_min_gain: the robot cannot reach a frontier within them (a single robot
+  // with an honest covariance); 1 = fixed thresholds (reference); typically 2
+  double threshold_growth = 2.0;
+  double excursion_min_gain = 2.0;  // m^2, newly known area below which an excursion made no progress; typically 2
   // s, a robot whose pose changed less than 0.1 m / 0.2 rad in this long is stalled (footprint
   // against a wall): it drops its target and replans; 0 = off (reference); typically 10
   double stall_time = 10.0;
@@ -58,6 +63,10 @@ struct HybridConfig {
     v.field("threshold_low", threshold_low, "m^2", "dispersion below which a robot is well localised");
     v.field("precise_clear_cells", precise_clear_cells, "cells",
             "side of the square of precise poses cleared when badly localised");
+    v.field("threshold_growth", threshold_growth, "factor",
+            "both thresholds grow by it after an excursion that made no progress (1 = fixed, the reference)");
+    v.field("excursion_min_gain", excursion_min_gain, "m^2",
+            "newly known area below which an excursion made no progress");
     v.field("stall_time", stall_time, "s",
             "a robot that neither moves 0.1 m nor turns 0.2 rad in this long is stalled (0 = off)");
     v.field("return_timeout", return_timeout, "s",
