@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 
 namespace explora {
@@ -94,6 +95,23 @@ std::vector<FrontierCluster> cluster_frontiers(const OccupancyGrid& grid, const 
     clusters.push_back(std::move(cluster));
   }
   return clusters;
+}
+
+void FrontierBlacklist::add(const GridGeometry& g, int cell, double radius_cells) {
+  if (cell < 0 || cell >= g.size()) return;
+  mask_.resize(static_cast<std::size_t>(g.size()), 0);
+  const int cx = g.cell_x(cell), cy = g.cell_y(cell);
+  const int reach = static_cast<int>(std::floor(radius_cells));
+  for (int y = cy - reach; y <= cy + reach; ++y)
+    for (int x = cx - reach; x <= cx + reach; ++x)
+      if (g.in_bounds(x, y) && std::hypot(x - cx, y - cy) <= radius_cells)
+        mask_[static_cast<std::size_t>(g.index(x, y))] = 1;
+  ++places_;
+}
+
+void FrontierBlacklist::remove_from(std::vector<int>& cells) const {
+  if (places_ == 0) return;
+  std::erase_if(cells, [&](int c) { return contains(c); });
 }
 
 }  // namespace explora

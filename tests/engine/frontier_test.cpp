@@ -152,6 +152,34 @@ TEST(FrontierClusters, SmallClusterIsDropped) {
 namespace explora {
 namespace {
 
+TEST(FrontierBlacklist, TakesOutOnlyTheCellsNearAPlaceNotTheirCluster) {
+  const OccupancyGrid grid = make_grid(30, 10);
+  const GridGeometry& g = grid.geometry();
+  std::vector<int> line;  // one frontier line y = 5, x = 0..20; its goal cell is (10, 5)
+  for (int x = 0; x <= 20; ++x) line.push_back(g.index(x, 5));
+  ASSERT_EQ(cluster_frontiers(grid, line, 3).front().representative, g.index(10, 5));
+  FrontierBlacklist blacklist;
+  EXPECT_TRUE(blacklist.empty());
+  blacklist.add(g, g.index(10, 5), 2.0);
+  EXPECT_EQ(blacklist.places(), 1);
+  EXPECT_TRUE(blacklist.contains(g.index(12, 5)));
+  EXPECT_TRUE(blacklist.contains(g.index(11, 6)));   // sqrt 2 <= 2
+  EXPECT_FALSE(blacklist.contains(g.index(12, 6)));  // sqrt 5 > 2
+  EXPECT_FALSE(blacklist.contains(g.index(13, 5)));
+  std::vector<int> left = line;
+  blacklist.remove_from(left);
+  ASSERT_EQ(left.size(), 16u);  // x = 8..12 gone
+  // the rest of the line stays two targets of its own
+  const auto clusters = cluster_frontiers(grid, left, 3);
+  ASSERT_EQ(clusters.size(), 2u);
+  EXPECT_EQ(clusters[0].representative, g.index(4, 5));
+  EXPECT_EQ(clusters[1].representative, g.index(17, 5));  // x = 13..20, its middle
+  // a place at the grid's corner is clipped, not out of range
+  blacklist.add(g, g.index(0, 0), 3.0);
+  EXPECT_TRUE(blacklist.contains(g.index(0, 3)));
+  EXPECT_EQ(blacklist.places(), 2);
+}
+
 TEST(Frontier, StoredStatesGiveTheSameCellsAsTheGrid) {
   GridGeometry g;
   g.width = 5;

@@ -71,7 +71,7 @@ TEST_P(TrialGolden, RecordsTheSameBitsInEveryBuild) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Small, TrialGolden,
-                         ::testing::Values(Golden{"none", "cd4c37eff6287d41"}, Golden{"ekf", "0d01bc58cda026f7"}),
+                         ::testing::Values(Golden{"none", "74bc57f14518ce99"}, Golden{"ekf", "34323c55c16095b8"}),
                          [](const auto& info) { return std::string(info.param.slam); });
 
 }  // namespace

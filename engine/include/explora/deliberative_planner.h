@@ -36,7 +36,7 @@ class DeliberativePlanner : public Planner {
     const TeamView& view;
     int robot;
     int robot_cell;
-    const std::vector<FrontierCluster>& clusters;  // reachable or not, blacklisted ones removed
+    const std::vector<FrontierCluster>& clusters;  // reachable or not, of the frontier less blacklisted cells
     CostMap& cost_map;                             // scratch: compute() it from robot_cell
     Comms& comms;
     std::vector<Event>& events;
@@ -71,7 +71,7 @@ class DeliberativePlanner : public Planner {
   TrialConfig config_;
   bool finished_ = false;
   std::vector<RobotPlan> robots_;
-  std::vector<int> blacklist_;  // goal cells already reached, or given up for want of progress
+  FrontierBlacklist blacklist_;  // around goals already reached, or given up for want of progress
   std::vector<std::uint8_t> mask_;
   CostMap cost_map_;
 };

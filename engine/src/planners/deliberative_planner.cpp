@@ -42,9 +42,10 @@ void DeliberativePlanner::plan(const TeamView& view, Comms& comms, std::vector<R
 
   // a goal that was reached but is still a frontier would be chosen forever: blacklist it
   const GridGeometry& geo = view.grid->geometry();
+  const double blacklist_radius = config_.controller.goal_tolerance_cells + 1.0;
   for (int r = 0; r < n; ++r)
     if (view.last_control && (*view.last_control)[r].goal_reached && robots_[r].goal_cell >= 0)
-      blacklist_.push_back(robots_[r].goal_cell);
+      blacklist_.add(geo, robots_[r].goal_cell, blacklist_radius);
   // a robot that stays in one place while it has a goal gives that goal up for good
   const PlannerConfig& pc = config_.planner;
   for (int r = 0; r < n; ++r) {
@@ -56,7 +57,7 @@ void DeliberativePlanner::plan(const TeamView& view, Comms& comms, std::vector<R
     } else if (pc.no_progress_time > 0.0 && view.time - p.progress_since >= pc.no_progress_time && p.goal_cell >= 0) {
       const Eigen::Vector2d g = geo.cell_center(p.goal_cell);
       events.push_back(make_event(view.step, r, "NO_PROGRESS", {{"goal", {g.x(), g.y()}}, {"after_s", view.time - p.progress_since}}));
-      blacklist_.push_back(p.goal_cell);
+      blacklist_.add(geo, p.goal_cell, blacklist_radius);
       p.has_plan = false;
       p.progress_anchor = here;
       p.progress_since = view.time;
@@ -72,15 +73,9 @@ void DeliberativePlanner::plan(const TeamView& view, Comms& comms, std::vector<R
   if (replanning.empty()) return;
 
   // clusters once per step, shared by every robot that replans
-  std::vector<FrontierCluster> clusters =
-      cluster_frontiers(*view.grid, find_frontier_cells(*view.grid), config_.planner.cluster_min_size);
-  const double blacklist_radius = config_.controller.goal_tolerance_cells + 1.0;
-  std::erase_if(clusters, [&](const FrontierCluster& c) {
-    const int cx = geo.cell_x(c.representative), cy = geo.cell_y(c.representative);
-    for (int b : blacklist_)
-      if (std::hypot(geo.cell_x(b) - cx, geo.cell_y(b) - cy) <= blacklist_radius) return true;
-    return false;
-  });
+  std::vector<int> frontier = find_frontier_cells(*view.grid);
+  blacklist_.remove_from(frontier);
+  const std::vector<FrontierCluster> clusters = cluster_frontiers(*view.grid, frontier, config_.planner.cluster_min_size);
 
   for (int r : replanning) {
     const Pose2& pose = view.estimate->poses[r];

@@ -109,12 +109,13 @@ class ReactivePlanner final : public Planner {
             !s.path.empty() && (g.cell_center(s.path.back()) - pose.position()).norm() <=
                                    config_.controller.goal_tolerance_cells * g.resolution;
         if (reached) {
-          if (s.mode == Mode::kEscaping) blacklist_.push_back(s.path.back());
+          if (s.mode == Mode::kEscaping) blacklist_.add(g, s.path.back(), config_.controller.goal_tolerance_cells + 1.0);
           set_mode(view, r, s.mode == Mode::kEscaping ? Mode::kExploring : Mode::kReturning, "escape complete", events);
         } else if (stalled || obstructed(grid, s.path) ||
                    view.time - s.planned_at >= config_.planner.replanning_period - 1e-9) {
           // a goal the robot cannot get to is not planned to again
-          if (stalled && s.mode == Mode::kEscaping) blacklist_.push_back(s.path.back()), clusters_valid_ = false;
+          if (stalled && s.mode == Mode::kEscaping)
+            blacklist_.add(g, s.path.back(), config_.controller.goal_tolerance_cells + 1.0), clusters_valid_ = false;
           if (!plan_escape(view, comms, r, cell, s.mode == Mode::kReturningEscape, events)) break;
         }
       }
@@ -241,15 +242,10 @@ class ReactivePlanner final : public Planner {
       if (to_precise) set_mode(view, r, Mode::kEscaping, "no precise pose", events);
       to_precise = false;
       if (!clusters_valid_) {
-        clusters_ = cluster_frontiers(grid, frontier_cells_, rc.escape_cluster_min_size);
-        // a goal reached while still a frontier would be chosen forever
-        const double radius = config_.controller.goal_tolerance_cells + 1.0;
-        std::erase_if(clusters_, [&](const FrontierCluster& c) {
-          for (int b : blacklist_)
-            if (std::hypot(g.cell_x(b) - g.cell_x(c.representative), g.cell_y(b) - g.cell_y(c.representative)) <= radius)
-              return true;
-          return false;
-        });
+        // a goal reached while still a frontier would be chosen forever: its cells are left out
+        std::vector<int> frontier = frontier_cells_;
+        blacklist_.remove_from(frontier);
+        clusters_ = cluster_frontiers(grid, frontier, rc.escape_cluster_min_size);
         clusters_valid_ = true;
       }
       for (const auto& c : clusters_) mask_[static_cast<std::size_t>(c.representative)] = 1, ++targets;
@@ -290,7 +286,7 @@ class ReactivePlanner final : public Planner {
   std::vector<int> frontier_cells_;
   std::vector<FrontierCluster> clusters_;
   bool clusters_valid_ = false;
-  std::vector<int> blacklist_;
+  FrontierBlacklist blacklist_;  // around escape goals reached, or stalled on
   std::vector<std::uint8_t> mask_;
   CostMap cost_map_;
   BehaviourField field_;

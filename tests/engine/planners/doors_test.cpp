@@ -1,0 +1,65 @@
+// Doors (issue 18, item 3): two rooms of 6 x 5 m joined by one door in the wall x = 6, one robot
+// in the first room, the true pose. Every strategy must explore the second room through a door
+// wider than the footprint (0.5 m) plus the clearance, and end `done`. Doors narrower than that
+// are not tested here yet: the explored metric still counts the room behind one as reachable
+// (issue 18, item 1).
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "explora/config.h"
+#include "explora/scenario.h"
+#include "explora/trial.h"
+
+namespace explora {
+namespace {
+
+Scenario two_rooms_with_door(double width) {
+  const double lo = 2.5 - width / 2, hi = 2.5 + width / 2;
+  const std::string text =
+      "name: door\n"
+      "bounds: [0, 0, 12, 5]\n"
+      "walls:\n"
+      "  - [0, 0, 12, 0]\n"
+      "  - [12, 0, 12, 5]\n"
+      "  - [12, 5, 0, 5]\n"
+      "  - [0, 5, 0, 0]\n"
+      "  - [6, 0, 6, " + std::to_string(lo) + "]\n"
+      "  - [6, " + std::to_string(hi) + ", 6, 5]\n"
+      "landmarks:\n"
+      "  generate: {spacing: 1.0, height: 1.0, jitter: 0.0, seed: 1, offset: 0.05}\n"
+      "robots:\n"
+      "  starts:\n"
+      "    - [2, 2.5, 0]\n";
+  return parse_scenario(text, "door.yaml");
+}
+
+class DoorTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(DoorTest, EveryStrategyExploresTheRoomBehindADoorWiderThanTheFootprint) {
+  // 0.65 m: 0.15 m wider than the footprint; 0.9 m is the door at which nearest frontier once
+  // ended `done` at 90 %, its start room's frontier dropped with a goal reached at the start
+  for (const double width : {0.65, 0.9, 1.2}) {
+    const Scenario scenario = two_rooms_with_door(width);
+    TrialConfig c;
+    c.planner.name = GetParam();
+    c.robots = 1;
+    c.slam.backend = "none";
+    apply_scenario_defaults(c, scenario);
+    const TrialResult r = run_trial(scenario, c);
+    EXPECT_EQ(r.termination, "done") << GetParam() << ", door " << width << " m: " << r.reason;
+    EXPECT_GE(r.metrics.explored_fraction, 0.97) << GetParam() << ", door " << width << " m";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Strategies, DoorTest,
+                         ::testing::Values("nearest-frontier", "cost-utility", "reactive", "coordinated", "market",
+                                           "integrated", "hybrid"),
+                         [](const auto& info) {
+                           std::string name = info.param;
+                           std::erase(name, '-');
+                           return name;
+                         });
+
+}  // namespace
+}  // namespace explora
