@@ -19,25 +19,19 @@ constexpr int kHeadingDraws = 200;      // heading draws per robot; the best one
 constexpr int kOtherDraws = 500;        // draws per follower before robot 0 is drawn again
 constexpr int kWeakSpots = 20;          // spots seeing too few landmarks before the best is kept
 
-// The free cells robots may start in: 8-connected to the fixed starts when the scenario has some,
-// else the largest free component (so no robot starts sealed inside a closed block).
-std::vector<int> start_cells(const Scenario& scenario, const World& world) {
+// The cells robots may start in: the largest 8-connected component of the cells where the
+// robot's centre keeps its passage radius from every wall (World::passable). A room whose door
+// the footprint does not pass is a component of its own, so no team starts sealed in it (the
+// whole Willow Garage floor, 5 robots, seed 1, started in one and ended `done` after 53 s with
+// 1.9 % explored while the placement still joined components through any free cell).
+std::vector<int> start_cells(const World& world, double passage_radius) {
   const GridGeometry& g = world.geometry();
-  if (!scenario.starts.empty()) {
-    const std::vector<std::uint8_t> reach = world.reachable_free(scenario.starts);
-    std::vector<int> cells;
-    for (int i = 0; i < g.size(); ++i)
-      if (reach[i]) cells.push_back(i);
-    if (!cells.empty()) return cells;
-  }
-  const auto& occ = world.occupied();
-  const Bounds& bounds = scenario.bounds;
+  const std::vector<std::uint8_t> passable = world.passable(passage_radius);
   std::vector<int> label(g.size(), -1);
   std::vector<int> queue;
   int best_label = -1, best_size = 0, next_label = 0;
   for (int seed = 0; seed < g.size(); ++seed) {
-    const Eigen::Vector2d c = g.cell_center(seed);
-    if (occ[seed] || label[seed] >= 0 || !bounds.contains(c.x(), c.y())) continue;
+    if (!passable[seed] || label[seed] >= 0) continue;
     queue.assign(1, seed);
     label[seed] = next_label;
     for (std::size_t head = 0; head < queue.size(); ++head) {
@@ -46,8 +40,7 @@ std::vector<int> start_cells(const Scenario& scenario, const World& world) {
         for (int dx = -1; dx <= 1; ++dx) {
           if (!g.in_bounds(ix + dx, iy + dy)) continue;
           const int n = g.index(ix + dx, iy + dy);
-          const Eigen::Vector2d nc = g.cell_center(n);
-          if (occ[n] || label[n] >= 0 || !bounds.contains(nc.x(), nc.y())) continue;
+          if (!passable[n] || label[n] >= 0) continue;
           label[n] = next_label;
           queue.push_back(n);
         }
@@ -121,7 +114,7 @@ std::vector<Pose2> choose_start_poses(const Scenario& scenario, const World& wor
   const GroupedPlacement& gp = *scenario.placement;
   const std::vector<Eigen::Vector2d> footprint = robot.footprint_points();
   const GridGeometry& g = world.geometry();
-  const std::vector<int> cells = start_cells(scenario, world);
+  const std::vector<int> cells = start_cells(world, robot.passage_radius());
   std::vector<std::uint8_t> allowed(g.size(), 0);
   for (const int i : cells) allowed[i] = 1;
 
@@ -176,7 +169,8 @@ std::vector<Pose2> choose_start_poses(const Scenario& scenario, const World& wor
     if (ok) return poses;
   }
   throw InputError(where, "scenario '" + scenario.name + "': placement failed: no grouped start for " +
-                              std::to_string(robots) + " robots (clearance " + Validator::str(gp.clearance) +
+                              std::to_string(robots) + " robots (passage radius " + Validator::str(robot.passage_radius()) +
+                              " m, " + std::to_string(cells.size()) + " cells it can reach, clearance " + Validator::str(gp.clearance) +
                               " m, separation " + Validator::str(gp.min_separation) + " m, " +
                               std::to_string(gp.min_visible_cells) + " visible cells) after " +
                               std::to_string(kAttempts) + " attempts");

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace explora {
 
@@ -20,6 +21,7 @@ void RobotConfig::validate(Validator& check) const {
     area2 += footprint[2 * j] * footprint[2 * i + 1] - footprint[2 * i] * footprint[2 * j + 1];
   check.require(std::abs(area2) > 1e-9, "footprint", Validator::str(std::abs(area2) / 2) + " m^2",
                 "must enclose a non-zero area");
+  check.ge("passage_clearance", passage_clearance, 0.0);
 }
 
 std::vector<Eigen::Vector2d> RobotConfig::footprint_points() const {
@@ -33,6 +35,23 @@ double RobotConfig::footprint_radius() const {
   double r = 0.0;
   for (std::size_t i = 0; i + 1 < footprint.size(); i += 2) r = std::max(r, std::hypot(footprint[i], footprint[i + 1]));
   return r;
+}
+
+double RobotConfig::footprint_half_width() const {
+  const std::vector<Eigen::Vector2d> pts = footprint_points();
+  const int n = static_cast<int>(pts.size());
+  if (n < 3) return 0.0;
+  // the origin is inside a simple polygon when it lies on the same side of every edge of a convex
+  // one; for any polygon, use the even-odd rule
+  bool inside = false;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (int i = 0, j = n - 1; i < n; j = i++) {
+    const Eigen::Vector2d& a = pts[j];
+    const Eigen::Vector2d& b = pts[i];
+    if ((a.y() > 0.0) != (b.y() > 0.0) && 0.0 < a.x() + (0.0 - a.y()) * (b.x() - a.x()) / (b.y() - a.y())) inside = !inside;
+    nearest = std::min(nearest, point_segment_distance(Eigen::Vector2d::Zero(), Segment{a, b}));
+  }
+  return inside ? nearest : 0.0;
 }
 
 void OdometryConfig::validate(Validator& check) const {

@@ -354,6 +354,38 @@ std::vector<std::uint8_t> World::reachable_free(const std::vector<Pose2>& from) 
   return reach;
 }
 
+std::vector<std::uint8_t> World::passable(double radius) const {
+  const GridGeometry& g = geometry_;
+  const Bounds& bounds = scenario_->bounds;
+  std::vector<std::uint8_t> out(g.size(), 0);
+  for (int i = 0; i < g.size(); ++i) {
+    if (occupied_[i]) continue;
+    const Eigen::Vector2d c = g.cell_center(i);
+    if (!bounds.contains(c.x(), c.y())) continue;
+    // the bounds are walls too: robots cannot leave them
+    const double to_bounds = std::min({c.x() - bounds.xmin, bounds.xmax - c.x(), c.y() - bounds.ymin, bounds.ymax - c.y()});
+    out[i] = to_bounds >= radius && !wall_within(c, radius);
+  }
+  return out;
+}
+
+bool World::wall_within(const Eigen::Vector2d& p, double radius) const {
+  if (segments_.empty()) return false;
+  // only the buckets the disc overlaps can hold a wall that near
+  const int x0 = std::max(0, static_cast<int>(std::floor((p.x() - radius - bucket_x0_) / bucket_size_)));
+  const int y0 = std::max(0, static_cast<int>(std::floor((p.y() - radius - bucket_y0_) / bucket_size_)));
+  const int x1 = std::min(buckets_x_ - 1, static_cast<int>(std::floor((p.x() + radius - bucket_x0_) / bucket_size_)));
+  const int y1 = std::min(buckets_y_ - 1, static_cast<int>(std::floor((p.y() + radius - bucket_y0_) / bucket_size_)));
+  if (x0 > x1 || y0 > y1) return clearance(p) < radius;  // p outside the index: the full search
+  for (int iy = y0; iy <= y1; ++iy)
+    for (int ix = x0; ix <= x1; ++ix) {
+      const int b = iy * buckets_x_ + ix;
+      for (int j = bucket_start_[b]; j < bucket_start_[b + 1]; ++j)
+        if (point_segment_distance(p, segments_[bucket_items_[j]]) < radius) return true;
+    }
+  return false;
+}
+
 void World::landmarks_near(const Eigen::Vector2d& p, double radius, std::vector<int>& out) const {
   out.clear();
   const auto& lms = scenario_->landmarks;

@@ -117,6 +117,28 @@ TEST(Placement, GroupedStartsStayOutOfClosedRooms) {
   }
 }
 
+TEST(Placement, GroupedStartsStayOutOfRoomsWhoseDoorTheFootprintDoesNotPass) {
+  // a 4 m x 5 m room in the corner, its door in the wall y = 5 at x 9.0..9.0+w: 0.45 m is less
+  // than the default robot's 0.6 m (0.5 m footprint + 0.1 m passage clearance), 0.8 m is more
+  const auto starts_in_room = [](double door) {
+    Scenario s = open_box();
+    s.walls.push_back({{8, 5}, {8, 10}});
+    s.walls.push_back({{8, 5}, {9, 5}});
+    s.walls.push_back({{9 + door, 5}, {12, 5}});
+    s.placement = GroupedPlacement{};
+    const World world(s, 0.1, 1.0);
+    int in_room = 0;
+    for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+      Rng rng(seed);
+      for (const Pose2& p : choose_start_poses(s, world, 2, RobotConfig{}, CameraConfig{}, rng))
+        in_room += p.x > 8 && p.y > 5;
+    }
+    return in_room;
+  };
+  EXPECT_EQ(starts_in_room(0.45), 0);
+  EXPECT_GT(starts_in_room(0.8), 0);  // the room is a place to start once the robot can leave it
+}
+
 TEST(Placement, GroupedStartsWithoutLandmarksStillSucceed) {
   // no heading can satisfy min_landmarks_seen; the best spot found is kept instead of failing
   Scenario s = open_box();

@@ -42,3 +42,23 @@ void explore(const char* scenario_name, const char* data_dir) {
 TEST(RealMaps, WillowGarageIsExplored) { explore("willow_garage.yaml", "willow_garage"); }
 TEST(RealMaps, StataBasementIsExplored) { explore("mit_stata_basement.yaml", "mit_stata_basement"); }
 TEST(RealMaps, Building31IsExplored) { explore("mit_building_31.yaml", "mit_building_31"); }
+
+// Issue 18: on the whole floor the grouped start of 5 robots, seed 1, once lay in a room whose
+// door the footprint does not pass, and the team ended `done` after 53 s with 1.9 % explored. The
+// placement now draws starts where the footprint can reach the largest part of the floor, so the
+// first 300 s leave more to explore than the step cap allows here.
+TEST(RealMaps, WholeWillowFloorStartsWhereTheTeamCanLeave) {
+  const fs::path data = explora::testing::shared_data_dir() / "willow_garage";
+  EXPLORA_REQUIRE_SHARED_DATA(fs::is_directory(data), "real map folder not found at " << data.string());
+  const Scenario s = load_scenario((fs::path(EXPLORA_SOURCE_DIR) / "scenarios" / "maps" / "willow_garage_full.yaml").string());
+  TrialConfig c;
+  apply_scenario_defaults(c, s);
+  c.robots = 5;
+  c.planner.name = "nearest-frontier";
+  c.slam.backend = "none";
+  c.seed = 1;
+  c.simulation.max_steps = 600;
+  const TrialResult r = run_trial(s, c);
+  EXPECT_EQ(r.termination, "step_cap") << r.reason;
+  EXPECT_GE(r.metrics.explored_fraction, 0.1);
+}

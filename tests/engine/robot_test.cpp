@@ -122,6 +122,20 @@ TEST(Robot, SampledOdometryErrorsHaveTheModelStddevs) {
   }
 }
 
+TEST(Robot, FootprintHalfWidthIsTheNearestEdgeFromTheOrigin) {
+  RobotConfig square;
+  EXPECT_NEAR(square.footprint_half_width(), 0.25, 1e-12);
+  EXPECT_NEAR(square.passage_radius(), 0.3, 1e-12);  // 0.25 + 0.1 / 2
+  RobotConfig rect;
+  rect.footprint = {-0.4, 0.2, 0.3, 0.2, 0.3, -0.2, -0.4, -0.2};  // 0.7 m long, 0.4 m wide
+  EXPECT_NEAR(rect.footprint_half_width(), 0.2, 1e-12);
+  rect.passage_clearance = 0.2;
+  EXPECT_NEAR(rect.passage_radius(), 0.3, 1e-12);
+  RobotConfig offset;  // the origin outside the polygon: no half width to speak of
+  offset.footprint = {0.1, 0.1, 0.5, 0.1, 0.5, 0.5, 0.1, 0.5};
+  EXPECT_EQ(offset.footprint_half_width(), 0.0);
+}
+
 TEST(Robot, ConfigValidationCatchesBadValues) {
   RobotConfig ok;
   Validator v1;

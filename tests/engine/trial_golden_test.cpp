@@ -71,7 +71,7 @@ TEST_P(TrialGolden, RecordsTheSameBitsInEveryBuild) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Small, TrialGolden,
-                         ::testing::Values(Golden{"none", "74bc57f14518ce99"}, Golden{"ekf", "34323c55c16095b8"}),
+                         ::testing::Values(Golden{"none", "c5d29c4ac441550a"}, Golden{"ekf", "d95166fa693dbd46"}),
                          [](const auto& info) { return std::string(info.param.slam); });
 
 }  // namespace

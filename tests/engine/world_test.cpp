@@ -141,6 +141,42 @@ TEST(World, ClearanceIsTheDistanceToTheNearestWall) {
   }
 }
 
+TEST(World, WallWithinAgreesWithTheClearance) {
+  Scenario s = box_scenario(20.0, 15.0);
+  s.walls.push_back({{6.0, 3.0}, {12.0, 9.0}});
+  const World world(s, 0.1, 0.5);
+  Rng rng(7);
+  for (int i = 0; i < 2000; ++i) {
+    const Eigen::Vector2d p(rng.uniform(-1.0, 21.0), rng.uniform(-1.0, 16.0));
+    const double r = rng.uniform(0.0, 3.0);
+    ASSERT_EQ(world.wall_within(p, r), world.clearance(p) < r) << p.transpose() << " r " << r;
+  }
+}
+
+TEST(World, PassableCellsKeepTheRadiusFromWallsAndBoundsAndJoinOnlyThroughWideDoors) {
+  // two 5 m x 4 m rooms side by side; the wall x = 5 has a door at y 1.5..1.5+w
+  const auto door_passable = [](double w) {
+    Scenario s = box_scenario(10.0, 4.0);
+    s.walls.push_back({{5.0, 0.0}, {5.0, 1.5}});
+    s.walls.push_back({{5.0, 1.5 + w}, {5.0, 4.0}});
+    const World world(s, 0.1, 0.5);
+    const std::vector<std::uint8_t> pass = world.passable(0.3);
+    const GridGeometry& g = world.geometry();
+    for (int i = 0; i < g.size(); ++i) {
+      if (!pass[i]) continue;
+      const Eigen::Vector2d c = g.cell_center(i);
+      EXPECT_GE(world.clearance(c), 0.3);
+      EXPECT_TRUE(c.x() >= 0.3 && c.x() <= 9.7 && c.y() >= 0.3 && c.y() <= 3.7) << c.transpose();
+    }
+    // the door's middle column of cells, x 4.95..5.05
+    bool through = false;
+    for (int iy = 0; iy < g.height; ++iy) through = through || pass[g.index(g.world_to_cell_x(5.0), iy)];
+    return through;
+  };
+  EXPECT_FALSE(door_passable(0.55));  // 0.275 m from each jamb at best
+  EXPECT_TRUE(door_passable(0.7));
+}
+
 TEST(World, TruthRasterHasNoDiagonalLeaks) {
   // a square room rotated by various angles inside an outer box: its inside must not be
   // 8-connected to the outside through the rasterised walls

@@ -15,17 +15,29 @@ struct RobotConfig {
   double w_max = 0.25;  // rad/s, largest turn rate; typically 0.25
   // m, footprint polygon in the robot frame as x1 y1 x2 y2 ...; typically a 0.5 m square
   std::vector<double> footprint = {-0.25, 0.25, 0.25, 0.25, 0.25, -0.25, -0.25, -0.25};
+  // m, how much wider than the footprint a door or corridor must be for the robot to pass it
+  // (a robot's centre keeps half of it beyond the footprint's half width from every wall);
+  // typically 0.1
+  double passage_clearance = 0.1;
 
   template <class V> void visit(V& v) {
     v.field("v_max", v_max, "m/s", "largest forward speed");
     v.field("w_max", w_max, "rad/s", "largest turn rate");
     v.field("footprint", footprint, "m", "footprint polygon in the robot frame, x1 y1 x2 y2 ...");
+    v.field("passage_clearance", passage_clearance, "m",
+            "how much wider than the footprint a door must be for the robot to pass it");
   }
   void validate(Validator& check) const;
   /// The footprint as points (validate() first).
   std::vector<Eigen::Vector2d> footprint_points() const;
   /// Radius of the circle around the robot origin that holds the footprint.
   double footprint_radius() const;
+  /// Half the footprint's width: the distance from the robot origin to the nearest footprint
+  /// edge (0 when the origin is outside the polygon). 0.25 m for the default square.
+  double footprint_half_width() const;
+  /// The clearance from every wall that the robot's centre keeps where it can pass:
+  /// footprint_half_width() + passage_clearance / 2 (0.3 m by default: doors of 0.6 m and more).
+  double passage_radius() const { return footprint_half_width() + 0.5 * passage_clearance; }
 };
 
 /// Odometry noise of the rot1-trans-rot2 model (Thrun, Probabilistic Robotics 5.4).

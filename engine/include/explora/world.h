@@ -40,12 +40,19 @@ class World {
                        bool& blocked) const;
   /// Distance from p to the nearest wall.
   double clearance(const Eigen::Vector2d& p) const;
+  /// True when a wall passes nearer than radius to p (the buckets within radius only).
+  bool wall_within(const Eigen::Vector2d& p, double radius) const;
 
   /// Truth raster: 1 where a wall or a solid polygon covers the cell, 0 elsewhere.
   const std::vector<std::uint8_t>& occupied() const { return occupied_; }
   /// Free cells 8-connected (through free cells) to any of the given poses: the reachable free
   /// space the explored-fraction metric is measured against. 1 = reachable.
   std::vector<std::uint8_t> reachable_free(const std::vector<Pose2>& from) const;
+  /// Cells where a robot's centre can stand `radius` m from every wall (RobotConfig's
+  /// passage_radius()): free, inside the bounds, their centre at least radius from every wall
+  /// segment. 1 = passable. Their 8-connected components are the places a robot of that
+  /// footprint can get to from one another (issue 18: the one definition of reachable).
+  std::vector<std::uint8_t> passable(double radius) const;
   /// Landmark indices (into landmarks()) within `radius` of p, by a spatial hash.
   void landmarks_near(const Eigen::Vector2d& p, double radius, std::vector<int>& out) const;
 
