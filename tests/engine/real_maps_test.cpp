@@ -1,6 +1,6 @@
 // The bundled map scenarios (scenarios/maps/) over the real maps in ../shared/data: a 3-robot
 // nearest-frontier trial on each explores at least 90 % of the reachable free space within the
-// step cap. Skipped, saying why, where the data folder is absent; failed under CI=true.
+// step cap, and a team on the whole Willow floor starts where it can leave. Skipped, saying why, where the data folder is absent; failed under CI=true.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -16,17 +16,27 @@ using namespace explora;
 
 namespace {
 
-void explore(const char* scenario_name, const char* data_dir) {
-  const fs::path data = explora::testing::shared_data_dir() / data_dir;
-  EXPLORA_REQUIRE_SHARED_DATA(fs::is_directory(data), "real map folder not found at " << data.string());
-  const Scenario s = load_scenario((fs::path(EXPLORA_SOURCE_DIR) / "scenarios" / "maps" / scenario_name).string());
-  ASSERT_TRUE(s.map);
+Scenario bundled_map(const char* scenario_name) {
+  return load_scenario((fs::path(EXPLORA_SOURCE_DIR) / "scenarios" / "maps" / scenario_name).string());
+}
+
+// nearest frontier with the true pose, seed 1
+TrialConfig map_trial_config(const Scenario& s, int robots) {
   TrialConfig c;
   apply_scenario_defaults(c, s);
-  c.robots = 3;
+  c.robots = robots;
   c.planner.name = "nearest-frontier";
   c.slam.backend = "none";
   c.seed = 1;
+  return c;
+}
+
+void explore(const char* scenario_name, const char* data_dir) {
+  const fs::path data = explora::testing::shared_data_dir() / data_dir;
+  EXPLORA_REQUIRE_SHARED_DATA(fs::is_directory(data), "real map folder not found at " << data.string());
+  const Scenario s = bundled_map(scenario_name);
+  ASSERT_TRUE(s.map);
+  const TrialConfig c = map_trial_config(s, 3);
   const auto t0 = std::chrono::steady_clock::now();
   const TrialResult r = run_trial(s, c);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -50,13 +60,8 @@ TEST(RealMaps, Building31IsExplored) { explore("mit_building_31.yaml", "mit_buil
 TEST(RealMaps, WholeWillowFloorStartsWhereTheTeamCanLeave) {
   const fs::path data = explora::testing::shared_data_dir() / "willow_garage";
   EXPLORA_REQUIRE_SHARED_DATA(fs::is_directory(data), "real map folder not found at " << data.string());
-  const Scenario s = load_scenario((fs::path(EXPLORA_SOURCE_DIR) / "scenarios" / "maps" / "willow_garage_full.yaml").string());
-  TrialConfig c;
-  apply_scenario_defaults(c, s);
-  c.robots = 5;
-  c.planner.name = "nearest-frontier";
-  c.slam.backend = "none";
-  c.seed = 1;
+  const Scenario s = bundled_map("willow_garage_full.yaml");
+  TrialConfig c = map_trial_config(s, 5);
   c.simulation.max_steps = 600;
   const TrialResult r = run_trial(s, c);
   EXPECT_EQ(r.termination, "step_cap") << r.reason;
