@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
+
 namespace explora {
 namespace {
 
@@ -153,6 +155,15 @@ struct BadConfig {
   const char* yaml;
   const char* message;  // the whole what(), or its beginning when it ends in "..."
 };
+
+// the YAML on one line, letters, digits and a few marks kept, so that ctest's names are the same
+// in every run (not the struct's bytes, which hold pointers) and need no quoting in CMake
+void PrintTo(const BadConfig& c, std::ostream* os) {
+  for (const char* p = c.yaml; *p; ++p) {
+    const char ch = *p;
+    *os << (std::isalnum(static_cast<unsigned char>(ch)) || ch == ' ' || ch == '.' || ch == ':' || ch == '-' ? ch : '_');
+  }
+}
 
 class BadConfigCorpus : public ::testing::TestWithParam<BadConfig> {};
 
