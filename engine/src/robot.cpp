@@ -40,18 +40,11 @@ double RobotConfig::footprint_radius() const {
 double RobotConfig::footprint_half_width() const {
   const std::vector<Eigen::Vector2d> pts = footprint_points();
   const int n = static_cast<int>(pts.size());
-  if (n < 3) return 0.0;
-  // the origin is inside a simple polygon when it lies on the same side of every edge of a convex
-  // one; for any polygon, use the even-odd rule
-  bool inside = false;
+  if (n < 3 || !point_in_polygon(Eigen::Vector2d::Zero(), pts)) return 0.0;
   double nearest = std::numeric_limits<double>::infinity();
-  for (int i = 0, j = n - 1; i < n; j = i++) {
-    const Eigen::Vector2d& a = pts[j];
-    const Eigen::Vector2d& b = pts[i];
-    if ((a.y() > 0.0) != (b.y() > 0.0) && 0.0 < a.x() + (0.0 - a.y()) * (b.x() - a.x()) / (b.y() - a.y())) inside = !inside;
-    nearest = std::min(nearest, point_segment_distance(Eigen::Vector2d::Zero(), Segment{a, b}));
-  }
-  return inside ? nearest : 0.0;
+  for (int i = 0, j = n - 1; i < n; j = i++)
+    nearest = std::min(nearest, point_segment_distance(Eigen::Vector2d::Zero(), Segment{pts[j], pts[i]}));
+  return nearest;
 }
 
 void OdometryConfig::validate(Validator& check) const {

@@ -361,8 +361,7 @@ std::vector<std::uint8_t> World::passable(double radius) const {
   for (int i = 0; i < g.size(); ++i) {
     if (occupied_[i]) continue;
     const Eigen::Vector2d c = g.cell_center(i);
-    if (!bounds.contains(c.x(), c.y())) continue;
-    // the bounds are walls too: robots cannot leave them
+    // the bounds are walls too: robots cannot leave them (a centre outside is negative here)
     const double to_bounds = std::min({c.x() - bounds.xmin, bounds.xmax - c.x(), c.y() - bounds.ymin, bounds.ymax - c.y()});
     out[i] = to_bounds >= radius && !wall_within(c, radius);
   }
