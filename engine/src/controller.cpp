@@ -43,6 +43,30 @@ const std::vector<double>& gaussian_table(double sigma_cells, int max_d2) {
   return table;
 }
 
+// True when the straight line from p to q comes no nearer than `clearance` to any occupied cell's
+// centre, but for cells p itself lies nearer (a robot already close to a wall may move along or
+// away from it).
+bool line_keeps_clear(const OccupancyGrid& grid, const Eigen::Vector2d& p, const Eigen::Vector2d& q, double clearance) {
+  const GridGeometry& g = grid.geometry();
+  const std::uint8_t* st = grid.states().data();
+  const int x0 = std::max(0, g.world_to_cell_x(std::min(p.x(), q.x()) - clearance));
+  const int x1 = std::min(g.width - 1, g.world_to_cell_x(std::max(p.x(), q.x()) + clearance));
+  const int y0 = std::max(0, g.world_to_cell_y(std::min(p.y(), q.y()) - clearance));
+  const int y1 = std::min(g.height - 1, g.world_to_cell_y(std::max(p.y(), q.y()) + clearance));
+  const Eigen::Vector2d d = q - p;
+  const double len2 = d.squaredNorm();
+  const double clearance2 = clearance * clearance;
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x) {
+      if (st[g.index(x, y)] != kOccupiedCell) continue;
+      const Eigen::Vector2d o = g.cell_center(x, y);
+      const double t = len2 > 0.0 ? std::clamp((o - p).dot(d) / len2, 0.0, 1.0) : 0.0;
+      const double line2 = (p + t * d - o).squaredNorm();
+      if (line2 < clearance2 && line2 < (o - p).squaredNorm() - 1e-12) return false;
+    }
+  return true;
+}
+
 }  // namespace
 
 void ControllerConfig::validate(Validator& check) const {
@@ -62,7 +86,7 @@ void ControllerConfig::validate(Validator& check) const {
 }
 
 Eigen::Vector2d choose_carrot(const OccupancyGrid& grid, const Pose2& pose, const std::vector<int>& path,
-                              const ControllerConfig& config) {
+                              const ControllerConfig& config, double clearance) {
   const GridGeometry& g = grid.geometry();
   if (path.empty()) return pose.position();
   const Eigen::Vector2d p = pose.position();
@@ -88,7 +112,9 @@ Eigen::Vector2d choose_carrot(const OccupancyGrid& grid, const Pose2& pose, cons
   const int rx = g.world_to_cell_x(p.x()), ry = g.world_to_cell_y(p.y());
   for (int i = last; i >= nearest; --i) {
     const int c = path[static_cast<std::size_t>(i)];
-    if (line_of_sight(grid, rx, ry, g.cell_x(c), g.cell_y(c))) return g.cell_center(c);
+    if (line_of_sight(grid, rx, ry, g.cell_x(c), g.cell_y(c)) &&
+        (clearance <= 0.0 || line_keeps_clear(grid, p, g.cell_center(c), clearance)))
+      return g.cell_center(c);
   }
   return g.cell_center(path[static_cast<std::size_t>(std::min(nearest + 1, n - 1))]);
 }
@@ -184,7 +210,7 @@ ControlOutput steer_to(const OccupancyGrid& grid, const Pose2& pose, const Eigen
 }
 
 ControlOutput follow_path(const OccupancyGrid& grid, const Pose2& pose, const std::vector<int>& path,
-                          const ControllerConfig& config, double v_max, double w_max) {
+                          const ControllerConfig& config, double v_max, double w_max, double clearance) {
   ControlOutput out;
   if (path.empty()) {
     out.carrot = pose.position();
@@ -198,9 +224,11 @@ ControlOutput follow_path(const OccupancyGrid& grid, const Pose2& pose, const st
     out.goal_reached = true;
     return out;
   }
-  const Eigen::Vector2d carrot = choose_carrot(grid, pose, path, config);
+  const Eigen::Vector2d carrot = choose_carrot(grid, pose, path, config, clearance);
   out = steer_to(grid, pose, carrot, config, v_max, w_max);
   out.carrot = carrot;
+  if (out.local_minimum && config.pursue_carrot_at_minimum)
+    out.command = unicycle_law(pose, carrot - pose.position(), config, v_max, w_max);
   return out;
 }
 

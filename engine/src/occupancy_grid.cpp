@@ -72,6 +72,7 @@ inline std::uint8_t OccupancyGrid::log_odds_percent(float l) const {
 
 inline void OccupancyGrid::update_cell(int index, bool hit) {
   const auto c = static_cast<std::size_t>(index);
+  if (!contact_.empty() && contact_[c]) return;  // touched: occupied for good
   CellState next;
   std::uint8_t pct;
   if (!occ_count_.empty()) {
@@ -214,6 +215,16 @@ void OccupancyGrid::set_state(int index, CellState state) {
     changed_mark_[c] = 1;
     changed_.push_back(index);
   }
+}
+
+bool OccupancyGrid::mark_contact(int index) {
+  assert(index >= 0 && index < geometry_.size() && "mark_contact outside the grid");
+  if (contact_.empty()) contact_.assign(static_cast<std::size_t>(geometry_.size()), 0);
+  const auto c = static_cast<std::size_t>(index);
+  if (contact_[c]) return false;
+  set_state(index, CellState::kOccupied);
+  contact_[c] = 1;
+  return true;
 }
 
 std::vector<int> OccupancyGrid::take_changed() {

@@ -7,6 +7,7 @@
 #include <Eigen/LU>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "explora/error.h"
 #include "explora/frontier.h"
@@ -60,6 +61,8 @@ struct Trial::State {
   std::vector<RobotDirective> directives;
   std::vector<ControlOutput> control;
   std::vector<bool> collided;
+  double carrot_clearance = 0.0;  // m, the path follower's (robot.passage_radius())
+  std::vector<std::optional<Eigen::Vector2d>> contact;  // per robot: this step's bumper contact, robot frame
   std::vector<Bumper> bumpers;
   LaserScan scan;
   SlamStepInput slam_input;
@@ -117,8 +120,10 @@ Trial::Trial(const Scenario& scenario, const TrialConfig& config, const Resource
   s.directives.assign(n, RobotDirective{});
   s.control.assign(n, ControlOutput{});
   s.collided.assign(n, false);
+  s.contact.assign(n, std::nullopt);
+  s.carrot_clearance = config.robot.passage_radius();
   s.bumpers.assign(n, Bumper(config.controller.bump_backoff_time, config.controller.bump_backoff_speed,
-                              config.simulation.dt));
+                              config.robot.w_max, config.simulation.dt));
   s.anchor_pose = s.true_poses;
   s.anchor_time.assign(n, 0.0);
   s.ate_sum_sq.assign(n, 0.0);
@@ -182,6 +187,10 @@ bool Trial::step(TrialRecorder* recorder) {
     bool blocked = false;
     const Pose2 after = s.bumpers[r].move(s.world, s.footprint, before, cmd, blocked);
     s.collided[r] = blocked;
+    s.contact[r].reset();
+    if (blocked && c.grid.bumper_contacts)
+      if (const auto touch = s.world.contact_point(unicycle_step(before, cmd.v, cmd.w, dt), s.footprint))
+        s.contact[r] = after.inverse_transform(*touch);
     s.result.metrics.collisions += blocked;
     s.true_poses[r] = after;
     s.result.metrics.path_length_m[r] += std::hypot(after.x - before.x, after.y - before.y);
@@ -213,6 +222,20 @@ bool Trial::step(TrialRecorder* recorder) {
     s.scan.sensor_pose = mounted(est.poses[r], c.laser.offset_x, c.laser.offset_y);
     s.grid.integrate(s.scan, c.laser);
   }
+  // bumper contacts, placed by the estimated pose like the scans; just past the touched surface,
+  // so that the cell is the wall's and not the free one in front of it
+  for (int r = 0; r < n; ++r) {
+    if (!s.contact[r]) continue;
+    const Eigen::Vector2d local = *s.contact[r];
+    const double reach = local.norm();
+    const Eigen::Vector2d inside = reach > 0.0 ? Eigen::Vector2d(local * (1.0 + 0.01 / reach)) : local;
+    const Eigen::Vector2d at = est.poses[r].transform(inside);
+    const int cell = s.grid.geometry().index_at(at.x(), at.y());
+    if (cell >= 0 && s.grid.mark_contact(cell)) {
+      const Eigen::Vector2d centre = s.grid.geometry().cell_center(cell);
+      rec.events.push_back(make_event(s.step, r, "CONTACT", {{"cell", {centre.x(), centre.y()}}}));
+    }
+  }
   for (int cell : s.grid.take_changed())
     if (s.reachable[cell] && !s.counted[cell] && s.grid.state(cell) != CellState::kUnknown) {
       s.counted[cell] = 1;
@@ -238,7 +261,7 @@ bool Trial::step(TrialRecorder* recorder) {
     const RobotDirective& d = s.directives[r];
     ControlOutput out;
     if (d.mode == RobotDirective::Mode::kFollowPath)
-      out = follow_path(s.grid, est.poses[r], d.path, c.controller, c.robot.v_max, c.robot.w_max);
+      out = follow_path(s.grid, est.poses[r], d.path, c.controller, c.robot.v_max, c.robot.w_max, s.carrot_clearance);
     else if (d.mode == RobotDirective::Mode::kVelocity)
       out.command = d.velocity;
     out.command = s.bumpers[r].command(out.command);

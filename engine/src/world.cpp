@@ -253,18 +253,14 @@ Pose2 World::move_footprint(const Pose2& from, double v, double w, double dt,
   return footprint_collides(turned, footprint) ? from : turned;
 }
 
-bool World::footprint_collides(const Pose2& pose, const std::vector<Eigen::Vector2d>& footprint) const {
-  thread_local std::vector<Eigen::Vector2d> poly;
-  poly.resize(footprint.size());
-  const Bounds& bounds = scenario_->bounds;
+template <class F>
+bool World::touching_segments(const std::vector<Eigen::Vector2d>& poly, F&& touch) const {
   double xmin = std::numeric_limits<double>::infinity(), ymin = xmin, xmax = -xmin, ymax = -xmin;
-  for (std::size_t i = 0; i < footprint.size(); ++i) {
-    poly[i] = pose.transform(footprint[i]);
-    if (!bounds.contains(poly[i].x(), poly[i].y())) return true;
-    xmin = std::min(xmin, poly[i].x());
-    ymin = std::min(ymin, poly[i].y());
-    xmax = std::max(xmax, poly[i].x());
-    ymax = std::max(ymax, poly[i].y());
+  for (const Eigen::Vector2d& v : poly) {
+    xmin = std::min(xmin, v.x());
+    ymin = std::min(ymin, v.y());
+    xmax = std::max(xmax, v.x());
+    ymax = std::max(ymax, v.y());
   }
   const std::size_t n = poly.size();
   auto bx = [&](double x) {
@@ -283,16 +279,96 @@ bool World::footprint_collides(const Pose2& pose, const std::vector<Eigen::Vecto
             std::max(s.a.y(), s.b.y()) < ymin || std::min(s.a.y(), s.b.y()) > ymax)
           continue;
         // a wall wholly inside the footprint crosses no edge, so test an endpoint as well
-        if (point_in_polygon(s.a, poly)) return true;
-        for (std::size_t i = 0, j = n - 1; i < n; j = i++)
-          if (segments_intersect({poly[j], poly[i]}, s)) return true;
+        bool touches = point_in_polygon(s.a, poly);
+        for (std::size_t i = 0, j = n - 1; i < n && !touches; j = i++) touches = segments_intersect({poly[j], poly[i]}, s);
+        if (touches && touch(s)) return true;
       }
     }
   }
+  return false;
+}
+
+bool World::footprint_collides(const Pose2& pose, const std::vector<Eigen::Vector2d>& footprint) const {
+  thread_local std::vector<Eigen::Vector2d> poly;
+  poly.resize(footprint.size());
+  const Bounds& bounds = scenario_->bounds;
+  for (std::size_t i = 0; i < footprint.size(); ++i) {
+    poly[i] = pose.transform(footprint[i]);
+    if (!bounds.contains(poly[i].x(), poly[i].y())) return true;
+  }
+  if (touching_segments(poly, [](const Segment&) { return true; })) return true;
   // a footprint wholly inside a solid polygon touches none of its edges
   for (const auto& solid : scenario_->polygons)
     if (solid.size() >= 3 && point_in_polygon(poly[0], solid)) return true;
   return false;
+}
+
+namespace {
+
+// the point of s nearest p
+Eigen::Vector2d nearest_on_segment(const Eigen::Vector2d& p, const Segment& s) {
+  const Eigen::Vector2d d = s.b - s.a;
+  const double len2 = d.squaredNorm();
+  const double t = len2 > 0.0 ? std::clamp((p - s.a).dot(d) / len2, 0.0, 1.0) : 0.0;
+  return s.a + t * d;
+}
+
+// the points of s inside or on the polygon nearest p: s's nearest point when it lies inside,
+// else the crossings with the polygon's edges and the endpoints inside
+void nearest_touch(const Eigen::Vector2d& p, const Segment& s, const std::vector<Eigen::Vector2d>& poly,
+                   std::optional<Eigen::Vector2d>& best) {
+  auto offer = [&](const Eigen::Vector2d& q) {
+    if (!best || (q - p).squaredNorm() < (*best - p).squaredNorm()) best = q;
+  };
+  const Eigen::Vector2d q = nearest_on_segment(p, s);
+  if (point_in_polygon(q, poly)) {
+    offer(q);
+    return;
+  }
+  for (const Eigen::Vector2d& e : {s.a, s.b})
+    if (point_in_polygon(e, poly)) offer(e);
+  const Eigen::Vector2d d = s.b - s.a;
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+    const Eigen::Vector2d e = poly[i] - poly[j];
+    const double den = d.x() * e.y() - d.y() * e.x();
+    if (std::abs(den) < 1e-15) continue;
+    const Eigen::Vector2d w = poly[j] - s.a;
+    const double t = (w.x() * e.y() - w.y() * e.x()) / den, u = (w.x() * d.y() - w.y() * d.x()) / den;
+    if (t >= 0.0 && t <= 1.0 && u >= 0.0 && u <= 1.0) offer(s.a + t * d);
+  }
+}
+
+}  // namespace
+
+std::optional<Eigen::Vector2d> World::contact_point(const Pose2& pose, const std::vector<Eigen::Vector2d>& footprint) const {
+  std::vector<Eigen::Vector2d> poly(footprint.size());
+  for (std::size_t i = 0; i < footprint.size(); ++i) poly[i] = pose.transform(footprint[i]);
+  if (poly.size() < 3) return std::nullopt;
+  const Eigen::Vector2d centre = pose.position();
+  std::optional<Eigen::Vector2d> best;
+  touching_segments(poly, [&](const Segment& s) {
+    nearest_touch(centre, s, poly, best);
+    return false;
+  });
+  for (const auto& solid : scenario_->polygons) {
+    if (solid.size() < 3) continue;
+    for (std::size_t i = 0, j = solid.size() - 1; i < solid.size(); j = i++) {
+      const Segment edge{solid[j], solid[i]};
+      bool touches = point_in_polygon(edge.a, poly);
+      for (std::size_t a = 0, b = poly.size() - 1; a < poly.size() && !touches; b = a++)
+        touches = segments_intersect({poly[b], poly[a]}, edge);
+      if (touches) nearest_touch(centre, edge, poly, best);
+    }
+    if (!best && point_in_polygon(poly[0], solid)) best = poly[0];
+  }
+  if (!best) {
+    // out of bounds: the vertex farthest out, moved back onto the bounds
+    const Bounds& bounds = scenario_->bounds;
+    for (const Eigen::Vector2d& v : poly)
+      if (!bounds.contains(v.x(), v.y()))
+        return Eigen::Vector2d(std::clamp(v.x(), bounds.xmin, bounds.xmax), std::clamp(v.y(), bounds.ymin, bounds.ymax));
+  }
+  return best;
 }
 
 double World::clearance(const Eigen::Vector2d& p) const {

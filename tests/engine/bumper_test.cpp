@@ -98,7 +98,7 @@ class WallBeneath : public ::testing::Test {
   const std::vector<Eigen::Vector2d> footprint = c.robot.footprint_points();
   const double dt = c.simulation.dt;
   const Pose2 pinned_pose{5, 5.0028, 0.01};
-  Bumper bumper{c.controller.bump_backoff_time, c.controller.bump_backoff_speed, dt};
+  Bumper bumper{c.controller.bump_backoff_time, c.controller.bump_backoff_speed, c.robot.w_max, dt};
 };
 
 TEST_F(WallBeneath, APoseFlushAlongAWallIsBlockedForwardTurningAndBack) {
@@ -150,6 +150,103 @@ TEST_F(WallBeneath, AMotionThatGoesThroughWholeEndsTheSlide) {
   EXPECT_GT(pose.x, before.x);
   EXPECT_FALSE(bumper.pinned());
   EXPECT_FALSE(blocked);
+}
+
+// The whole Willow floor, 3 robots, nearest frontier, seed 2, `--slam none` (2026-12-20): robot 1
+// stood 1,500 s wedged between specks of clutter (the map's walls within 0.75 m of it, copied
+// here), facing its carrot. Forward and reverse were blocked, and so was the slide; the controller
+// asked for the same motion every step. Turning right while reversing went through.
+constexpr const char* kWedged = R"(name: wedged
+bounds: [32, 10, 37, 15]
+walls:
+  - [34.70, 11.65, 34.75, 11.65]
+  - [34.55, 11.70, 34.60, 11.70]
+  - [34.50, 11.75, 34.55, 11.75]
+  - [34.30, 11.80, 34.35, 11.80]
+  - [34.65, 11.80, 34.75, 11.80]
+  - [34.25, 11.85, 34.50, 11.85]
+  - [34.65, 11.85, 34.75, 11.85]
+  - [34.55, 11.90, 34.60, 11.90]
+  - [34.55, 12.00, 34.80, 12.00]
+  - [33.65, 12.70, 34.15, 12.70]
+  - [34.40, 12.70, 34.50, 12.70]
+  - [34.15, 12.75, 34.40, 12.75]
+  - [34.50, 12.75, 34.60, 12.75]
+  - [34.10, 12.80, 34.15, 12.80]
+  - [34.60, 12.80, 34.80, 12.80]
+  - [34.10, 12.85, 34.15, 12.85]
+  - [34.60, 12.85, 34.75, 12.85]
+  - [34.80, 12.85, 34.85, 12.85]
+  - [34.50, 12.90, 34.75, 12.90]
+  - [34.80, 12.90, 34.85, 12.90]
+  - [34.45, 12.95, 34.50, 12.95]
+  - [34.40, 13.00, 34.45, 13.00]
+  - [34.55, 13.00, 34.60, 13.00]
+  - [34.65, 13.05, 34.75, 13.05]
+  - [34.70, 13.10, 34.75, 13.10]
+  - [34.10, 12.80, 34.10, 12.85]
+  - [34.15, 12.70, 34.15, 12.75]
+  - [34.15, 12.80, 34.15, 12.85]
+  - [34.25, 11.75, 34.25, 11.85]
+  - [34.30, 11.75, 34.30, 11.80]
+  - [34.35, 11.65, 34.35, 11.80]
+  - [34.40, 12.70, 34.40, 12.75]
+  - [34.40, 13.00, 34.40, 13.35]
+  - [34.45, 12.95, 34.45, 13.00]
+  - [34.50, 11.75, 34.50, 11.85]
+  - [34.50, 12.70, 34.50, 12.75]
+  - [34.50, 12.90, 34.50, 12.95]
+  - [34.55, 11.70, 34.55, 11.75]
+  - [34.55, 11.90, 34.55, 12.00]
+  - [34.55, 13.00, 34.55, 13.30]
+  - [34.60, 11.70, 34.60, 11.90]
+  - [34.60, 12.75, 34.60, 12.80]
+  - [34.60, 12.85, 34.60, 13.00]
+  - [34.65, 11.80, 34.65, 11.85]
+  - [34.65, 13.05, 34.65, 13.20]
+  - [34.70, 11.60, 34.70, 11.65]
+  - [34.70, 13.10, 34.70, 13.20]
+  - [34.75, 11.60, 34.75, 11.65]
+  - [34.75, 11.80, 34.75, 11.85]
+  - [34.75, 12.85, 34.75, 12.90]
+  - [34.75, 13.05, 34.75, 13.10]
+  - [34.80, 11.10, 34.80, 12.00]
+  - [34.80, 12.80, 34.80, 12.85]
+  - [34.80, 12.90, 34.80, 13.80]
+  - [34.85, 12.85, 34.85, 12.90]
+robots:
+  starts:
+    - [34.71401116120528, 12.383646848985176, 0.7532670926459151]
+)";
+
+TEST(Bumper, AWedgedRobotEscapesWhenEveryCommandedMotionIsBlocked) {
+  const Scenario scenario = parse_scenario(kWedged, "<wedged>");
+  const TrialConfig c{};
+  const World world{scenario, c.grid.resolution, c.grid.margin};
+  const std::vector<Eigen::Vector2d> footprint = c.robot.footprint_points();
+  const Pose2 start = scenario.starts.at(0);
+  ASSERT_FALSE(world.footprint_collides(start, footprint));
+  bool blocked = false;
+  // what the controller commanded, over and over: blocked, as were the reverse and the slide
+  const VelocityCommand planned{0.299, 0.025};
+  world.move_footprint(start, planned.v, planned.w, c.simulation.dt, footprint, blocked);
+  ASSERT_TRUE(blocked);
+  world.move_footprint(start, -c.controller.bump_backoff_speed, 0.0, c.simulation.dt, footprint, blocked);
+  ASSERT_TRUE(blocked);
+  world.move_footprint(start, planned.v, 0.0, c.simulation.dt, footprint, blocked);
+  ASSERT_TRUE(blocked);
+
+  Bumper bumper{c.controller.bump_backoff_time, c.controller.bump_backoff_speed, c.robot.w_max, c.simulation.dt};
+  Pose2 pose = start;
+  double farthest = 0.0;
+  for (int k = 0; k < 120; ++k) {
+    pose = bumper.move(world, footprint, pose, bumper.command(planned), blocked);
+    ASSERT_FALSE(world.footprint_collides(pose, footprint)) << k;
+    farthest = std::max(farthest, std::hypot(pose.x - start.x, pose.y - start.y));
+  }
+  // out of the wedge and driving: farther than the stuck detector's 0.2 m
+  EXPECT_GT(farthest, 0.2);
+  EXPECT_FALSE(bumper.pinned());
 }
 
 }  // namespace

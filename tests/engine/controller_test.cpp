@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace explora {
 namespace {
@@ -156,6 +159,75 @@ TEST(FollowPath, ReportsGoalReachedNearTheEnd) {
   ControlOutput none = follow_path(grid, {1.0, 1.0, 0.0}, {}, config, kVMax, kWMax);
   EXPECT_TRUE(none.goal_reached);
   EXPECT_EQ(none.command.v, 0.0);
+}
+
+// The whole Willow floor, 3 robots, nearest frontier, seed 3, `--slam none` (2026-12-20): robot 1
+// stood 1,700 s in open space facing its carrot, in a local minimum of the potentials, and every
+// new goal it was given led the same way. This is its grid around it at step 560 (29 x 29 cells,
+// north up, the robot in the middle cell) and its path, as recorded.
+TEST(FollowPath, DrivesAtTheCarrotOutOfALocalMinimum) {
+  const std::vector<std::string> rows = {
+      ".............................",
+      ".............................",
+      ".............................",
+      ".............................",
+      ".............................",
+      "............##.....#....#..##",
+      "###.........##..#############",
+      "#####.......##.##############",
+      "??#####.....##.....##........",
+      "????###......................",
+      "?????##......................",
+      "????###......................",
+      "?????##......................",
+      "?????##......................",
+      "????###......................",
+      "?????##......................",
+      "????###................#.....",
+      "????##.................##....",
+      "????##.......................",
+      "????##.......................",
+      ".???##.......................",
+      ".???##..................####.",
+      "#???##..................#?##.",
+      ".???##..........##.....##.##.",
+      "..??##..........###.....#....",
+      "##??##........#..............",
+      "#.??##.......................",
+      "..??##..................####.",
+      ".#??##.................#.?##.",
+  };
+  const int side = static_cast<int>(rows.size()), mid = side / 2;
+  OccupancyGrid grid = free_grid(side, side);
+  const GridGeometry& g = grid.geometry();
+  for (int j = 0; j < side; ++j)
+    for (int i = 0; i < side; ++i) {
+      const char c = rows[static_cast<std::size_t>(side - 1 - j)][static_cast<std::size_t>(i)];
+      grid.set_state(g.index(i, j), c == '#' ? CellState::kOccupied : c == '?' ? CellState::kUnknown : CellState::kFree);
+    }
+  std::vector<int> path;
+  for (const auto& [dx, dy] : std::vector<std::pair<int, int>>{{0, 0}, {0, 1}, {-1, 2}, {-2, 3}, {-3, 4}, {-4, 5}, {-5, 6},
+                                                               {-6, 7}, {-6, 8}, {-6, 9}, {-6, 10}, {-7, 11}, {-8, 11}, {-9, 12}})
+    path.push_back(g.index(mid + dx, mid + dy));
+  // 0.03 m west and 0.01 m north of the cell's centre
+  const Eigen::Vector2d here = g.cell_center(mid, mid) + Eigen::Vector2d(-0.03, 0.01);
+  ControllerConfig config;
+  const Eigen::Vector2d carrot = choose_carrot(grid, {here.x(), here.y(), 0.0}, path, config);
+  ASSERT_EQ(carrot, g.cell_center(mid - 8, mid + 11));  // as recorded
+  const Eigen::Vector2d to_carrot = carrot - here;
+  const Pose2 facing{here.x(), here.y(), std::atan2(to_carrot.y(), to_carrot.x())};
+
+  config.pursue_carrot_at_minimum = false;  // the reference: stop, turn toward the carrot
+  const ControlOutput stands = follow_path(grid, facing, path, config, kVMax, kWMax);
+  ASSERT_TRUE(stands.local_minimum);
+  EXPECT_EQ(stands.command.v, 0.0);
+  EXPECT_NEAR(stands.command.w, 0.0, 1e-12);  // it already faces the carrot: nothing would ever change
+
+  config.pursue_carrot_at_minimum = true;
+  const ControlOutput drives = follow_path(grid, facing, path, config, kVMax, kWMax);
+  EXPECT_TRUE(drives.local_minimum);
+  EXPECT_NEAR(drives.command.v, kVMax, 1e-12);
+  EXPECT_NEAR(drives.command.w, 0.0, 1e-12);
 }
 
 }  // namespace

@@ -71,7 +71,7 @@ TEST_P(TrialGolden, RecordsTheSameBitsInEveryBuild) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Small, TrialGolden,
-                         ::testing::Values(Golden{"none", "c5d29c4ac441550a"}, Golden{"ekf", "d95166fa693dbd46"}),
+                         ::testing::Values(Golden{"none", "3b23b0147da6b765"}, Golden{"ekf", "7bb652076ecb7d83"}),
                          [](const auto& info) { return std::string(info.param.slam); });
 
 }  // namespace

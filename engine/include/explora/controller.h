@@ -24,6 +24,7 @@ struct ControllerConfig {
   double goal_tolerance_cells = 3;    // cells, a path is complete within this of its goal; typically 3
   double bump_backoff_time = 1.0;     // s, reversing after a blocked motion (bumper), 0 = off; typically 1
   double bump_backoff_speed = 0.1;    // m/s, speed of that reversing; typically 0.1
+  bool pursue_carrot_at_minimum = true;  // on a local minimum, drive at the carrot (in sight) instead of standing; typically true
 
   template <class V> void visit(V& v) {
     v.field("carrot_distance", carrot_distance, "m", "farthest path point in sight used as carrot");
@@ -38,6 +39,8 @@ struct ControllerConfig {
     v.field("goal_tolerance_cells", goal_tolerance_cells, "cells", "path complete within this of the goal");
     v.field("bump_backoff_time", bump_backoff_time, "s", "reversing after a blocked motion (bumper); 0 = off");
     v.field("bump_backoff_speed", bump_backoff_speed, "m/s", "speed of the reversing after a bump");
+    v.field("pursue_carrot_at_minimum", pursue_carrot_at_minimum, "1",
+            "path following: on a local minimum drive at the carrot, in sight by construction (false = stop and turn, the reference)");
   }
   void validate(Validator& check) const;
 };
@@ -57,8 +60,12 @@ struct ControlOutput {
 
 /// Chooses the carrot: the farthest cell of `path` (cell indices, start to goal) that is in line
 /// of sight of the robot over non-occupied cells, no more than carrot_distance ahead along the path.
+/// With a clearance (m; the robot's passage_radius()) the straight line to it must also keep that
+/// far from every occupied cell it does not already lie nearer: a point robot's line of sight
+/// past a wall's end sends a footprint into it (the whole Willow floor, 2026-12-20: a robot
+/// scraped one wall end for 3,700 s).
 Eigen::Vector2d choose_carrot(const OccupancyGrid& grid, const Pose2& pose, const std::vector<int>& path,
-                              const ControllerConfig& config);
+                              const ControllerConfig& config, double clearance = 0.0);
 
 /// Steers toward `goal` (world point) with avoid-obstacles + go-to-goal potentials on the window.
 ControlOutput steer_to(const OccupancyGrid& grid, const Pose2& pose, const Eigen::Vector2d& goal,
@@ -69,8 +76,12 @@ VelocityCommand unicycle_law(const Pose2& pose, const Eigen::Vector2d& direction
                              double v_max, double w_max);
 
 /// Follows a path: carrot, then steer_to the carrot. goal_reached when within goal_tolerance_cells
-/// of the path's last cell.
+/// of the path's last cell. On a local minimum of the potentials the robot drives straight at the
+/// carrot (pursue_carrot_at_minimum): the carrot is in line of sight and on the planned path, and
+/// a robot that only turned toward it would stand for ever once it faced it (seen on the whole
+/// Willow floor in open space, 0.6 m from a wall: an obstacle field normalised to [0, 1] over the
+/// window against a go-to-goal field that is almost flat there).
 ControlOutput follow_path(const OccupancyGrid& grid, const Pose2& pose, const std::vector<int>& path,
-                          const ControllerConfig& config, double v_max, double w_max);
+                          const ControllerConfig& config, double v_max, double w_max, double clearance = 0.0);
 
 }  // namespace explora

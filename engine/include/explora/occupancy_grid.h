@@ -22,6 +22,7 @@ struct GridConfig {
   double log_odds_max = 4.0;     // clamp; typically 4
   double occupied_threshold = 0.0;  // log-odds above: occupied (below: free; exactly 0: unknown)
   int counting_horizon = 33;     // counting model: cap on a cell's count; typically 33
+  bool bumper_contacts = true;   // a bumper's contact marks its cell occupied for good (the laser cannot clear it); typically true
 
   template <class V> void visit(V& v) {
     v.field("resolution", resolution, "m", "cell size");
@@ -33,6 +34,8 @@ struct GridConfig {
     v.field("log_odds_max", log_odds_max, "1", "upper clamp");
     v.field("occupied_threshold", occupied_threshold, "1", "log-odds above which a cell is occupied");
     v.field("counting_horizon", counting_horizon, "count", "counting model: cap on a cell's count");
+    v.field("bumper_contacts", bumper_contacts, "1",
+            "a bumper's contact point marks its cell occupied for good; false = the laser alone builds the grid");
   }
   void validate(Validator& check) const;
 };
@@ -63,6 +66,12 @@ class OccupancyGrid {
   /// Forces one cell to a state, as if fully observed (free: log-odds min / no hits; occupied:
   /// log-odds max / all hits; unknown: never observed). For hand-made maps in tests and tools.
   void set_state(int index, CellState state);
+  /// A bumper touched a wall in this cell: occupied from now on, whatever the laser says later.
+  /// Walls thinner than a cell (the 5 cm specks of clutter in real maps) let most beams pass
+  /// through their cell and read free to the laser; without this a robot would drive into one for
+  /// ever. Returns false when the cell was already marked so.
+  bool mark_contact(int index);
+  bool is_contact(int index) const { return !contact_.empty() && contact_[static_cast<std::size_t>(index)] != 0; }
 
  private:
   void update_cell(int index, bool hit);
@@ -74,6 +83,7 @@ class OccupancyGrid {
   std::vector<std::uint8_t> occ_count_;  // counting model
   std::vector<std::uint8_t> total_count_;
   std::vector<std::uint8_t> state_;
+  std::vector<std::uint8_t> contact_;    // cells a bumper touched (empty until the first contact)
   std::vector<std::uint8_t> percent_;
   std::vector<std::uint8_t> touched_;    // per scan: cell already updated by this scan
   std::vector<int> touched_list_;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "explora/geometry.h"
@@ -33,6 +34,11 @@ class World {
   bool line_of_sight(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double end_margin) const;
   /// True when the footprint (robot-frame polygon) at pose touches a wall or leaves the bounds.
   bool footprint_collides(const Pose2& pose, const std::vector<Eigen::Vector2d>& footprint) const;
+  /// Where a footprint at `pose` that collides touches the walls: the point nearest the pose's
+  /// position of the walls (segments, solid polygons' edges) inside or on the footprint, or the
+  /// bounds where the footprint leaves them; nothing when the footprint collides with nothing.
+  /// This is what a bumper reports (the trial marks it in the team's grid, grid.bumper_contacts).
+  std::optional<Eigen::Vector2d> contact_point(const Pose2& pose, const std::vector<Eigen::Vector2d>& footprint) const;
   /// Where unicycle motion (v, w) over dt takes a robot with this footprint, as far as the walls
   /// allow: the whole motion, else the turn alone (turning in place may still be possible), else
   /// nowhere. `blocked` says whether the whole motion was refused.
@@ -57,6 +63,9 @@ class World {
   void landmarks_near(const Eigen::Vector2d& p, double radius, std::vector<int>& out) const;
 
  private:
+  /// Calls touch(segment) for each wall segment that the polygon (world frame) touches, until it
+  /// returns true; returns whether one did.
+  template <class F> bool touching_segments(const std::vector<Eigen::Vector2d>& polygon, F&& touch) const;
   template <class F> void walk_buckets(const Eigen::Vector2d& a, const Eigen::Vector2d& b, F&& visit) const;
 
   const Scenario* scenario_;

@@ -134,7 +134,7 @@ class ReactivePlanner final : public Planner {
         if (!plan_escape(view, comms, r, cell, returning, events)) break;
       }
       // escaping: follow the path with avoid obstacles + go to goal toward its carrot
-      const Eigen::Vector2d carrot = choose_carrot(grid, pose, s.path, config_.controller);
+      const Eigen::Vector2d carrot = choose_carrot(grid, pose, s.path, config_.controller, config_.robot.passage_radius());
       field_.reset(g, pose, config_.controller.window_cells);
       obstacles_.clear();
       occupied_near_window(grid, field_.center_x(), field_.center_y(), field_.half(), rc.avoid_obstacles.sigma, obstacles_);
