@@ -43,9 +43,9 @@ const std::vector<double>& gaussian_table(double sigma_cells, int max_d2) {
   return table;
 }
 
-// True when the straight line from p to q comes no nearer than `clearance` to any occupied cell's
-// centre, but for cells p itself lies nearer (a robot already close to a wall may move along or
-// away from it).
+// True when the straight line from p to q comes no nearer to any occupied cell's centre than
+// `clearance`, or than p itself is to its nearest one when that is less (a robot already close to
+// a wall may drive along it or away, not closer).
 bool line_keeps_clear(const OccupancyGrid& grid, const Eigen::Vector2d& p, const Eigen::Vector2d& q, double clearance) {
   const GridGeometry& g = grid.geometry();
   const std::uint8_t* st = grid.states().data();
@@ -53,16 +53,19 @@ bool line_keeps_clear(const OccupancyGrid& grid, const Eigen::Vector2d& p, const
   const int x1 = std::min(g.width - 1, g.world_to_cell_x(std::max(p.x(), q.x()) + clearance));
   const int y0 = std::max(0, g.world_to_cell_y(std::min(p.y(), q.y()) - clearance));
   const int y1 = std::min(g.height - 1, g.world_to_cell_y(std::max(p.y(), q.y()) + clearance));
+  double limit2 = clearance * clearance;
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x)
+      if (st[g.index(x, y)] == kOccupiedCell) limit2 = std::min(limit2, (g.cell_center(x, y) - p).squaredNorm());
+  limit2 -= 1e-9;  // a line along a wall at the robot's own distance keeps it
   const Eigen::Vector2d d = q - p;
   const double len2 = d.squaredNorm();
-  const double clearance2 = clearance * clearance;
   for (int y = y0; y <= y1; ++y)
     for (int x = x0; x <= x1; ++x) {
       if (st[g.index(x, y)] != kOccupiedCell) continue;
       const Eigen::Vector2d o = g.cell_center(x, y);
       const double t = len2 > 0.0 ? std::clamp((o - p).dot(d) / len2, 0.0, 1.0) : 0.0;
-      const double line2 = (p + t * d - o).squaredNorm();
-      if (line2 < clearance2 && line2 < (o - p).squaredNorm() - 1e-12) return false;
+      if ((p + t * d - o).squaredNorm() < limit2) return false;
     }
   return true;
 }

@@ -73,6 +73,36 @@ TEST(Bumper, WithoutItTheRobotStaysPressedAgainstTheWall) {
   EXPECT_GE(smallest_x_after_bump(0.0), 5.29);
 }
 
+// the bumper's contact in the team's grid (grid.bumper_contacts): the wall cell just ahead of the
+// blocked robot is occupied for good, once, with a CONTACT event
+TEST(Bumper, AContactMarksTheWallCellAheadInTheGrid) {
+  register_planner({"test-forward", "always straight ahead (test)",
+                    [](const TrialConfig&) { return std::make_unique<ForwardPlanner>(); }});
+  const Scenario scenario = parse_scenario(kWallAhead, "<wall-ahead>");
+  for (const bool marks : {true, false}) {
+    TrialConfig c;
+    c.planner.name = "test-forward";
+    c.grid.bumper_contacts = marks;
+    c.recording.robot_steps = false;
+    Trial trial(scenario, c);
+    for (int k = 0; k < 20; ++k) trial.step();
+    ASSERT_GT(trial.result().metrics.collisions, 0);
+    const GridGeometry& g = trial.grid().geometry();
+    int contacts = 0;
+    for (int cell = 0; cell < g.size(); ++cell) contacts += trial.grid().is_contact(cell);
+    if (!marks) {
+      EXPECT_EQ(contacts, 0);
+      continue;
+    }
+    // the robot's front edge met the wall at x = 5.6, level with its centre (y = 5)
+    const int ahead = g.index_at(5.61, 5.0);
+    EXPECT_TRUE(trial.grid().is_contact(ahead));
+    EXPECT_EQ(trial.grid().state(ahead), CellState::kOccupied);
+    EXPECT_GE(contacts, 1);
+    EXPECT_LE(contacts, 2);  // the same place, bumped again and again
+  }
+}
+
 // The pose a robot was pinned in on `rooms` (finish matrix, integrated, pf, 1 robot, ended by
 // the stuck detector): its bottom edge 0.3 mm above a wall beneath it, heading 0.01 rad, so
 // reversing runs into the wall and turning either way sweeps a corner into it.

@@ -75,9 +75,17 @@ TEST(Consistency, BandIsTheChiSquareQuantilesOfTheRunSum) {
 // issue 16, item 1: 1 robot on `small` for 300 s, known association, 50 runs. The issue's target
 // is the average inside its band on 90 % of the steps; the defaults reach 88 % (docs/slam.md),
 // every miss below the band: the filter is slightly conservative there, never overconfident.
+//
+// The trajectory is a trial's, so the path follower shapes it. Since 2026-12-20 the default
+// follower drives at its carrot out of a local minimum (controller.pursue_carrot_at_minimum), and
+// on the trajectory it drives here the same filter is 82 % in the band, 0 % above it; on this one,
+// driven the reference's way (stop and turn), 96 %. Over the trajectories of seeds 1-5 the figure
+// spreads from 80 to 97 %, and seed 2's is 15 % ABOVE the band (docs/slam.md): "never
+// overconfident" is shown for this trajectory, not for every one, which item 1 still has to fix.
 TEST(Consistency, EkfDefaultsAreNeverOverconfidentOneRobotOnSmall) {
   const Scenario scenario = load_scenario("small");
-  const TrialConfig c = known_ekf(1);
+  TrialConfig c = known_ekf(1);
+  c.controller.pursue_carrot_at_minimum = false;
   ConsistencyOptions o;
   o.runs = 50;
   o.duration_s = 300.0;

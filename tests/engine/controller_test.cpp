@@ -127,6 +127,45 @@ TEST(ChooseCarrot, FarthestPathCellInSight) {
   EXPECT_EQ(choose_carrot(grid, pose, path, config), open);
 }
 
+// distance from an occupied cell's centre to the segment p-q, the nearest over all of them
+double nearest_occupied_to_line(const OccupancyGrid& grid, const Eigen::Vector2d& p, const Eigen::Vector2d& q) {
+  const GridGeometry& g = grid.geometry();
+  double best = 1e9;
+  for (int c = 0; c < g.size(); ++c)
+    if (grid.state(c) == CellState::kOccupied) best = std::min(best, point_segment_distance(g.cell_center(c), {p, q}));
+  return best;
+}
+
+// A point robot's line of sight past a wall's end sends a footprint into the end; with the
+// robot's passage radius as clearance the carrot stays on the path until the corner is cleared.
+TEST(ChooseCarrot, KeepsTheClearanceFromAWallEnd) {
+  OccupancyGrid grid = free_grid(40, 40);
+  const GridGeometry& g = grid.geometry();
+  for (int y = 0; y <= 20; ++y) grid.set_state(g.index(10, y), CellState::kOccupied);  // a wall ending at y = 20
+  std::vector<int> path;  // north beside the wall, round its end, then south on the far side
+  for (int y = 14; y <= 24; ++y) path.push_back(g.index(7, y));
+  for (int x = 8; x <= 13; ++x) path.push_back(g.index(x, 24));
+  for (int y = 23; y >= 10; --y) path.push_back(g.index(13, y));
+  ControllerConfig config;
+  config.carrot_distance = 2.0;
+  const Pose2 pose{g.cell_center(7, 19).x(), g.cell_center(7, 19).y(), kPi / 2};
+  const Eigen::Vector2d point_robot = choose_carrot(grid, pose, path, config);
+  const Eigen::Vector2d footprint = choose_carrot(grid, pose, path, config, 0.3);
+  // the point robot's line cuts the corner within 0.3 m of the wall's end; the other keeps off
+  EXPECT_LT(nearest_occupied_to_line(grid, pose.position(), point_robot), 0.3);
+  EXPECT_GE(nearest_occupied_to_line(grid, pose.position(), footprint), 0.3);
+  EXPECT_NE(point_robot, footprint);
+  // and it still looks ahead along the path, not just at the next cell
+  EXPECT_GT((footprint - pose.position()).norm(), 0.4);
+
+  // a robot already 0.2 m from a long wall may drive along it: nothing brings it nearer
+  const Pose2 beside{g.cell_center(8, 5).x(), g.cell_center(8, 5).y(), kPi / 2};
+  std::vector<int> along;
+  for (int y = 5; y <= 30; ++y) along.push_back(g.index(8, y));
+  const Eigen::Vector2d ahead = choose_carrot(grid, beside, along, config, 0.3);
+  EXPECT_NEAR(ahead.y() - beside.y, 2.0, 0.11);
+}
+
 TEST(ChooseCarrot, ResumesFromTheNearestPathCell) {
   const OccupancyGrid grid = free_grid(60, 10);
   const GridGeometry& g = grid.geometry();

@@ -57,6 +57,30 @@ TEST(GridConfig, DefaultsValidateAndBadValuesAreReported) {
   EXPECT_EQ(fields, (std::set<std::string>{"resolution", "model", "log_odds_miss", "counting_horizon"}));
 }
 
+// a bumper's contact (grid.bumper_contacts): a wall thinner than a cell lets beams through the
+// rest of its cell; the contact keeps the cell occupied whatever they say
+TEST(OccupancyGrid, ABumperContactStaysOccupiedThroughBeamsThatCrossIt) {
+  for (const char* model : {"log-odds", "counting"}) {
+    GridConfig config;
+    config.model = model;
+    OccupancyGrid grid(small_geometry(), config);
+    const GridGeometry& g = grid.geometry();
+    const int speck = g.index(10, 5);
+    EXPECT_FALSE(grid.is_contact(speck));
+    EXPECT_TRUE(grid.mark_contact(speck));
+    EXPECT_FALSE(grid.mark_contact(speck)) << "marked once";
+    EXPECT_TRUE(grid.is_contact(speck));
+    EXPECT_EQ(grid.state(speck), CellState::kOccupied);
+    EXPECT_EQ(grid.known_cells(), 1);
+    // thirty scans through it and beyond: the cells around it turn free, it does not
+    for (int k = 0; k < 30; ++k) grid.integrate(scan_at(0.55, 0.55, 0.0, {2.0f}, {false}), forward_laser(1));
+    EXPECT_EQ(grid.state(speck), CellState::kOccupied) << model;
+    EXPECT_GT(grid.percent(speck), 50) << model;
+    EXPECT_EQ(grid.state(g.index(9, 5)), CellState::kFree) << model;
+    EXPECT_EQ(grid.state(g.index(11, 5)), CellState::kFree) << model;
+  }
+}
+
 TEST(OccupancyGrid, StartsUnknownAt50) {
   const OccupancyGrid grid(small_geometry(), GridConfig{});
   for (int c = 0; c < grid.geometry().size(); ++c) {

@@ -71,7 +71,7 @@ TEST_P(TrialGolden, RecordsTheSameBitsInEveryBuild) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Small, TrialGolden,
-                         ::testing::Values(Golden{"none", "3b23b0147da6b765"}, Golden{"ekf", "7bb652076ecb7d83"}),
+                         ::testing::Values(Golden{"none", "b2b457aea89ce564"}, Golden{"ekf", "64610f129bb8b34e"}),
                          [](const auto& info) { return std::string(info.param.slam); });
 
 }  // namespace

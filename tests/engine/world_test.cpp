@@ -115,6 +115,46 @@ TEST(World, FootprintCollidesWithWallsBoundsAndEnclosedWalls) {
   EXPECT_FALSE(world.footprint_collides({4.4, 3.0, 0.0}, fp));
 }
 
+// what a bumper reports (World::contact_point): where on the walls a colliding footprint touches
+// them, nearest its centre
+TEST(World, ContactPointIsTheTouchedWallNearestTheCentre) {
+  Scenario s = box_scenario(10.0, 10.0);
+  s.walls.push_back({{7.0, 7.0}, {7.1, 7.0}});  // a speck, wholly inside the footprint below
+  s.polygons.push_back({{2.0, 2.0}, {4.0, 2.0}, {4.0, 4.0}, {2.0, 4.0}});
+  const World world(s, 0.1, 0.5);
+  const std::vector<Eigen::Vector2d> fp = {{-0.25, 0.25}, {0.25, 0.25}, {0.25, -0.25}, {-0.25, -0.25}};
+  EXPECT_FALSE(world.contact_point({5.0, 5.0, 0.3}, fp).has_value());
+  // pushed 5 cm into the right wall: the wall's point level with the centre
+  const auto right = world.contact_point({9.8, 5.0, 0.0}, fp);
+  ASSERT_TRUE(right.has_value());
+  EXPECT_NEAR(right->x(), 10.0, 1e-12);
+  EXPECT_NEAR(right->y(), 5.0, 1e-12);
+  // a rotated corner only reaches the wall: the touched piece is the corner's, near y = 5
+  const auto corner = world.contact_point({9.7, 5.0, kPi / 4}, fp);
+  ASSERT_TRUE(corner.has_value());
+  EXPECT_NEAR(corner->x(), 10.0, 1e-12);
+  EXPECT_LT(std::abs(corner->y() - 5.0), 0.06);
+  // the speck, from its nearest end
+  const auto speck = world.contact_point({6.9, 6.9, 0.0}, fp);
+  ASSERT_TRUE(speck.has_value());
+  EXPECT_NEAR((*speck - Eigen::Vector2d(7.0, 7.0)).norm(), 0.0, 1e-12);
+  // the solid block's edge
+  const auto block = world.contact_point({4.2, 3.3, 0.0}, fp);
+  ASSERT_TRUE(block.has_value());
+  EXPECT_NEAR(block->x(), 4.0, 1e-12);
+  EXPECT_NEAR(block->y(), 3.3, 1e-12);
+  // every pose that collides has a contact, and every contact lies inside or on the footprint
+  Rng rng(5);
+  for (int k = 0; k < 2000; ++k) {
+    const Pose2 pose{rng.uniform(0.0, 10.0), rng.uniform(0.0, 10.0), rng.uniform(-kPi, kPi)};
+    const auto touch = world.contact_point(pose, fp);
+    ASSERT_EQ(touch.has_value(), world.footprint_collides(pose, fp)) << pose.x << " " << pose.y << " " << pose.theta;
+    if (!touch) continue;
+    const Eigen::Vector2d local = pose.inverse_transform(*touch);
+    EXPECT_LE(std::max(std::abs(local.x()), std::abs(local.y())), 0.25 + 1e-9) << pose.x << " " << pose.y;
+  }
+}
+
 TEST(World, FootprintOutsideBoundsCollides) {
   Scenario s;
   s.bounds = {0.0, 0.0, 10.0, 10.0};  // no walls at all

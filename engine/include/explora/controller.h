@@ -61,7 +61,8 @@ struct ControlOutput {
 /// Chooses the carrot: the farthest cell of `path` (cell indices, start to goal) that is in line
 /// of sight of the robot over non-occupied cells, no more than carrot_distance ahead along the path.
 /// With a clearance (m; the robot's passage_radius()) the straight line to it must also keep that
-/// far from every occupied cell it does not already lie nearer: a point robot's line of sight
+/// far from every occupied cell, or as far as the robot already is from its nearest one when that
+/// is less (along a wall or away from it, never closer): a point robot's line of sight
 /// past a wall's end sends a footprint into it (the whole Willow floor, 2026-12-20: a robot
 /// scraped one wall end for 3,700 s).
 Eigen::Vector2d choose_carrot(const OccupancyGrid& grid, const Pose2& pose, const std::vector<int>& path,
