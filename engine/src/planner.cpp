@@ -29,6 +29,8 @@ void PlannerConfig::validate(Validator& check) const {
   check.ge("cluster_min_size", cluster_min_size, 1);
   check.ge("no_progress_time", no_progress_time, 0.0);
   check.gt("no_progress_distance", no_progress_distance, 0.0);
+  check.ge("no_progress_backoff", no_progress_backoff, 0.0);
+  check.ge("no_progress_tries", no_progress_tries, 1);
   auto pc = check.nested("path_cost");
   path_cost.validate(pc);
   strategies.validate(check);

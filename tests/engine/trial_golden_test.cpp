@@ -71,7 +71,7 @@ TEST_P(TrialGolden, RecordsTheSameBitsInEveryBuild) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Small, TrialGolden,
-                         ::testing::Values(Golden{"none", "b2b457aea89ce564"}, Golden{"ekf", "64610f129bb8b34e"}),
+                         ::testing::Values(Golden{"none", "19f01597db033d6e"}, Golden{"ekf", "8621e1c7c8a0b909"}),
                          [](const auto& info) { return std::string(info.param.slam); });
 
 }  // namespace

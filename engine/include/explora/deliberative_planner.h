@@ -1,6 +1,9 @@
 // The shared machinery of the deliberative strategies (reference 2.0): frontier clusters on the
 // team's grid, a Dijkstra cost map per robot, replanning every period / when the path is complete
-// / when it is obstructed, and END when a robot finds no reachable target. A strategy only says
+// / when it is obstructed, and END when a robot finds no reachable target. Beyond the reference, a
+// goal a robot made no progress toward is retried after a back-off (planner.no_progress_*): a
+// robot whose only targets left are such goals waits for their retry instead of ending the
+// team's exploration, and only a goal that failed its last try is abandoned for good. A strategy only says
 // which goal a robot takes; strategies written outside the library can derive from this too.
 #pragma once
 
@@ -65,13 +68,28 @@ class DeliberativePlanner : public Planner {
     std::vector<int> path;
     Eigen::Vector2d progress_anchor = Eigen::Vector2d::Zero();  // estimated position when last progressing
     double progress_since = 0.0;                                // s
+    double waiting_until = -1.0;  // s; while later, the robot waits for a goal given up to be retried
+  };
+  /// A goal given up for want of progress: no target until retry_at, abandoned for good after
+  /// planner.no_progress_tries tries.
+  struct GivenUp {
+    int cell = -1;
+    int tries = 0;
+    double retry_at = 0.0;  // s
   };
   bool needs_replan(int robot, const TeamView& view) const;
+  /// Records that `robot` made no progress toward goal_cell: a retry later, or the blacklist.
+  void give_up(int robot, int goal_cell, const TeamView& view, std::vector<Event>& events);
+  /// Takes the frontier cells near goals given up and not yet due for a retry out of cells.
+  void remove_given_up(const GridGeometry& geometry, double time, std::vector<int>& cells) const;
+  /// The earliest retry of a given-up goal after time, or a negative value when none is pending.
+  double next_retry(double time) const;
 
   TrialConfig config_;
   bool finished_ = false;
   std::vector<RobotPlan> robots_;
-  FrontierBlacklist blacklist_;  // around goals already reached, or given up for want of progress
+  FrontierBlacklist blacklist_;  // around goals already reached, or abandoned after their last try
+  std::vector<GivenUp> given_up_;
   std::vector<std::uint8_t> mask_;
   CostMap cost_map_;
 };

@@ -18,11 +18,13 @@ struct PlannerConfig {
   std::string name = "nearest-frontier";  // strategy (explora list)
   double replanning_period = 15.0;  // s, a robot replans at least this often; typically 15
   int cluster_min_size = 6;         // cells, smallest frontier cluster that is a target; typically 6
-  // s, a robot that gets no closer than no_progress_distance to where it was in this long drops
-  // its goal for good (the steering layer is caught in a local minimum, or the footprint does not
-  // fit where the inflated path goes); 0 = off; typically 30
+  // s, a robot that gets no closer than no_progress_distance to where it was in this long gives
+  // its goal up (the steering layer is caught in a local minimum, the footprint does not fit where
+  // the inflated path goes, robots queue for one frontier); 0 = off; typically 30
   double no_progress_time = 30.0;
   double no_progress_distance = 0.5;  // m, the movement that counts as progress; typically 0.5
+  double no_progress_backoff = 60.0;  // s, a goal given up is no target for this long, doubled at each further try; typically 60
+  int no_progress_tries = 3;          // tries of one goal before the team abandons it for good; 1 = the first failure; typically 3
   PathCostConfig path_cost;
   SettingsList strategies = registered_strategy_settings();  // planner.cost_utility.*, planner.market.*, ...
 
@@ -34,8 +36,10 @@ struct PlannerConfig {
     v.field("name", name, "", "exploration strategy");
     v.field("replanning_period", replanning_period, "s", "longest time between two plans of a robot");
     v.field("cluster_min_size", cluster_min_size, "cells", "smallest frontier cluster that is a target");
-    v.field("no_progress_time", no_progress_time, "s", "a robot that does not move no_progress_distance in this long drops its goal for good (0 = off)");
+    v.field("no_progress_time", no_progress_time, "s", "a robot that does not move no_progress_distance in this long gives its goal up (0 = off)");
     v.field("no_progress_distance", no_progress_distance, "m", "the movement that counts as progress toward a goal");
+    v.field("no_progress_backoff", no_progress_backoff, "s", "a goal given up is no target for this long, doubled at each further try");
+    v.field("no_progress_tries", no_progress_tries, "count", "tries of one goal before the team abandons it for good (1 = at the first failure)");
     v.section("path_cost", path_cost);
     strategies.visit(v);
   }

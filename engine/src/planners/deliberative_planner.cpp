@@ -46,7 +46,7 @@ void DeliberativePlanner::plan(const TeamView& view, Comms& comms, std::vector<R
   for (int r = 0; r < n; ++r)
     if (view.last_control && (*view.last_control)[r].goal_reached && robots_[r].goal_cell >= 0)
       blacklist_.add(geo, robots_[r].goal_cell, blacklist_radius);
-  // a robot that stays in one place while it has a goal gives that goal up for good
+  // a robot that stays in one place while it has a goal gives that goal up, for a while
   const PlannerConfig& pc = config_.planner;
   for (int r = 0; r < n; ++r) {
     RobotPlan& p = robots_[r];
@@ -55,9 +55,7 @@ void DeliberativePlanner::plan(const TeamView& view, Comms& comms, std::vector<R
       p.progress_anchor = here;
       p.progress_since = view.time;
     } else if (pc.no_progress_time > 0.0 && view.time - p.progress_since >= pc.no_progress_time && p.goal_cell >= 0) {
-      const Eigen::Vector2d g = geo.cell_center(p.goal_cell);
-      events.push_back(make_event(view.step, r, "NO_PROGRESS", {{"goal", {g.x(), g.y()}}, {"after_s", view.time - p.progress_since}}));
-      blacklist_.add(geo, p.goal_cell, blacklist_radius);
+      give_up(r, p.goal_cell, view, events);
       p.has_plan = false;
       p.progress_anchor = here;
       p.progress_since = view.time;
@@ -66,7 +64,7 @@ void DeliberativePlanner::plan(const TeamView& view, Comms& comms, std::vector<R
 
   std::vector<int> replanning;
   for (int r = 0; r < n; ++r)
-    if (needs_replan(r, view)) replanning.push_back(r);
+    if (view.time >= robots_[r].waiting_until && needs_replan(r, view)) replanning.push_back(r);
   before_planning(view, comms, replanning, events);
   std::sort(replanning.begin(), replanning.end());
   replanning.erase(std::unique(replanning.begin(), replanning.end()), replanning.end());
@@ -75,6 +73,7 @@ void DeliberativePlanner::plan(const TeamView& view, Comms& comms, std::vector<R
   // clusters once per step, shared by every robot that replans
   std::vector<int> frontier = find_frontier_cells(*view.grid);
   blacklist_.remove_from(frontier);
+  remove_given_up(geo, view.time, frontier);
   const std::vector<FrontierCluster> clusters = cluster_frontiers(*view.grid, frontier, config_.planner.cluster_min_size);
 
   for (int r : replanning) {
@@ -85,7 +84,18 @@ void DeliberativePlanner::plan(const TeamView& view, Comms& comms, std::vector<R
     PlanContext ctx{view, r, cell, clusters, cost_map_, comms, events};
     const std::optional<Choice> choice = choose_goal(ctx);
     RobotPlan& p = robots_[r];
+    p.waiting_until = -1.0;
     if (!choice) {
+      if (const double retry = next_retry(view.time); retry >= 0.0) {
+        // only goals given up are left (or none reachable now): wait for the next retry, or at
+        // most a replanning period, for what the others may reveal meanwhile
+        p.has_plan = false;
+        p.waiting_until = std::min(retry, view.time + config_.planner.replanning_period);
+        directives[r] = RobotDirective{};
+        events.push_back(make_event(view.step, r, "WAITING",
+                                    {{"until_s", p.waiting_until}, {"given_up", given_up_.size()}}));
+        continue;
+      }
       // no reachable target: this robot ends the team's exploration (reference 2.0)
       comms.send({r, -1, "END", {}, view.step});
       events.push_back(make_event(view.step, r, "END", {{"reason", "no reachable frontier"}}));
@@ -119,6 +129,52 @@ void DeliberativePlanner::plan(const TeamView& view, Comms& comms, std::vector<R
                        {"path", std::move(path)},
                        {"clusters", clusters.size()}}));
   }
+}
+
+void DeliberativePlanner::give_up(int robot, int goal_cell, const TeamView& view, std::vector<Event>& events) {
+  const GridGeometry& geo = view.grid->geometry();
+  const PlannerConfig& pc = config_.planner;
+  const double radius = config_.controller.goal_tolerance_cells + 1.0;
+  // the same place as an earlier failure when within the blacklist's radius of it
+  auto same = std::find_if(given_up_.begin(), given_up_.end(), [&](const GivenUp& g) {
+    return std::hypot(geo.cell_x(g.cell) - geo.cell_x(goal_cell), geo.cell_y(g.cell) - geo.cell_y(goal_cell)) <= radius;
+  });
+  if (same == given_up_.end()) same = given_up_.insert(given_up_.end(), GivenUp{goal_cell, 0, 0.0});
+  same->cell = goal_cell;
+  ++same->tries;
+  const Eigen::Vector2d g = geo.cell_center(goal_cell);
+  nlohmann::json data = {{"goal", {g.x(), g.y()}}, {"after_s", view.time - robots_[robot].progress_since}, {"tries", same->tries}};
+  if (same->tries >= pc.no_progress_tries) {
+    blacklist_.add(geo, goal_cell, radius);
+    given_up_.erase(same);
+    data["abandoned"] = true;
+  } else {
+    same->retry_at = view.time + pc.no_progress_backoff * std::pow(2.0, same->tries - 1);
+    data["retry_at_s"] = same->retry_at;
+  }
+  events.push_back(make_event(view.step, robot, "NO_PROGRESS", std::move(data)));
+}
+
+void DeliberativePlanner::remove_given_up(const GridGeometry& geo, double time, std::vector<int>& cells) const {
+  const double radius = config_.controller.goal_tolerance_cells + 1.0;
+  std::vector<std::pair<int, int>> waiting;  // cell coordinates of goals not yet due
+  for (const GivenUp& g : given_up_)
+    if (g.retry_at > time) waiting.emplace_back(geo.cell_x(g.cell), geo.cell_y(g.cell));
+  if (waiting.empty()) return;
+  const double r2 = radius * radius;
+  std::erase_if(cells, [&](int c) {
+    const int x = geo.cell_x(c), y = geo.cell_y(c);
+    for (const auto& [gx, gy] : waiting)
+      if (static_cast<double>((x - gx) * (x - gx) + (y - gy) * (y - gy)) <= r2) return true;
+    return false;
+  });
+}
+
+double DeliberativePlanner::next_retry(double time) const {
+  double next = -1.0;
+  for (const GivenUp& g : given_up_)
+    if (g.retry_at > time && (next < 0.0 || g.retry_at < next)) next = g.retry_at;
+  return next;
 }
 
 }  // namespace explora

@@ -1,0 +1,100 @@
+// The deliberative strategies' no-progress rule (planner.no_progress_*, deliberative_planner.h): a
+// goal that a robot makes no progress toward is given up, retried after a back-off that doubles,
+// and abandoned for good only after its last try; a robot whose only targets are goals waiting
+// for their retry waits instead of ending the team's exploration.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "crafted_world.h"
+
+namespace explora {
+namespace {
+
+using testing::CraftedTeam;
+
+struct Seen {
+  double time;
+  std::string type;
+  double goal_x;  // NO_PROGRESS and PLAN
+  int tries;      // NO_PROGRESS
+  bool abandoned;
+};
+
+// one robot that never moves, in the corridor between frontiers A (x = 2 m) and B (x = 26 m)
+std::vector<Seen> run_until_end(int tries, double limit_s) {
+  TrialConfig c;
+  c.planner.name = "nearest-frontier";
+  c.planner.no_progress_tries = tries;
+  CraftedTeam team(c, testing::crafted_corridor(false), {Pose2{5.0, 6.0, 0.0}});
+  std::vector<Seen> seen;
+  const double dt = c.simulation.dt;
+  while (team.step_number * dt <= limit_s && !team.planner->finished()) {
+    const double t = team.step_number * dt;
+    for (const Event& e : team.step()) {
+      if (e.type != "NO_PROGRESS" && e.type != "PLAN" && e.type != "WAITING" && e.type != "END") continue;
+      Seen s{t, e.type, 0.0, 0, false};
+      const nlohmann::json data = nlohmann::json::parse(e.data_json);
+      if (data.contains("goal")) s.goal_x = data["goal"][0].get<double>();
+      if (data.contains("tries")) s.tries = data["tries"].get<int>();
+      s.abandoned = data.value("abandoned", false);
+      seen.push_back(s);
+    }
+  }
+  return seen;
+}
+
+TEST(NoProgress, AGoalGivenUpIsRetriedAfterABackOffAndAbandonedAfterItsLastTry) {
+  const std::vector<Seen> seen = run_until_end(3, 2000.0);
+  ASSERT_FALSE(seen.empty());
+  std::vector<Seen> failures;
+  for (const Seen& s : seen)
+    if (s.type == "NO_PROGRESS") failures.push_back(s);
+  // three tries each of A and B, the last of each abandoning it
+  ASSERT_EQ(failures.size(), 6u);
+  int abandoned = 0, a_tries = 0;
+  double last_a_failure = -1.0;
+  for (const Seen& f : failures) {
+    abandoned += f.abandoned;
+    if (f.goal_x < 5.0) {
+      ++a_tries;
+      EXPECT_EQ(f.tries, a_tries);
+      EXPECT_EQ(f.abandoned, a_tries == 3);
+      // a retry comes no sooner than the back-off after the failure before (60 s, then 120 s),
+      // and fails no sooner than no_progress_time (30 s) after that
+      if (last_a_failure >= 0.0) EXPECT_GE(f.time - last_a_failure, 60.0 * (a_tries == 2 ? 1 : 2) + 30.0 - 1e-9);
+      last_a_failure = f.time;
+    }
+  }
+  EXPECT_EQ(abandoned, 2);
+  EXPECT_EQ(a_tries, 3);
+  // with both goals given up, the robot waited instead of ending the exploration...
+  bool waited = false;
+  for (const Seen& s : seen) waited = waited || s.type == "WAITING";
+  EXPECT_TRUE(waited);
+  // ...and it ends only after the last try of the last goal
+  EXPECT_EQ(seen.back().type, "END");
+  EXPECT_GE(seen.back().time, failures.back().time);
+}
+
+TEST(NoProgress, OneTryIsTheRuleOfBefore) {
+  // the first failure abandons a goal; both gone, the robot ends the exploration at once
+  const std::vector<Seen> seen = run_until_end(1, 2000.0);
+  int failures = 0;
+  bool waited = false;
+  for (const Seen& s : seen) {
+    failures += s.type == "NO_PROGRESS";
+    waited = waited || s.type == "WAITING";
+    if (s.type == "NO_PROGRESS") EXPECT_TRUE(s.abandoned);
+  }
+  EXPECT_EQ(failures, 2);
+  EXPECT_FALSE(waited);
+  ASSERT_FALSE(seen.empty());
+  EXPECT_EQ(seen.back().type, "END");
+  EXPECT_LT(seen.back().time, 61.0 + 1e-9);
+}
+
+}  // namespace
+}  // namespace explora
