@@ -54,7 +54,7 @@ Action add_scenario_command(CLI::App& app) {
     Rng rng = Rng::stream(config.seed, StreamKind::kPlacement, 0);
     const auto starts = choose_start_poses(s, world, robots, config.robot, config.camera, rng);
     long reachable = 0;
-    for (auto v : world.reachable_free(starts)) reachable += v;
+    for (auto v : world.footprint_reachable(starts, config.robot.passage_radius())) reachable += v;
     std::cout << fmt::format("{}: ok\n  name        {}\n  bounds      [{}, {}, {}, {}] m\n", s.source_path, s.name,
                              s.bounds.xmin, s.bounds.ymin, s.bounds.xmax, s.bounds.ymax);
     std::cout << fmt::format("  walls       {} segments, {} polygons ({} segments in all)\n", s.walls.size(),

@@ -142,7 +142,7 @@ Trial::Trial(const Scenario& scenario, const TrialConfig& config, const Resource
   s.info.code_version = code_version();
   s.info.start_poses = s.true_poses;
 
-  s.reachable = s.world.reachable_free(s.true_poses);
+  s.reachable = s.world.footprint_reachable(s.true_poses, config.robot.passage_radius());
   s.counted.assign(s.reachable.size(), 0);
   for (auto v : s.reachable) s.reachable_cells += v;
 

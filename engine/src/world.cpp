@@ -444,6 +444,62 @@ std::vector<std::uint8_t> World::passable(double radius) const {
   return out;
 }
 
+std::vector<std::uint8_t> World::footprint_reachable(const std::vector<Pose2>& from, double radius) const {
+  const GridGeometry& g = geometry_;
+  const Bounds& bounds = scenario_->bounds;
+  const std::vector<std::uint8_t> pass = passable(radius);
+  std::vector<std::uint8_t> centre(g.size(), 0);  // cells the robot's centre can get to
+  std::vector<int> queue;
+  const double r_cells = radius / g.resolution;
+  for (const Pose2& p : from) {
+    const int px = g.world_to_cell_x(p.x), py = g.world_to_cell_y(p.y);
+    // the pose's cell, else the nearest passable one within 2 radius (a fixed start near a wall)
+    int seed = -1;
+    double best = std::numeric_limits<double>::infinity();
+    const int reach = static_cast<int>(std::ceil(2.0 * r_cells));
+    for (int y = py - reach; y <= py + reach; ++y)
+      for (int x = px - reach; x <= px + reach; ++x) {
+        if (!g.in_bounds(x, y) || !pass[g.index(x, y)]) continue;
+        const double d2 = static_cast<double>((x - px) * (x - px) + (y - py) * (y - py));
+        if (d2 < best && d2 <= 4.0 * r_cells * r_cells) {
+          best = d2;
+          seed = g.index(x, y);
+        }
+      }
+    if (seed < 0 || centre[seed]) continue;
+    centre[seed] = 1;
+    queue.push_back(seed);
+  }
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const int ix = g.cell_x(queue[head]), iy = g.cell_y(queue[head]);
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        if (!g.in_bounds(ix + dx, iy + dy)) continue;
+        const int n = g.index(ix + dx, iy + dy);
+        if (!pass[n] || centre[n]) continue;
+        centre[n] = 1;
+        queue.push_back(n);
+      }
+  }
+  // grown by the radius: the free cells the robot's body and its clearance sweep
+  std::vector<std::uint8_t> out(g.size(), 0);
+  // (0.3 / 0.1 is 2.9999999999999996: a hair of slack keeps the third ring of cells)
+  const int grow = static_cast<int>(std::floor(r_cells + 1e-9));
+  const double grow2 = r_cells * r_cells + 1e-6;
+  for (const int c : queue) {
+    const int cx = g.cell_x(c), cy = g.cell_y(c);
+    for (int y = cy - grow; y <= cy + grow; ++y)
+      for (int x = cx - grow; x <= cx + grow; ++x) {
+        if (!g.in_bounds(x, y) || static_cast<double>((x - cx) * (x - cx) + (y - cy) * (y - cy)) > grow2) continue;
+        const int i = g.index(x, y);
+        if (occupied_[i]) continue;
+        const Eigen::Vector2d at = g.cell_center(i);
+        if (bounds.contains(at.x(), at.y())) out[i] = 1;
+      }
+  }
+  return out;
+}
+
 bool World::wall_within(const Eigen::Vector2d& p, double radius) const {
   if (segments_.empty()) return false;
   // only the buckets the disc overlaps can hold a wall that near

@@ -71,7 +71,7 @@ TEST_P(TrialGolden, RecordsTheSameBitsInEveryBuild) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Small, TrialGolden,
-                         ::testing::Values(Golden{"none", "19f01597db033d6e"}, Golden{"ekf", "8621e1c7c8a0b909"}),
+                         ::testing::Values(Golden{"none", "1dfd7d824bebcbb4"}, Golden{"ekf", "98a6a57e4c7d5b7e"}),
                          [](const auto& info) { return std::string(info.param.slam); });
 
 }  // namespace

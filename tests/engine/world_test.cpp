@@ -217,6 +217,52 @@ TEST(World, PassableCellsKeepTheRadiusFromWallsAndBoundsAndJoinOnlyThroughWideDo
   EXPECT_TRUE(door_passable(0.7));
 }
 
+// the explored metric's space (issue 18, item 1): what the footprint reaches, with its clearance
+TEST(World, FootprintReachableSpaceStopsAtDoorsTheFootprintDoesNotPass) {
+  const auto rooms = [](double door) {
+    Scenario s = box_scenario(10.0, 4.0);
+    s.walls.push_back({{5.0, 0.0}, {5.0, 1.5}});
+    s.walls.push_back({{5.0, 1.5 + door}, {5.0, 4.0}});
+    return s;
+  };
+  for (const double door : {0.55, 0.9}) {
+    const Scenario s = rooms(door);
+    const World world(s, 0.1, 0.5);
+    const GridGeometry& g = world.geometry();
+    const std::vector<std::uint8_t> reach = world.footprint_reachable({{2.0, 2.0, 0.0}}, 0.3);
+    const std::vector<std::uint8_t> point = world.reachable_free({{2.0, 2.0, 0.0}});
+    int left = 0, left_point = 0, beyond_door = 0, beyond_door_point = 0;
+    for (int i = 0; i < g.size(); ++i) {
+      const Eigen::Vector2d c = g.cell_center(i);
+      if (reach[i]) ASSERT_TRUE(point[i]) << "a footprint reaches only what a point reaches";
+      if (c.x() < 5.0) {
+        left_point += point[i];
+        left += reach[i];
+        // what the body with its clearance cannot sweep hugs a wall
+        if (point[i] && !reach[i]) EXPECT_LT(world.clearance(c), 0.3) << c.transpose();
+      } else if (c.x() > 5.4) {
+        beyond_door_point += point[i];
+        beyond_door += reach[i];
+      }
+    }
+    EXPECT_GE(left, left_point - 20) << door;
+    if (door < 0.6) {
+      EXPECT_GT(beyond_door_point, 1500) << "a point passes the 0.55 m door";
+      EXPECT_EQ(beyond_door, 0) << "the footprint does not";
+    } else {
+      EXPECT_GE(beyond_door, beyond_door_point - 20) << "behind a 0.9 m door";
+    }
+  }
+  // a start 0.2 m from a wall (nearer than the radius) still reaches its room
+  const Scenario s = rooms(0.55);
+  const World world(s, 0.1, 0.5);
+  int n = 0, from_middle = 0;
+  for (const auto v : world.footprint_reachable({{0.2, 2.0, 0.0}}, 0.3)) n += v;
+  for (const auto v : world.footprint_reachable({{2.0, 2.0, 0.0}}, 0.3)) from_middle += v;
+  EXPECT_EQ(n, from_middle);
+  EXPECT_GT(n, 1800);
+}
+
 TEST(World, TruthRasterHasNoDiagonalLeaks) {
   // a square room rotated by various angles inside an outer box: its inside must not be
   // 8-connected to the outside through the rasterised walls

@@ -19,7 +19,7 @@ struct MapError;
 struct TrialMetrics {
   double exploration_time_s = 0;    // simulated time when exploration ended
   int steps = 0;
-  double explored_fraction = 0;     // reachable free truth cells known in the estimated grid
+  double explored_fraction = 0;     // footprint-reachable free truth cells (World::footprint_reachable) known in the estimated grid
   double occupancy_accuracy = 0;    // known cells whose free/occupied class matches the truth
   std::vector<double> path_length_m;  // per robot, true path
   double path_length_total_m = 0;

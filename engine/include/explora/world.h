@@ -59,6 +59,13 @@ class World {
   /// segment. 1 = passable. Their 8-connected components are the places a robot of that
   /// footprint can get to from one another (issue 18: the one definition of reachable).
   std::vector<std::uint8_t> passable(double radius) const;
+  /// The free space a robot whose centre keeps `radius` (RobotConfig::passage_radius()) from the
+  /// walls can reach from the given poses: the passable() component of each pose's cell (or of
+  /// the nearest passable cell within 2 radius, for a start closer to a wall than that), grown by
+  /// the radius, on free cells. What the explored-fraction metric is measured against, the same
+  /// space the placement draws starts in: a room whose door the footprint does not pass is not
+  /// counted as unexplored. 1 = reachable.
+  std::vector<std::uint8_t> footprint_reachable(const std::vector<Pose2>& from, double radius) const;
   /// Landmark indices (into landmarks()) within `radius` of p, by a spatial hash.
   void landmarks_near(const Eigen::Vector2d& p, double radius, std::vector<int>& out) const;
 
