@@ -1,8 +1,8 @@
 // Doors (issue 18, item 3): two rooms of 6 x 5 m joined by one door in the wall x = 6, one robot
 // in the first room, the true pose. Every strategy must explore the second room through a door
-// wider than the footprint (0.5 m) plus the clearance, and end `done`. Doors narrower than that
-// are not tested here yet: the explored metric still counts the room behind one as reachable
-// (issue 18, item 1).
+// wider than the footprint (0.5 m) plus the clearance (0.1 m), and end `done`; behind a narrower
+// door the second room is not reachable (World::footprint_reachable), and every strategy must
+// still end `done`, with the first room explored, instead of being caught at the door.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -40,6 +40,22 @@ TEST_P(DoorTest, EveryStrategyExploresTheRoomBehindADoorWiderThanTheFootprint) {
   // 0.65 m: 0.15 m wider than the footprint; 0.9 m is the door at which nearest frontier once
   // ended `done` at 90 %, its start room's frontier dropped with a goal reached at the start
   for (const double width : {0.65, 0.9, 1.2}) {
+    const Scenario scenario = two_rooms_with_door(width);
+    TrialConfig c;
+    c.planner.name = GetParam();
+    c.robots = 1;
+    c.slam.backend = "none";
+    apply_scenario_defaults(c, scenario);
+    const TrialResult r = run_trial(scenario, c);
+    EXPECT_EQ(r.termination, "done") << GetParam() << ", door " << width << " m: " << r.reason;
+    EXPECT_GE(r.metrics.explored_fraction, 0.97) << GetParam() << ", door " << width << " m";
+  }
+}
+
+TEST_P(DoorTest, EveryStrategyEndsDoneBeforeADoorNarrowerThanTheFootprintWithItsClearance) {
+  // 0.55 m: the 0.5 m footprint fits, its clearance does not; 0.45 m: not even the footprint.
+  // The goals at the door are given up, retried and abandoned (planner.no_progress_*)
+  for (const double width : {0.45, 0.55}) {
     const Scenario scenario = two_rooms_with_door(width);
     TrialConfig c;
     c.planner.name = GetParam();
