@@ -82,6 +82,7 @@ TEST(Consistency, BandIsTheChiSquareQuantilesOfTheRunSum) {
 // driven the reference's way (stop and turn), 96 %. Over the trajectories of seeds 1-5 the figure
 // spreads from 80 to 97 %, and seed 2's is 15 % ABOVE the band (docs/slam.md): "never
 // overconfident" is shown for this trajectory, not for every one, which item 1 still has to fix.
+// (The trajectory this test was written on, before the path follower's changes, gave 88 %.)
 TEST(Consistency, EkfDefaultsAreNeverOverconfidentOneRobotOnSmall) {
   const Scenario scenario = load_scenario("small");
   TrialConfig c = known_ekf(1);
