@@ -135,6 +135,13 @@ void DeliberativePlanner::give_up(int robot, int goal_cell, const TeamView& view
   const GridGeometry& geo = view.grid->geometry();
   const PlannerConfig& pc = config_.planner;
   const double radius = config_.controller.goal_tolerance_cells + 1.0;
+  const Eigen::Vector2d at = geo.cell_center(goal_cell);
+  if (blacklist_.contains(goal_cell)) {
+    // abandoned already (by another robot that failed it in this same step): nothing to retry
+    events.push_back(make_event(view.step, robot, "NO_PROGRESS",
+                                {{"goal", {at.x(), at.y()}}, {"after_s", view.time - robots_[robot].progress_since}, {"abandoned", true}}));
+    return;
+  }
   // the same place as an earlier failure when within the blacklist's radius of it
   auto same = std::find_if(given_up_.begin(), given_up_.end(), [&](const GivenUp& g) {
     return std::hypot(geo.cell_x(g.cell) - geo.cell_x(goal_cell), geo.cell_y(g.cell) - geo.cell_y(goal_cell)) <= radius;
@@ -142,8 +149,7 @@ void DeliberativePlanner::give_up(int robot, int goal_cell, const TeamView& view
   if (same == given_up_.end()) same = given_up_.insert(given_up_.end(), GivenUp{goal_cell, 0, 0.0});
   same->cell = goal_cell;
   ++same->tries;
-  const Eigen::Vector2d g = geo.cell_center(goal_cell);
-  nlohmann::json data = {{"goal", {g.x(), g.y()}}, {"after_s", view.time - robots_[robot].progress_since}, {"tries", same->tries}};
+  nlohmann::json data = {{"goal", {at.x(), at.y()}}, {"after_s", view.time - robots_[robot].progress_since}, {"tries", same->tries}};
   if (same->tries >= pc.no_progress_tries) {
     blacklist_.add(geo, goal_cell, radius);
     given_up_.erase(same);

@@ -79,6 +79,37 @@ TEST(NoProgress, AGoalGivenUpIsRetriedAfterABackOffAndAbandonedAfterItsLastTry) 
   EXPECT_GE(seen.back().time, failures.back().time);
 }
 
+// Three robots that never move, side by side, all sent to the nearer frontier, fail it in the same
+// step: with two tries the second robot's failure abandons the goal, and the third robot's must not
+// start its tries again (it did: the team then waited for retries of goals already abandoned, and
+// on the whole Willow floor a team waiting so for 300 s was ended `stuck`).
+TEST(NoProgress, AGoalAbandonedInAStepIsNotRetriedByTheOthersFailingItThen) {
+  TrialConfig c;
+  c.planner.name = "nearest-frontier";
+  c.planner.no_progress_tries = 2;
+  CraftedTeam team(c, testing::crafted_corridor(false), {Pose2{5.0, 6.0, 0.0}, Pose2{5.0, 5.5, 0.0}, Pose2{5.0, 6.5, 0.0}});
+  int failures = 0, abandoned = 0, waits = 0;
+  double end = -1.0;
+  while (team.step_number * c.simulation.dt <= 400.0 && !team.planner->finished()) {
+    const double t = team.step_number * c.simulation.dt;
+    for (const Event& e : team.step()) {
+      const nlohmann::json data = nlohmann::json::parse(e.data_json);
+      if (e.type == "NO_PROGRESS") {
+        ++failures;
+        abandoned += data.value("abandoned", false);
+      }
+      waits += e.type == "WAITING";
+      if (e.type == "END") end = t;
+    }
+  }
+  // A at 30 s, B at 60 s, three failures each: the first a try, the next two abandoning
+  EXPECT_EQ(failures, 6);
+  EXPECT_EQ(abandoned, 4);
+  EXPECT_EQ(waits, 0) << "nothing is left to wait for";
+  EXPECT_GE(end, 60.0);
+  EXPECT_LT(end, 61.0);
+}
+
 TEST(NoProgress, OneTryIsTheRuleOfBefore) {
   // the first failure abandons a goal; both gone, the robot ends the exploration at once
   const std::vector<Seen> seen = run_until_end(1, 2000.0);
