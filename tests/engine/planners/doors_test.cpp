@@ -34,38 +34,31 @@ Scenario two_rooms_with_door(double width) {
   return parse_scenario(text, "door.yaml");
 }
 
+// one robot of `strategy`, the true pose: `done`, with at least 97 % of what it can reach known
+void expect_done_and_explored(const std::string& strategy, double width) {
+  const Scenario scenario = two_rooms_with_door(width);
+  TrialConfig c;
+  c.planner.name = strategy;
+  c.robots = 1;
+  c.slam.backend = "none";
+  apply_scenario_defaults(c, scenario);
+  const TrialResult r = run_trial(scenario, c);
+  EXPECT_EQ(r.termination, "done") << strategy << ", door " << width << " m: " << r.reason;
+  EXPECT_GE(r.metrics.explored_fraction, 0.97) << strategy << ", door " << width << " m";
+}
+
 class DoorTest : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(DoorTest, EveryStrategyExploresTheRoomBehindADoorWiderThanTheFootprint) {
   // 0.65 m: 0.15 m wider than the footprint; 0.9 m is the door at which nearest frontier once
   // ended `done` at 90 %, its start room's frontier dropped with a goal reached at the start
-  for (const double width : {0.65, 0.9, 1.2}) {
-    const Scenario scenario = two_rooms_with_door(width);
-    TrialConfig c;
-    c.planner.name = GetParam();
-    c.robots = 1;
-    c.slam.backend = "none";
-    apply_scenario_defaults(c, scenario);
-    const TrialResult r = run_trial(scenario, c);
-    EXPECT_EQ(r.termination, "done") << GetParam() << ", door " << width << " m: " << r.reason;
-    EXPECT_GE(r.metrics.explored_fraction, 0.97) << GetParam() << ", door " << width << " m";
-  }
+  for (const double width : {0.65, 0.9, 1.2}) expect_done_and_explored(GetParam(), width);
 }
 
 TEST_P(DoorTest, EveryStrategyEndsDoneBeforeADoorNarrowerThanTheFootprintWithItsClearance) {
   // 0.55 m: the 0.5 m footprint fits, its clearance does not; 0.45 m: not even the footprint.
   // The goals at the door are given up, retried and abandoned (planner.no_progress_*)
-  for (const double width : {0.45, 0.55}) {
-    const Scenario scenario = two_rooms_with_door(width);
-    TrialConfig c;
-    c.planner.name = GetParam();
-    c.robots = 1;
-    c.slam.backend = "none";
-    apply_scenario_defaults(c, scenario);
-    const TrialResult r = run_trial(scenario, c);
-    EXPECT_EQ(r.termination, "done") << GetParam() << ", door " << width << " m: " << r.reason;
-    EXPECT_GE(r.metrics.explored_fraction, 0.97) << GetParam() << ", door " << width << " m";
-  }
+  for (const double width : {0.45, 0.55}) expect_done_and_explored(GetParam(), width);
 }
 
 INSTANTIATE_TEST_SUITE_P(Strategies, DoorTest,
