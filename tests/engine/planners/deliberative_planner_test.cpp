@@ -64,7 +64,9 @@ TEST(NoProgress, AGoalGivenUpIsRetriedAfterABackOffAndAbandonedAfterItsLastTry) 
       EXPECT_EQ(f.abandoned, a_tries == 3);
       // a retry comes no sooner than the back-off after the failure before (60 s, then 120 s),
       // and fails no sooner than no_progress_time (30 s) after that
-      if (last_a_failure >= 0.0) EXPECT_GE(f.time - last_a_failure, 60.0 * (a_tries == 2 ? 1 : 2) + 30.0 - 1e-9);
+      if (last_a_failure >= 0.0) {
+        EXPECT_GE(f.time - last_a_failure, 60.0 * (a_tries == 2 ? 1 : 2) + 30.0 - 1e-9);
+      }
       last_a_failure = f.time;
     }
   }
@@ -118,7 +120,9 @@ TEST(NoProgress, OneTryIsTheRuleOfBefore) {
   for (const Seen& s : seen) {
     failures += s.type == "NO_PROGRESS";
     waited = waited || s.type == "WAITING";
-    if (s.type == "NO_PROGRESS") EXPECT_TRUE(s.abandoned);
+    if (s.type == "NO_PROGRESS") {
+      EXPECT_TRUE(s.abandoned);
+    }
   }
   EXPECT_EQ(failures, 2);
   EXPECT_FALSE(waited);
