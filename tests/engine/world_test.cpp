@@ -234,12 +234,16 @@ TEST(World, FootprintReachableSpaceStopsAtDoorsTheFootprintDoesNotPass) {
     int left = 0, left_point = 0, beyond_door = 0, beyond_door_point = 0;
     for (int i = 0; i < g.size(); ++i) {
       const Eigen::Vector2d c = g.cell_center(i);
-      if (reach[i]) ASSERT_TRUE(point[i]) << "a footprint reaches only what a point reaches";
+      if (reach[i]) {
+        ASSERT_TRUE(point[i]) << "a footprint reaches only what a point reaches";
+      }
       if (c.x() < 5.0) {
         left_point += point[i];
         left += reach[i];
         // what the body with its clearance cannot sweep hugs a wall
-        if (point[i] && !reach[i]) EXPECT_LT(world.clearance(c), 0.3) << c.transpose();
+        if (point[i] && !reach[i]) {
+          EXPECT_LT(world.clearance(c), 0.3) << c.transpose();
+        }
       } else if (c.x() > 5.4) {
         beyond_door_point += point[i];
         beyond_door += reach[i];
