@@ -253,6 +253,19 @@ Pose2 World::move_footprint(const Pose2& from, double v, double w, double dt,
   return footprint_collides(turned, footprint) ? from : turned;
 }
 
+namespace {
+
+// True when segment s touches the polygon: crosses an edge, or lies wholly inside (a wall inside
+// the footprint crosses no edge, so an endpoint is tested as well)
+bool segment_touches_polygon(const Segment& s, const std::vector<Eigen::Vector2d>& poly) {
+  if (point_in_polygon(s.a, poly)) return true;
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
+    if (segments_intersect({poly[j], poly[i]}, s)) return true;
+  return false;
+}
+
+}  // namespace
+
 template <class F>
 bool World::touching_segments(const std::vector<Eigen::Vector2d>& poly, F&& touch) const {
   double xmin = std::numeric_limits<double>::infinity(), ymin = xmin, xmax = -xmin, ymax = -xmin;
@@ -262,7 +275,6 @@ bool World::touching_segments(const std::vector<Eigen::Vector2d>& poly, F&& touc
     xmax = std::max(xmax, v.x());
     ymax = std::max(ymax, v.y());
   }
-  const std::size_t n = poly.size();
   auto bx = [&](double x) {
     return std::clamp(static_cast<int>(std::floor((x - bucket_x0_) / bucket_size_)), 0, buckets_x_ - 1);
   };
@@ -278,10 +290,7 @@ bool World::touching_segments(const std::vector<Eigen::Vector2d>& poly, F&& touc
         if (std::max(s.a.x(), s.b.x()) < xmin || std::min(s.a.x(), s.b.x()) > xmax ||
             std::max(s.a.y(), s.b.y()) < ymin || std::min(s.a.y(), s.b.y()) > ymax)
           continue;
-        // a wall wholly inside the footprint crosses no edge, so test an endpoint as well
-        bool touches = point_in_polygon(s.a, poly);
-        for (std::size_t i = 0, j = n - 1; i < n && !touches; j = i++) touches = segments_intersect({poly[j], poly[i]}, s);
-        if (touches && touch(s)) return true;
+        if (segment_touches_polygon(s, poly) && touch(s)) return true;
       }
     }
   }
@@ -354,10 +363,7 @@ std::optional<Eigen::Vector2d> World::contact_point(const Pose2& pose, const std
     if (solid.size() < 3) continue;
     for (std::size_t i = 0, j = solid.size() - 1; i < solid.size(); j = i++) {
       const Segment edge{solid[j], solid[i]};
-      bool touches = point_in_polygon(edge.a, poly);
-      for (std::size_t a = 0, b = poly.size() - 1; a < poly.size() && !touches; b = a++)
-        touches = segments_intersect({poly[b], poly[a]}, edge);
-      if (touches) nearest_touch(centre, edge, poly, best);
+      if (segment_touches_polygon(edge, poly)) nearest_touch(centre, edge, poly, best);
     }
     if (!best && point_in_polygon(poly[0], solid)) best = poly[0];
   }
