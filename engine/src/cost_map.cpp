@@ -1,6 +1,8 @@
 // Dijkstra path costs over free cells with the original tool's proximity penalty (reference 2.0).
 #include "explora/cost_map.h"
 
+#include "explora/clearance.h"
+
 #include <algorithm>
 #include <array>
 #include <cassert>
@@ -81,6 +83,8 @@ void CostMap::compute(const OccupancyGrid& grid, int start, const PathCostConfig
   parent_.assign(static_cast<std::size_t>(n), -1);
   settled_targets_.clear();
   compute_penalties(grid, config);
+  find_cramped_cells(grid, clearance_, cramped_);
+  const std::uint8_t* cramped = cramped_.data();
 
   int need = 0;  // marked targets to settle before stopping; 0 = run to exhaustion
   if (!targets.empty()) {
@@ -133,6 +137,8 @@ void CostMap::compute(const OccupancyGrid& grid, int start, const PathCostConfig
         if (!g.in_bounds(nx, ny)) continue;
         const int m = ny * w + nx;
         if (st[m] != kFreeCell) continue;
+        // a cramped cell only from a cramped one: out of a tight place, never into one
+        if (cramped[m] != 0 && cramped[c] == 0) continue;
         // no corner cutting between two blocked orthogonal neighbours
         if (k >= 4 && st[y * w + nx] != kFreeCell && st[ny * w + x] != kFreeCell) continue;
         const double nd = d + step[static_cast<std::size_t>(k)] + penalty_[static_cast<std::size_t>(m)];

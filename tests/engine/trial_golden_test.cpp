@@ -71,7 +71,7 @@ TEST_P(TrialGolden, RecordsTheSameBitsInEveryBuild) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Small, TrialGolden,
-                         ::testing::Values(Golden{"none", "1dfd7d824bebcbb4"}, Golden{"ekf", "98a6a57e4c7d5b7e"}),
+                         ::testing::Values(Golden{"none", "75c22b5d59e52e26"}, Golden{"ekf", "8e777fe44b61643b"}),
                          [](const auto& info) { return std::string(info.param.slam); });
 
 }  // namespace

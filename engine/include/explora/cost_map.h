@@ -1,6 +1,8 @@
 // Path costs on the estimated grid (reference 2.0): Dijkstra over 8-connected free cells, step
 // cost 100 (straight) or 142 (diagonal) plus a proximity penalty of 100 x the mean occupancy
-// percent in a (2r+1)^2 window, plus an extra cost for cells within r of an occupied cell.
+// percent in a (2r+1)^2 window, plus an extra cost for cells within r of an occupied cell. Beyond
+// the reference, a cell cramped for the robot's passage radius (explora/clearance.h) is entered
+// only from another cramped cell: a path leaves a tight place but never goes into one.
 #pragma once
 
 #include <cstdint>
@@ -19,6 +21,7 @@ struct PathCostConfig {
   double diagonal_cost = 142;       // per diagonal step; typically 142
   double proximity_weight = 100;    // x mean occupancy fraction (0..1) x 100 in the window; typically 100
   double inflated_cost = 2000;      // extra per cell within r of an occupied cell; typically 2000
+  bool keep_clearance = true;       // paths enter cells cramped for robot.passage_radius() only to leave; false = the reference
 
   template <class V> void visit(V& v) {
     v.field("inflate_cells", inflate_cells, "cells", "obstacle inflation radius");
@@ -26,6 +29,8 @@ struct PathCostConfig {
     v.field("diagonal_cost", diagonal_cost, "1", "cost of a diagonal step");
     v.field("proximity_weight", proximity_weight, "1", "weight of the window's mean occupancy");
     v.field("inflated_cost", inflated_cost, "1", "extra cost of a cell near an obstacle");
+    v.field("keep_clearance", keep_clearance, "bool",
+            "paths enter cells nearer than robot.passage_radius() to an occupied cell only to leave them");
   }
   void validate(Validator& check) const;
 };
@@ -35,6 +40,10 @@ class CostMap {
  public:
   static constexpr double kUnreachable = std::numeric_limits<double>::infinity();
 
+  /// The passage radius (m) of the cramped-cell rule; 0 (the default) = no rule. Planners set it
+  /// from robot.passage_radius() where path_cost.keep_clearance holds.
+  void set_clearance(double radius) { clearance_ = radius; }
+  double clearance() const { return clearance_; }
   /// Runs Dijkstra from `start` (a cell index; its own state is not checked). When `targets` is
   /// non-empty the search stops once `stop_after` of the marked cells (targets[i] != 0) are
   /// settled (0 = all of them); `settled_targets()` lists them in settling order.
@@ -53,10 +62,12 @@ class CostMap {
  private:
   void compute_penalties(const OccupancyGrid& grid, const PathCostConfig& config);
 
+  double clearance_ = 0.0;  // m
   int start_ = -1;
   std::vector<double> cost_;
   std::vector<int> parent_;
   std::vector<float> penalty_;  // per-cell extra step cost
+  std::vector<std::uint8_t> cramped_;  // per cell, 1 = nearer than clearance_ to an occupied cell
   std::vector<int> settled_targets_;
   // scratch reused between calls: summed-area tables ((W+1) x (H+1)) and the Dijkstra queue, a
   // ring of cost buckets as wide as the cheapest step (each bucket is sorted when reached, so

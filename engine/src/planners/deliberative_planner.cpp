@@ -1,5 +1,7 @@
 #include "explora/deliberative_planner.h"
 
+#include "explora/clearance.h"
+
 #include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -7,7 +9,9 @@
 namespace explora {
 
 DeliberativePlanner::DeliberativePlanner(const TrialConfig& config)
-    : config_(config), robots_(static_cast<std::size_t>(config.robots)) {}
+    : config_(config), robots_(static_cast<std::size_t>(config.robots)) {
+  cost_map_.set_clearance(config.planner.path_cost.keep_clearance ? config.robot.passage_radius() : 0.0);
+}
 
 const std::vector<std::uint8_t>& DeliberativePlanner::representative_mask(const std::vector<FrontierCluster>& clusters,
                                                                           int cells) {
@@ -74,7 +78,9 @@ void DeliberativePlanner::plan(const TeamView& view, Comms& comms, std::vector<R
   std::vector<int> frontier = find_frontier_cells(*view.grid);
   blacklist_.remove_from(frontier);
   remove_given_up(geo, view.time, frontier);
-  const std::vector<FrontierCluster> clusters = cluster_frontiers(*view.grid, frontier, config_.planner.cluster_min_size);
+  std::vector<FrontierCluster> clusters = cluster_frontiers(*view.grid, frontier, config_.planner.cluster_min_size);
+  // within the blacklist's radius, so that reaching a moved goal still blacklists its cluster's middle
+  move_goals_out_of_cramped(*view.grid, cost_map_.clearance(), blacklist_radius, clusters);
 
   for (int r : replanning) {
     const Pose2& pose = view.estimate->poses[r];

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "explora/clearance.h"
 #include "planners/builtin.h"
 
 namespace explora {
@@ -40,7 +41,9 @@ MarketPlanner::MarketPlanner(const TrialConfig& config)
     : DeliberativePlanner(config),
       market_(this->config().planner.settings<MarketConfig>()),
       n_(config.robots),
-      robots_(static_cast<std::size_t>(config.robots)) {}
+      robots_(static_cast<std::size_t>(config.robots)) {
+  bid_map_.set_clearance(config.planner.path_cost.keep_clearance ? config.robot.passage_radius() : 0.0);
+}
 
 int MarketPlanner::robot_cell(const TeamView& view, int robot) const {
   const GridGeometry& geo = view.grid->geometry();
@@ -158,8 +161,10 @@ void MarketPlanner::before_planning(const TeamView& view, Comms& comms, std::vec
       rs.needs_frontiers = true;
     }
     if (!rs.calls.empty()) {
-      if (!have_clusters)
+      if (!have_clusters) {
         clusters = cluster_frontiers(*view.grid, find_frontier_cells(*view.grid), config().planner.cluster_min_size);
+        move_goals_out_of_cramped(*view.grid, bid_map_.clearance(), config().controller.goal_tolerance_cells + 1.0, clusters);
+      }
       have_clusters = true;
       answer_auctions(view, comms, r, clusters);
     }

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "explora/config.h"
+#include "explora/clearance.h"
 #include "explora/cost_map.h"
 #include "explora/frontier.h"
 #include "explora/planner.h"
@@ -62,6 +63,7 @@ class ReactivePlanner final : public Planner {
   explicit ReactivePlanner(const TrialConfig& config) : config_(config) {
     const ReactiveConfig& rc = config_.planner.settings<ReactiveConfig>();
     for (int r = 0; r < config.robots; ++r) robots_.push_back({Mode::kExploring, {}, -1, 0.0, {rc.threshold_low, rc.threshold_high}, {}, {}});
+    cost_map_.set_clearance(config.planner.path_cost.keep_clearance ? config.robot.passage_radius() : 0.0);
   }
 
   bool finished() const override { return finished_; }
@@ -246,6 +248,7 @@ class ReactivePlanner final : public Planner {
         std::vector<int> frontier = frontier_cells_;
         blacklist_.remove_from(frontier);
         clusters_ = cluster_frontiers(grid, frontier, rc.escape_cluster_min_size);
+        move_goals_out_of_cramped(grid, cost_map_.clearance(), config_.controller.goal_tolerance_cells + 1.0, clusters_);
         clusters_valid_ = true;
       }
       for (const auto& c : clusters_) mask_[static_cast<std::size_t>(c.representative)] = 1, ++targets;

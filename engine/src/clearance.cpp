@@ -1,0 +1,103 @@
+// Cramped cells and goals moved out of them (explora/clearance.h).
+#include "explora/clearance.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace explora {
+
+void find_cramped_cells(const OccupancyGrid& grid, double radius, std::vector<std::uint8_t>& cramped) {
+  const GridGeometry& g = grid.geometry();
+  const int w = g.width, h = g.height;
+  cramped.assign(static_cast<std::size_t>(g.size()), 0);
+  if (radius <= 0.0 || g.size() == 0) return;
+  const double r = radius / g.resolution;                    // in cells
+  const double r2 = r * r - 1e-9;                             // nearer than: at exactly r a cell is not cramped
+  int reach = 0;  // rows of the disc above and below the cell
+  while ((reach + 1) * (reach + 1) < r2) ++reach;
+  // per disc row dy, the half width of the cells strictly nearer than r
+  std::vector<int> half(static_cast<std::size_t>(2 * reach + 1), -1);
+  for (int dy = -reach; dy <= reach; ++dy) {
+    int hx = -1;
+    while ((hx + 1) * (hx + 1) + dy * dy < r2) ++hx;
+    half[static_cast<std::size_t>(dy + reach)] = hx;
+  }
+  // per-row prefix counts of occupied cells: row_sum[y * (w + 1) + x] = occupied among [0, x)
+  thread_local std::vector<std::int32_t> row_sum;
+  row_sum.assign(static_cast<std::size_t>(h) * static_cast<std::size_t>(w + 1), 0);
+  const std::uint8_t* st = grid.states().data();
+  for (int y = 0; y < h; ++y) {
+    std::int32_t* row = row_sum.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(w + 1);
+    for (int x = 0; x < w; ++x) row[x + 1] = row[x] + (st[y * w + x] == kOccupiedCell ? 1 : 0);
+  }
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      bool near = false;
+      for (int dy = -reach; dy <= reach && !near; ++dy) {
+        const int yy = y + dy, hx = half[static_cast<std::size_t>(dy + reach)];
+        if (yy < 0 || yy >= h || hx < 0) continue;
+        const int x0 = std::max(0, x - hx), x1 = std::min(w - 1, x + hx);
+        const std::int32_t* row = row_sum.data() + static_cast<std::size_t>(yy) * static_cast<std::size_t>(w + 1);
+        near = row[x1 + 1] - row[x0] > 0;
+      }
+      cramped[static_cast<std::size_t>(y * w + x)] = near ? 1 : 0;
+    }
+}
+
+bool is_cramped(const OccupancyGrid& grid, int cell, double radius) {
+  if (radius <= 0.0) return false;
+  const GridGeometry& g = grid.geometry();
+  const std::uint8_t* st = grid.states().data();
+  const double r = radius / g.resolution, r2 = r * r - 1e-9;
+  const int reach = static_cast<int>(std::ceil(r));
+  const int cx = g.cell_x(cell), cy = g.cell_y(cell);
+  for (int dy = -reach; dy <= reach; ++dy)
+    for (int dx = -reach; dx <= reach; ++dx)
+      if (dx * dx + dy * dy < r2 && g.in_bounds(cx + dx, cy + dy) && st[g.index(cx + dx, cy + dy)] == kOccupiedCell)
+        return true;
+  return false;
+}
+
+void move_goals_out_of_cramped(const OccupancyGrid& grid, double radius, double max_shift_cells,
+                               std::vector<FrontierCluster>& clusters) {
+  if (radius <= 0.0) return;
+  const GridGeometry& g = grid.geometry();
+  const std::uint8_t* st = grid.states().data();
+  const double limit2 = max_shift_cells * max_shift_cells;
+  std::vector<int> queue;
+  std::vector<std::uint8_t> visited;  // sized at the first cramped goal
+  for (FrontierCluster& cluster : clusters) {
+    const int from = cluster.representative;
+    if (from < 0 || !is_cramped(grid, from, radius)) continue;
+    visited.resize(static_cast<std::size_t>(g.size()), 0);
+    const int fx = g.cell_x(from), fy = g.cell_y(from);
+    int best = -1;
+    double best_d2 = 0.0;
+    // breadth-first over free cells within the shift limit
+    queue.assign(1, from);
+    visited[static_cast<std::size_t>(from)] = 1;
+    for (std::size_t i = 0; i < queue.size(); ++i) {
+      const int c = queue[i];
+      const int x = g.cell_x(c), y = g.cell_y(c);
+      const double d2 = static_cast<double>((x - fx) * (x - fx) + (y - fy) * (y - fy));
+      if ((best < 0 || d2 < best_d2 || (d2 == best_d2 && c < best)) && !is_cramped(grid, c, radius)) {
+        best = c;
+        best_d2 = d2;
+      }
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int nx = x + dx, ny = y + dy;
+          if ((dx == 0 && dy == 0) || !g.in_bounds(nx, ny)) continue;
+          const int n = g.index(nx, ny);
+          if (visited[static_cast<std::size_t>(n)] != 0 || st[n] != kFreeCell) continue;
+          if (static_cast<double>((nx - fx) * (nx - fx) + (ny - fy) * (ny - fy)) > limit2) continue;
+          visited[static_cast<std::size_t>(n)] = 1;
+          queue.push_back(n);
+        }
+    }
+    for (const int c : queue) visited[static_cast<std::size_t>(c)] = 0;
+    if (best >= 0) cluster.representative = best;
+  }
+}
+
+}  // namespace explora
