@@ -58,45 +58,95 @@ bool is_cramped(const OccupancyGrid& grid, int cell, double radius) {
   return false;
 }
 
+namespace {
+
+// is_cramped, remembered per cell over one call of move_goals_out_of_cramped: the searches of a
+// cluster's cells overlap
+class CrampedMemo {
+ public:
+  CrampedMemo(const OccupancyGrid& grid, double radius) : grid_(grid), radius_(radius) {}
+  bool operator()(int cell) {
+    if (memo_.empty()) memo_.assign(static_cast<std::size_t>(grid_.geometry().size()), kUnknown);
+    std::uint8_t& m = memo_[static_cast<std::size_t>(cell)];
+    if (m == kUnknown) m = is_cramped(grid_, cell, radius_) ? 1 : 0;
+    return m == 1;
+  }
+
+ private:
+  static constexpr std::uint8_t kUnknown = 2;
+  const OccupancyGrid& grid_;
+  double radius_;
+  std::vector<std::uint8_t> memo_;
+};
+
+// The nearest free cell to `from` that is not cramped, within sqrt(limit2) cells and reached from
+// it through free cells (ties: the smaller index); -1 when none. visited is all 0 on entry and exit.
+int nearest_roomy_cell(const OccupancyGrid& grid, int from, CrampedMemo& cramped, double limit2, std::vector<int>& queue,
+                       std::vector<std::uint8_t>& visited) {
+  const GridGeometry& g = grid.geometry();
+  const std::uint8_t* st = grid.states().data();
+  const int fx = g.cell_x(from), fy = g.cell_y(from);
+  int best = -1;
+  double best_d2 = 0.0;
+  queue.assign(1, from);
+  visited[static_cast<std::size_t>(from)] = 1;
+  for (std::size_t i = 0; i < queue.size(); ++i) {
+    const int c = queue[i];
+    const int x = g.cell_x(c), y = g.cell_y(c);
+    const double d2 = static_cast<double>((x - fx) * (x - fx) + (y - fy) * (y - fy));
+    if ((best < 0 || d2 < best_d2 || (d2 == best_d2 && c < best)) && !cramped(c)) {
+      best = c;
+      best_d2 = d2;
+    }
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int nx = x + dx, ny = y + dy;
+        if ((dx == 0 && dy == 0) || !g.in_bounds(nx, ny)) continue;
+        const int n = g.index(nx, ny);
+        if (visited[static_cast<std::size_t>(n)] != 0 || st[n] != kFreeCell) continue;
+        if (static_cast<double>((nx - fx) * (nx - fx) + (ny - fy) * (ny - fy)) > limit2) continue;
+        visited[static_cast<std::size_t>(n)] = 1;
+        queue.push_back(n);
+      }
+  }
+  for (const int c : queue) visited[static_cast<std::size_t>(c)] = 0;
+  return best;
+}
+
+}  // namespace
+
 void move_goals_out_of_cramped(const OccupancyGrid& grid, double radius, double max_shift_cells,
                                std::vector<FrontierCluster>& clusters) {
   if (radius <= 0.0) return;
   const GridGeometry& g = grid.geometry();
-  const std::uint8_t* st = grid.states().data();
   const double limit2 = max_shift_cells * max_shift_cells;
-  std::vector<int> queue;
+  std::vector<int> queue, order;
   std::vector<std::uint8_t> visited;  // sized at the first cramped goal
+  CrampedMemo cramped(grid, radius);
   for (FrontierCluster& cluster : clusters) {
-    const int from = cluster.representative;
-    if (from < 0 || !is_cramped(grid, from, radius)) continue;
+    const int middle = cluster.representative;
+    if (middle < 0 || !is_cramped(grid, middle, radius)) continue;
     visited.resize(static_cast<std::size_t>(g.size()), 0);
-    const int fx = g.cell_x(from), fy = g.cell_y(from);
-    int best = -1;
-    double best_d2 = 0.0;
-    // breadth-first over free cells within the shift limit
-    queue.assign(1, from);
-    visited[static_cast<std::size_t>(from)] = 1;
-    for (std::size_t i = 0; i < queue.size(); ++i) {
-      const int c = queue[i];
-      const int x = g.cell_x(c), y = g.cell_y(c);
-      const double d2 = static_cast<double>((x - fx) * (x - fx) + (y - fy) * (y - fy));
-      if ((best < 0 || d2 < best_d2 || (d2 == best_d2 && c < best)) && !is_cramped(grid, c, radius)) {
-        best = c;
-        best_d2 = d2;
+    // first near the middle cell; else the cluster's own cell nearest the middle in visiting
+    // order that is not cramped; else near the other cells, in that order (a long frontier whose
+    // middle lies along a wall may reach into open space elsewhere)
+    int goal = nearest_roomy_cell(grid, middle, cramped, limit2, queue, visited);
+    if (goal < 0) {
+      const int n = static_cast<int>(cluster.cells.size()), mid = n / 2;
+      order.clear();
+      for (int k = 1; mid - k >= 0 || mid + k < n; ++k) {
+        if (mid - k >= 0) order.push_back(cluster.cells[static_cast<std::size_t>(mid - k)]);
+        if (mid + k < n) order.push_back(cluster.cells[static_cast<std::size_t>(mid + k)]);
       }
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int nx = x + dx, ny = y + dy;
-          if ((dx == 0 && dy == 0) || !g.in_bounds(nx, ny)) continue;
-          const int n = g.index(nx, ny);
-          if (visited[static_cast<std::size_t>(n)] != 0 || st[n] != kFreeCell) continue;
-          if (static_cast<double>((nx - fx) * (nx - fx) + (ny - fy) * (ny - fy)) > limit2) continue;
-          visited[static_cast<std::size_t>(n)] = 1;
-          queue.push_back(n);
+      for (const int c : order)
+        if (!cramped(c)) {
+          goal = c;
+          break;
         }
+      for (std::size_t k = 0; goal < 0 && k < order.size(); ++k)
+        goal = nearest_roomy_cell(grid, order[k], cramped, limit2, queue, visited);
     }
-    for (const int c : queue) visited[static_cast<std::size_t>(c)] = 0;
-    if (best >= 0) cluster.representative = best;
+    if (goal >= 0) cluster.representative = goal;
   }
 }
 

@@ -74,23 +74,38 @@ void CostMap::compute_penalties(const OccupancyGrid& grid, const PathCostConfig&
 void CostMap::compute(const OccupancyGrid& grid, int start, const PathCostConfig& config,
                       const std::vector<std::uint8_t>& targets, int stop_after) {
   const GridGeometry& g = grid.geometry();
-  const int n = g.size(), w = g.width;
+  const int n = g.size();
   assert(start >= 0 && start < n);
   assert(targets.empty() || static_cast<int>(targets.size()) == n);
 
   start_ = start;
-  cost_.assign(static_cast<std::size_t>(n), kUnreachable);
-  parent_.assign(static_cast<std::size_t>(n), -1);
-  settled_targets_.clear();
   compute_penalties(grid, config);
   find_cramped_cells(grid, clearance_, cramped_);
-  const std::uint8_t* cramped = cramped_.data();
 
   int need = 0;  // marked targets to settle before stopping; 0 = run to exhaustion
   if (!targets.empty()) {
     const int marked = static_cast<int>(std::count_if(targets.begin(), targets.end(), [](std::uint8_t t) { return t != 0; }));
     need = stop_after <= 0 ? marked : std::min(stop_after, marked);
   }
+  search(grid, config, targets, need, -1.0);
+  // no target at all: the robot may stand in a roomy cell among cramped ones (a pocket of a tight
+  // passage, or a room whose door the grid has narrowed since); the cells within twice the
+  // clearance of the start are then open to it whatever their clearance, so it is planned out
+  if (clearance_ > 0.0 && need > 0 && settled_targets_.empty()) {
+    const double reach = 2.0 * clearance_ / g.resolution;
+    search(grid, config, targets, need, reach * reach);
+  }
+}
+
+void CostMap::search(const OccupancyGrid& grid, const PathCostConfig& config, const std::vector<std::uint8_t>& targets,
+                     int need, double start_reach2) {
+  const GridGeometry& g = grid.geometry();
+  const int n = g.size(), w = g.width, start = start_;
+  const int sx = start % w, sy = start / w;
+  cost_.assign(static_cast<std::size_t>(n), kUnreachable);
+  parent_.assign(static_cast<std::size_t>(n), -1);
+  settled_targets_.clear();
+  const std::uint8_t* cramped = cramped_.data();
 
   const std::uint8_t* st = grid.states().data();
   std::array<double, 8> step{};
@@ -137,8 +152,10 @@ void CostMap::compute(const OccupancyGrid& grid, int start, const PathCostConfig
         if (!g.in_bounds(nx, ny)) continue;
         const int m = ny * w + nx;
         if (st[m] != kFreeCell) continue;
-        // a cramped cell only from a cramped one: out of a tight place, never into one
-        if (cramped[m] != 0 && cramped[c] == 0) continue;
+        // a cramped cell only from a cramped one (or near the start, see compute): out of a tight
+        // place, never into one
+        if (cramped[m] != 0 && cramped[c] == 0 &&
+            static_cast<double>((nx - sx) * (nx - sx) + (ny - sy) * (ny - sy)) > start_reach2) continue;
         // no corner cutting between two blocked orthogonal neighbours
         if (k >= 4 && st[y * w + nx] != kFreeCell && st[ny * w + x] != kFreeCell) continue;
         const double nd = d + step[static_cast<std::size_t>(k)] + penalty_[static_cast<std::size_t>(m)];

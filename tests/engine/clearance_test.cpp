@@ -69,15 +69,16 @@ TEST(Clearance, APathDoesNotEnterAGapNarrowerThanTwoPassageRadii) {
     const GridGeometry& g = grid.geometry();
     CostMap with, without;
     with.set_clearance(0.3);
-    with.compute(grid, g.index(3, 7), config);
-    without.compute(grid, g.index(3, 7), config);
+    // from 1 m before the wall: farther than twice the clearance, where the start's cells end
+    with.compute(grid, g.index(0, 7), config);
+    without.compute(grid, g.index(0, 7), config);
     // the far side of the wall, in the gap's rows
     EXPECT_TRUE(without.reachable(g.index(16, 7))) << gap;
     EXPECT_EQ(with.reachable(g.index(16, 7)), passes) << gap << " free cells";
   }
 }
 
-TEST(Clearance, APathLeavesACrampedStartButNeverGoesBackIntoCrampedCells) {
+TEST(Clearance, APathLeavesATightPlaceButNeverGoesIntoOne) {
   const OccupancyGrid grid = wall_with_gap(4);
   const GridGeometry& g = grid.geometry();
   CostMap map;
@@ -86,11 +87,33 @@ TEST(Clearance, APathLeavesACrampedStartButNeverGoesBackIntoCrampedCells) {
   map.compute(grid, g.index(10, 6), PathCostConfig{});
   EXPECT_TRUE(map.reachable(g.index(3, 7)));
   EXPECT_TRUE(map.reachable(g.index(17, 7)));
-  // a start beside the wall, far from the gap: the cramped strip along the wall is out of reach
-  map.compute(grid, g.index(3, 15), PathCostConfig{});
+  // a start 0.9 m from the wall, far from the gap: the cramped strip along the wall is out of reach
+  map.compute(grid, g.index(1, 15), PathCostConfig{});
   EXPECT_TRUE(map.reachable(g.index(7, 15)));   // 0.3 m from the wall cells
   EXPECT_FALSE(map.reachable(g.index(8, 15)));  // 0.2 m
   EXPECT_FALSE(map.reachable(g.index(17, 7)));
+}
+
+TEST(Clearance, ARobotWithNoTargetOtherwiseIsPlannedOutOfItsPocket) {
+  // a room closed by a gap of 4 free cells, too tight, and its only target beyond the gap
+  const OccupancyGrid grid = wall_with_gap(4);
+  const GridGeometry& g = grid.geometry();
+  std::vector<std::uint8_t> target(static_cast<std::size_t>(g.size()), 0);
+  target[static_cast<std::size_t>(g.index(17, 7))] = 1;
+  CostMap map;
+  map.set_clearance(0.3);
+  // from 1 m before the wall: not even then
+  map.compute(grid, g.index(0, 7), PathCostConfig{}, target, 1);
+  EXPECT_TRUE(map.settled_targets().empty());
+  // from a roomy cell 0.5 m before the gap (a pocket of a passage the grid has narrowed): within
+  // twice the clearance of the start every free cell is open, so the search finds the target
+  map.compute(grid, g.index(5, 7), PathCostConfig{}, target, 1);
+  ASSERT_EQ(map.settled_targets().size(), 1u);
+  EXPECT_TRUE(map.reachable(g.index(17, 7)));
+  // with a target on its own side too, the tight passage stays closed
+  target[static_cast<std::size_t>(g.index(2, 15))] = 1;
+  map.compute(grid, g.index(5, 7), PathCostConfig{}, target, 0);
+  EXPECT_EQ(map.settled_targets(), std::vector<int>{g.index(2, 15)});
 }
 
 TEST(Clearance, AGoalBesideAWallMovesToTheNearestCellThatIsNotCramped) {

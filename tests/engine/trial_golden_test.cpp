@@ -71,7 +71,7 @@ TEST_P(TrialGolden, RecordsTheSameBitsInEveryBuild) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Small, TrialGolden,
-                         ::testing::Values(Golden{"none", "75c22b5d59e52e26"}, Golden{"ekf", "8e777fe44b61643b"}),
+                         ::testing::Values(Golden{"none", "7a12889889d358ad"}, Golden{"ekf", "8e777fe44b61643b"}),
                          [](const auto& info) { return std::string(info.param.slam); });
 
 }  // namespace

@@ -19,11 +19,13 @@ void find_cramped_cells(const OccupancyGrid& grid, double radius, std::vector<st
 /// Whether one cell is cramped for radius (m), as find_cramped_cells says.
 bool is_cramped(const OccupancyGrid& grid, int cell, double radius);
 
-/// Moves each cluster's goal cell (representative) that is cramped for radius (m) to the nearest
-/// free cell that is not, within max_shift_cells (Euclidean, in cells) and reached from it through
-/// free cells (ties: the smaller index); a goal with none such stays. The planners blacklist a
-/// goal reached with a radius of at least max_shift_cells, which then takes the cluster's middle
-/// cell with it, so a moved goal is not chosen for ever. Nothing moves when radius <= 0.
+/// Moves each cluster's goal cell (representative) that is cramped for radius (m) to a free cell
+/// that is not: the nearest within max_shift_cells (Euclidean, in cells) of it, reached through
+/// free cells (ties: the smaller index); else the cluster's own cell nearest it in visiting order
+/// that is not cramped; else the nearest such within max_shift_cells of the cluster's other cells,
+/// taken in that order. A goal with none stays. The planners blacklist a goal reached with a radius
+/// of at least max_shift_cells, which takes a frontier cell with it, so that a moved goal is not
+/// chosen for ever. Nothing moves when radius <= 0.
 void move_goals_out_of_cramped(const OccupancyGrid& grid, double radius, double max_shift_cells,
                                std::vector<FrontierCluster>& clusters);
 

@@ -2,7 +2,8 @@
 // cost 100 (straight) or 142 (diagonal) plus a proximity penalty of 100 x the mean occupancy
 // percent in a (2r+1)^2 window, plus an extra cost for cells within r of an occupied cell. Beyond
 // the reference, a cell cramped for the robot's passage radius (explora/clearance.h) is entered
-// only from another cramped cell: a path leaves a tight place but never goes into one.
+// only from another cramped cell: a path leaves a tight place but never goes into one. Where that
+// reaches no target, the cells within twice the radius of the start are open too.
 #pragma once
 
 #include <cstdint>
@@ -61,6 +62,10 @@ class CostMap {
 
  private:
   void compute_penalties(const OccupancyGrid& grid, const PathCostConfig& config);
+  /// Dijkstra from start_ until `need` targets are settled (0 = exhaustion); a cramped cell is
+  /// entered from a roomy one only within sqrt(start_reach2) cells of the start.
+  void search(const OccupancyGrid& grid, const PathCostConfig& config, const std::vector<std::uint8_t>& targets,
+              int need, double start_reach2);
 
   double clearance_ = 0.0;  // m
   int start_ = -1;

@@ -82,6 +82,7 @@ void DeliberativePlanner::plan(const TeamView& view, Comms& comms, std::vector<R
   // within the blacklist's radius, so that reaching a moved goal still blacklists its cluster's middle
   move_goals_out_of_cramped(*view.grid, cost_map_.clearance(), blacklist_radius, clusters);
 
+  std::vector<int> stranded;  // robots that found no target and no retry to wait for
   for (int r : replanning) {
     const Pose2& pose = view.estimate->poses[r];
     int cell = geo.index_at(pose.x, pose.y);
@@ -102,12 +103,11 @@ void DeliberativePlanner::plan(const TeamView& view, Comms& comms, std::vector<R
                                     {{"until_s", p.waiting_until}, {"given_up", given_up_.size()}}));
         continue;
       }
-      // no reachable target: this robot ends the team's exploration (reference 2.0)
-      comms.send({r, -1, "END", {}, view.step});
-      events.push_back(make_event(view.step, r, "END", {{"reason", "no reachable frontier"}}));
-      finished_ = true;
-      for (auto& d : directives) d = RobotDirective{};
-      return;
+      // none it can reach: decided once every robot of this step has planned (below)
+      p.has_plan = false;
+      directives[r] = RobotDirective{};
+      stranded.push_back(r);
+      continue;
     }
     p.has_plan = true;
     p.planned_at = view.time;
@@ -135,6 +135,24 @@ void DeliberativePlanner::plan(const TeamView& view, Comms& comms, std::vector<R
                        {"path", std::move(path)},
                        {"clusters", clusters.size()}}));
   }
+  if (stranded.empty()) return;
+  // a robot that reaches no frontier while a teammate still has a goal waits for what that one
+  // reveals: the frontiers beyond a passage too tight from where it stands may be the others'
+  // (the grid is the same, the places differ). When no robot has a goal the team is done.
+  if (std::any_of(robots_.begin(), robots_.end(), [](const RobotPlan& q) { return q.has_plan; })) {
+    for (int r : stranded) {
+      robots_[r].waiting_until = view.time + config_.planner.replanning_period;
+      events.push_back(make_event(view.step, r, "WAITING",
+                                  {{"until_s", robots_[r].waiting_until}, {"reason", "no frontier it can reach; teammates exploring"}}));
+    }
+    return;
+  }
+  // no reachable target for any robot: the first of them ends the team's exploration (reference 2.0)
+  const int r = stranded.front();
+  comms.send({r, -1, "END", {}, view.step});
+  events.push_back(make_event(view.step, r, "END", {{"reason", "no reachable frontier"}}));
+  finished_ = true;
+  for (auto& d : directives) d = RobotDirective{};
 }
 
 void DeliberativePlanner::give_up(int robot, int goal_cell, const TeamView& view, std::vector<Event>& events) {
