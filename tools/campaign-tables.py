@@ -40,6 +40,7 @@ def pct(x):
 
 def exploration(db):
     _, rows = trials(db)
+    rows = [r for r in rows if r["status"] == "finished"]
     print("| scenario | N | trials | done | group means (lowest strategy) | lowest trial | target | groups not meeting it |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- |")
     for (scen, n), rs in sorted(groups(rows, "scenario", "robots").items()):
@@ -109,6 +110,7 @@ def floors(db):
 
 def accuracy(db):
     _, rows = trials(db)
+    rows = [r for r in rows if r["status"] == "finished"]
     print("| robots | landmark RMS mean (worst) | mapped / seen | pose NEES mean | in bounds | explored mean (lowest) | precision / recall |")
     print("| --- | --- | --- | --- | --- | --- | --- |")
     for (n,), rs in sorted(groups(rows, "robots").items()):
