@@ -6,21 +6,12 @@
 
 #include "explora/cost_map.h"
 #include "explora/rng.h"
+#include "hand_made_grid.h"
 
 namespace explora {
 namespace {
 
-OccupancyGrid make_grid(int width, int height) {
-  GridGeometry g;
-  g.resolution = 0.1;
-  g.width = width;
-  g.height = height;
-  GridConfig config;
-  config.model = "counting";
-  OccupancyGrid grid(g, config);
-  for (int c = 0; c < g.size(); ++c) grid.set_state(c, CellState::kFree);
-  return grid;
-}
+OccupancyGrid make_grid(int width, int height) { return testing::hand_made_grid(width, height, CellState::kFree); }
 
 // a wall across the grid at column x = 10 with a gap of `gap` free cells starting at row 5
 OccupancyGrid wall_with_gap(int gap) {

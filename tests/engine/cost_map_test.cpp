@@ -5,21 +5,13 @@
 #include <algorithm>
 #include <cstdlib>
 
+#include "hand_made_grid.h"
+
 namespace explora {
 namespace {
 
-// counting model: a forced free cell reads 0 %, an occupied one 100 %, which keeps the
-// penalties easy to compute by hand
 OccupancyGrid make_grid(int width, int height, CellState fill_state) {
-  GridGeometry g;
-  g.resolution = 0.1;
-  g.width = width;
-  g.height = height;
-  GridConfig config;
-  config.model = "counting";
-  OccupancyGrid grid(g, config);
-  for (int c = 0; c < g.size(); ++c) grid.set_state(c, fill_state);
-  return grid;
+  return testing::hand_made_grid(width, height, fill_state);
 }
 
 PathCostConfig plain() {
