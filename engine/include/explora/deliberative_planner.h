@@ -1,6 +1,8 @@
 // The shared machinery of the deliberative strategies (reference 2.0): frontier clusters on the
-// team's grid, a Dijkstra cost map per robot, replanning every period / when the path is complete
-// / when it is obstructed, and END when a robot finds no reachable target. Beyond the reference, a
+// team's grid, a Dijkstra cost map per robot that keeps the footprint's clearance
+// (explora/clearance.h), replanning every period / when the path is complete / when it is
+// obstructed, and END when no robot finds a reachable target (a robot that finds none waits
+// while a teammate has a goal; the reference ended at the first such robot). Beyond the reference, a
 // goal a robot made no progress toward is retried after a back-off (planner.no_progress_*): a
 // robot whose only targets left are such goals waits for their retry instead of ending the
 // team's exploration, and only a goal that failed its last try is abandoned for good. A strategy only says
@@ -45,8 +47,9 @@ class DeliberativePlanner : public Planner {
     std::vector<Event>& events;
   };
 
-  /// The goal for ctx.robot, or nothing when no target is reachable (the robot then ends the
-  /// team's exploration). The returned goal must be reachable in ctx.cost_map.
+  /// The goal for ctx.robot, or nothing when no target is reachable (the robot then waits while a
+  /// teammate has a goal, else ends the team's exploration). The returned goal must be reachable
+  /// in ctx.cost_map.
   virtual std::optional<Choice> choose_goal(PlanContext& ctx) = 0;
   /// Called with every delivered message other than END, before any robot plans this step.
   virtual void receive(int /*robot*/, const Message& /*message*/, const TeamView& /*view*/) {}
