@@ -71,7 +71,7 @@ TEST_P(TrialGolden, RecordsTheSameBitsInEveryBuild) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Small, TrialGolden,
-                         ::testing::Values(Golden{"none", "7a12889889d358ad"}, Golden{"ekf", "8e777fe44b61643b"}),
+                         ::testing::Values(Golden{"none", "5e2eb92d8bc566d6"}, Golden{"ekf", "b062ff0cfac0d4f8"}),
                          [](const auto& info) { return std::string(info.param.slam); });
 
 }  // namespace

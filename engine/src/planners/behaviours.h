@@ -74,6 +74,8 @@ class StallWatch {
  public:
   /// Feeds the robot's estimated pose at time t (s); true when stalled (then re-armed).
   bool stalled(const Pose2& pose, double t, double window);
+  /// Forgets the anchor: a robot told to stand (waiting) is not stalled when it moves on.
+  void reset() { armed_ = false; }
 
  private:
   bool armed_ = false;

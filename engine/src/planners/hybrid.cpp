@@ -9,7 +9,10 @@
 // state: a gateway -> PLANNED (go to goal + avoid obstacles), a frontier leaf -> EXPLORE (avoid
 // obstacles, avoid robots, go to frontier, go to unexplored), a precise leaf -> ACT_LOC (avoid
 // obstacles + go to precise poses). The reactive sources are only the cells of the robot's own
-// safe zone. END after stop_after_zero_plans plans in a row with root value 0.
+// safe zone. After stop_after_zero_plans plans in a row with root value 0 a robot waits (stands,
+// and plans every period) while a teammate's tree still has value; the team ends (END) when no
+// robot's has. The reference ends at the first robot: on a whole floor a robot's place decides
+// what its tree reaches, so that ended teams with much of the building left to the others.
 //
 // Beyond the reference (each recorded as an event): a local minimum in EXPLORE or ACT_LOC turns
 // to PLANNED toward the chosen leaf, and one in PLANNED replans at once; a badly localised robot
@@ -151,18 +154,29 @@ class HybridPlanner final : public Planner {
         s.gave_up_return = true;
         s.replan = true;
       }
-      if (s.stall.stalled(pose, view.time, hc.stall_time)) {
+      const bool was_waiting = s.zero_plans >= hc.stop_after_zero_plans;
+      if (was_waiting) s.stall.reset();  // standing on purpose
+      if (!was_waiting && s.stall.stalled(pose, view.time, hc.stall_time)) {
         events.push_back(make_event(view.step, r, "STALLED", {{"state", state_name(s.state)}}));
         if (s.target >= 0) s.dropped.push_back(s.target);
         s.replan = true;
       }
       if (s.replan || view.step - s.planned_step >= hc.planning_period) {
         if (!build_and_choose(view, r, cell, events)) {
-          comms.send({r, -1, "END", {}, view.step});
-          events.push_back(make_event(view.step, r, "END", {{"reason", "root value 0 on consecutive plans"}}));
-          finished_ = true;
-          break;
+          const int stop_after = hc.stop_after_zero_plans;
+          if (std::all_of(robots_.begin(), robots_.end(), [&](const RobotState& q) { return q.zero_plans >= stop_after; })) {
+            comms.send({r, -1, "END", {}, view.step});
+            events.push_back(make_event(view.step, r, "END", {{"reason", "root value 0 on consecutive plans, every robot"}}));
+            finished_ = true;
+            break;
+          }
+          if (!was_waiting)
+            events.push_back(make_event(view.step, r, "WAITING", {{"reason", "root value 0 on consecutive plans; teammates exploring"}}));
         }
+      }
+      if (s.zero_plans >= hc.stop_after_zero_plans) {
+        directives[r] = RobotDirective{};  // waits for what its teammates reveal
+        continue;
       }
       act(view, r, pose, cell, directives[r], events);
     }
@@ -213,7 +227,7 @@ class HybridPlanner final : public Planner {
     s.state = to;
   }
 
-  // builds the tree over the robot's map; false when the team's exploration should end
+  // builds the tree over the robot's map; false after stop_after_zero_plans with root value 0
   bool build_and_choose(const TeamView& view, int r, int cell, std::vector<Event>& events) {
     RobotState& s = robots_[r];
     s.replan = false;
@@ -251,10 +265,9 @@ class HybridPlanner final : public Planner {
       ++s.zero_plans;
       events.push_back(make_event(view.step, r, "PLAN",
                         {{"goal", nullptr}, {"score", 0.0}, {"terms", {{"zero_plans", s.zero_plans}}}, {"tree", std::move(tree)}}));
-      if (s.zero_plans >= config_.planner.settings<HybridConfig>().stop_after_zero_plans) return false;
       s.target = -1;
       set_state(view, r, State::kExplore, "root value 0", events);
-      return true;
+      return s.zero_plans < config_.planner.settings<HybridConfig>().stop_after_zero_plans;
     }
     s.zero_plans = 0;
     const Node& b = nodes_[best];

@@ -1,10 +1,13 @@
 // Reactive behaviour-based exploration (reference 2.3, MRXT tec1): each robot follows the
 // behaviour potentials of its local window (avoid obstacles + avoid robots + go to frontier, and
 // go to unexplored when weighted), with the sources of a square around it. On a local minimum it
-// plans a Dijkstra path to the nearest frontier cluster and follows it with avoid obstacles + go
-// to goal (the escape), then resumes. With integrate_slam, a badly localised robot returns to
-// its precise poses (go to precise poses + avoid obstacles) until well localised again; a local
-// minimum while returning plans to the nearest precise pose. No path to a frontier: END.
+// plans a Dijkstra path to the nearest frontier cluster and follows it (the escape: with the path
+// follower, or as the reference with avoid obstacles + go to goal), then resumes. With
+// integrate_slam, a badly localised robot returns to its precise poses (go to precise poses +
+// avoid obstacles) until well localised again; a local minimum while returning plans to the
+// nearest precise pose. No path to a frontier: the robot waits a replanning period while a
+// teammate still explores (beyond the reference: its place may be the reason), and the team ends
+// when no robot reaches one.
 #include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -62,7 +65,8 @@ class ReactivePlanner final : public Planner {
  public:
   explicit ReactivePlanner(const TrialConfig& config) : config_(config) {
     const ReactiveConfig& rc = config_.planner.settings<ReactiveConfig>();
-    for (int r = 0; r < config.robots; ++r) robots_.push_back({Mode::kExploring, {}, -1, 0.0, {rc.threshold_low, rc.threshold_high}, {}, {}});
+    for (int r = 0; r < config.robots; ++r)
+      robots_.push_back({Mode::kExploring, {}, -1, 0.0, {rc.threshold_low, rc.threshold_high}, {}, {}, -1.0, false});
     cost_map_.set_clearance(config.planner.path_cost.keep_clearance ? config.robot.passage_radius() : 0.0);
   }
 
@@ -104,6 +108,10 @@ class ReactivePlanner final : public Planner {
       }
 
       RobotDirective& d = directives[r];
+      if (view.time < s.waiting_until) {
+        d = RobotDirective{};  // stands: it reached no frontier while a teammate explores
+        continue;
+      }
       const bool stalled = s.stall.stalled(pose, view.time, rc.stall_time);
       if (stalled) events.push_back(make_event(view.step, r, "STALLED", {{"mode", mode_name(s.mode)}}));
       if (s.mode == Mode::kEscaping || s.mode == Mode::kReturningEscape) {
@@ -116,14 +124,20 @@ class ReactivePlanner final : public Planner {
         } else if (stalled || obstructed(grid, s.path) ||
                    view.time - s.planned_at >= config_.planner.replanning_period - 1e-9) {
           // a goal the robot cannot get to is not planned to again
-          if (stalled && s.mode == Mode::kEscaping)
+          if (stalled && s.mode == Mode::kEscaping && !s.path.empty())
             blacklist_.add(g, s.path.back(), config_.controller.goal_tolerance_cells + 1.0), clusters_valid_ = false;
-          if (!plan_escape(view, comms, r, cell, s.mode == Mode::kReturningEscape, events)) break;
+          const Escape escape = plan_escape(view, comms, r, cell, s.mode == Mode::kReturningEscape, events);
+          if (escape == Escape::kTeamEnds) break;
+          if (escape == Escape::kWaiting) {
+            d = RobotDirective{};
+            continue;
+          }
         }
       }
       if (s.mode == Mode::kExploring || s.mode == Mode::kReturning) {
         const Steering steering = reactive_steering(view, r, pose, s.mode == Mode::kReturning);
         if (!steering.local_minimum && !stalled) {
+          s.stranded = false;  // it has frontiers around it
           d = RobotDirective{};
           d.mode = RobotDirective::Mode::kVelocity;
           d.velocity = unicycle_law(pose, steering.direction, config_.controller, config_.robot.v_max, config_.robot.w_max);
@@ -133,9 +147,23 @@ class ReactivePlanner final : public Planner {
         const bool returning = s.mode == Mode::kReturning;
         set_mode(view, r, returning ? Mode::kReturningEscape : Mode::kEscaping, stalled ? "stalled" : "local minimum",
                  events);
-        if (!plan_escape(view, comms, r, cell, returning, events)) break;
+        const Escape escape = plan_escape(view, comms, r, cell, returning, events);
+        if (escape == Escape::kTeamEnds) break;
+        if (escape == Escape::kWaiting) {
+          d = RobotDirective{};
+          continue;
+        }
       }
-      // escaping: follow the path with avoid obstacles + go to goal toward its carrot
+      d = RobotDirective{};
+      d.goal = g.cell_center(s.path.back());
+      d.has_goal = true;
+      d.behaviour = mode_name(s.mode);
+      if (rc.escape_follows_path) {
+        d.mode = RobotDirective::Mode::kFollowPath;
+        d.path = s.path;
+        continue;
+      }
+      // escaping, as the reference: the path with avoid obstacles + go to goal toward its carrot
       const Eigen::Vector2d carrot = choose_carrot(grid, pose, s.path, config_.controller, config_.robot.passage_radius());
       field_.reset(g, pose, config_.controller.window_cells);
       obstacles_.clear();
@@ -143,13 +171,9 @@ class ReactivePlanner final : public Planner {
       field_.add(obstacles_, rc.avoid_obstacles, false);
       field_.add(std::vector<Eigen::Vector2d>{carrot}, rc.go_to_goal, true);
       const Steering steering = field_.steer(config_.controller.local_minimum_cells2);
-      d = RobotDirective{};
       d.mode = RobotDirective::Mode::kVelocity;
       d.velocity = command_for(steering, pose, carrot - pose.position(), config_.controller, config_.robot.v_max,
                                config_.robot.w_max);
-      d.goal = g.cell_center(s.path.back());
-      d.has_goal = true;
-      d.behaviour = mode_name(s.mode);
     }
     if (finished_)
       for (auto& dd : directives) dd = RobotDirective{};
@@ -164,7 +188,10 @@ class ReactivePlanner final : public Planner {
     LocalisationHysteresis localisation;
     PrecisePoseMap precise;
     StallWatch stall;
+    double waiting_until;  // s: stands until then (no frontier reached, a teammate exploring)
+    bool stranded;         // its last escape found no frontier
   };
+  enum class Escape { kPlanned, kWaiting, kTeamEnds };
 
   static int robot_cell(const GridGeometry& g, const Pose2& pose) {
     return g.index(std::clamp(g.world_to_cell_x(pose.x), 0, g.width - 1),
@@ -228,8 +255,10 @@ class ReactivePlanner final : public Planner {
     return field_.steer(config_.controller.local_minimum_cells2);
   }
 
-  // a Dijkstra path to the nearest frontier cluster (or precise pose); false when the team ends
-  bool plan_escape(const TeamView& view, Comms& comms, int r, int cell, bool to_precise, std::vector<Event>& events) {
+  // a Dijkstra path to the nearest frontier cluster (or precise pose). None: the robot waits while
+  // a teammate is not stranded (the frontiers beyond a passage too tight from where it stands may
+  // be the others'), and the team ends when every robot is.
+  Escape plan_escape(const TeamView& view, Comms& comms, int r, int cell, bool to_precise, std::vector<Event>& events) {
     const ReactiveConfig& rc = config_.planner.settings<ReactiveConfig>();
     const OccupancyGrid& grid = *view.grid;
     const GridGeometry& g = grid.geometry();
@@ -259,11 +288,22 @@ class ReactivePlanner final : public Planner {
       return cost_map_.settled_targets().empty() ? -1 : cost_map_.settled_targets().front();
     }();
     if (goal < 0) {
+      s.stranded = true;
+      s.path.clear();
+      if (std::any_of(robots_.begin(), robots_.end(), [](const RobotState& q) { return !q.stranded; })) {
+        s.planned_at = view.time;
+        s.waiting_until = view.time + config_.planner.replanning_period;
+        s.stall.reset();
+        events.push_back(make_event(view.step, r, "WAITING",
+                                    {{"until_s", s.waiting_until}, {"reason", "no frontier it can reach; teammates exploring"}}));
+        return Escape::kWaiting;
+      }
       comms.send({r, -1, "END", {}, view.step});
       events.push_back(make_event(view.step, r, "END", {{"reason", "no reachable frontier"}}));
       finished_ = true;
-      return false;
+      return Escape::kTeamEnds;
     }
+    s.stranded = false;
     s.path = cost_map_.path_to(goal);
     s.goal_cell = goal;
     s.planned_at = view.time;
@@ -280,7 +320,7 @@ class ReactivePlanner final : public Planner {
                        {"terms", {{"cost", cost_map_.cost(goal)}, {"target", to_precise ? "precise" : "frontier"}}},
                        {"path_cells", s.path.size()},
                        {"path", std::move(path)}}));
-    return true;
+    return Escape::kPlanned;
   }
 
   TrialConfig config_;

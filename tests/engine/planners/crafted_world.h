@@ -68,6 +68,16 @@ inline OccupancyGrid crafted_corridor(bool side_gap) {
   return grid;
 }
 
+// the crafted corridor and a closed, fully known room of 3 x 3 m below it (x 10..13 m, y 0.5..3.5 m)
+inline OccupancyGrid corridor_and_closed_room() {
+  OccupancyGrid grid = crafted_corridor(false);
+  const GridGeometry& g = grid.geometry();
+  for (int x = 100; x <= 130; ++x)
+    for (int y = 5; y <= 35; ++y)
+      grid.set_state(g.index(x, y), x == 100 || x == 130 || y == 5 || y == 35 ? CellState::kOccupied : CellState::kFree);
+  return grid;
+}
+
 /// A planner driven step by step on a fixed map with robots that do not move.
 struct CraftedTeam {
   CraftedTeam(TrialConfig c, OccupancyGrid g, std::vector<Pose2> p)

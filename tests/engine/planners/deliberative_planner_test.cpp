@@ -1,8 +1,8 @@
 // The deliberative strategies' no-progress rule (planner.no_progress_*, deliberative_planner.h): a
 // goal that a robot makes no progress toward is given up, retried after a back-off that doubles,
 // and abandoned for good only after its last try; a robot whose only targets are goals waiting
-// for their retry waits instead of ending the team's exploration; and a robot that can reach no
-// frontier waits while a teammate still has a goal.
+// for their retry waits instead of ending the team's exploration. A robot that can reach no
+// frontier while a teammate explores: teammates_test.cpp, for every strategy.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -130,50 +130,6 @@ TEST(NoProgress, OneTryIsTheRuleOfBefore) {
   ASSERT_FALSE(seen.empty());
   EXPECT_EQ(seen.back().type, "END");
   EXPECT_LT(seen.back().time, 61.0 + 1e-9);
-}
-
-// the crafted corridor and a closed, fully known room of 3 x 3 m below it (x 10..13 m, y 0.5..3.5 m)
-OccupancyGrid corridor_and_closed_room() {
-  OccupancyGrid grid = testing::crafted_corridor(false);
-  const GridGeometry& g = grid.geometry();
-  for (int x = 100; x <= 130; ++x)
-    for (int y = 5; y <= 35; ++y)
-      grid.set_state(g.index(x, y), x == 100 || x == 130 || y == 5 || y == 35 ? CellState::kOccupied : CellState::kFree);
-  return grid;
-}
-
-TEST(Teammates, ARobotThatReachesNoFrontierWaitsWhileATeammateHasAGoal) {
-  TrialConfig c;
-  c.planner.name = "nearest-frontier";
-  // robot 0 shut in the room (its grid has frontiers, none it can reach), robot 1 in the corridor:
-  // robot 0 plans first, and must not end the exploration before robot 1 has planned
-  CraftedTeam team(c, corridor_and_closed_room(), {Pose2{11.5, 2.0, 0.0}, Pose2{5.0, 6.0, 0.0}});
-  int waits = 0, ends = 0;
-  // 55 steps: robot 1 does not move either, and gives its goal up after 30 s (60 steps)
-  for (int k = 0; k < 55; ++k)
-    for (const Event& e : team.step()) {
-      ends += e.type == "END";
-      if (e.type == "WAITING" && e.robot == 0) {
-        ++waits;
-        EXPECT_EQ(nlohmann::json::parse(e.data_json).value("reason", ""), "no frontier it can reach; teammates exploring");
-      }
-    }
-  EXPECT_EQ(ends, 0);
-  EXPECT_FALSE(team.planner->finished());
-  // it looks again every replanning period (15 s = 30 steps: steps 0 and 30) while robot 1 keeps
-  // its goal
-  EXPECT_EQ(waits, 2);
-}
-
-TEST(Teammates, TheTeamEndsWhenNoRobotReachesAFrontier) {
-  TrialConfig c;
-  c.planner.name = "nearest-frontier";
-  CraftedTeam alone(c, corridor_and_closed_room(), {Pose2{11.5, 2.0, 0.0}});
-  alone.step();
-  EXPECT_TRUE(alone.planner->finished()) << "one robot with nothing to reach ends at once";
-  CraftedTeam both(c, corridor_and_closed_room(), {Pose2{11.5, 2.0, 0.0}, Pose2{12.5, 3.0, 0.0}});
-  both.step();
-  EXPECT_TRUE(both.planner->finished()) << "two robots shut in, nothing to wait for";
 }
 
 }  // namespace

@@ -44,20 +44,19 @@ struct ReactiveDrive {
     comms.deliver(estimate.poses);
     planner->plan(view, comms, directives, events);
     comms.take_sent();
-    ASSERT_EQ(directives[0].mode, RobotDirective::Mode::kVelocity);
-    const VelocityCommand v = directives[0].velocity;
+    // the behaviours' command, or an escape path through the path follower (as the trial does)
+    ASSERT_NE(directives[0].mode, RobotDirective::Mode::kIdle);
+    const VelocityCommand v = directives[0].mode == RobotDirective::Mode::kVelocity
+                                  ? directives[0].velocity
+                                  : follow_path(grid, estimate.poses[0], directives[0].path, config.controller,
+                                                config.robot.v_max, config.robot.w_max, config.robot.passage_radius())
+                                        .command;
     estimate.poses[0] = unicycle_step(estimate.poses[0], v.v, v.w, config.simulation.dt);
   }
 };
 
-TEST(Reactive, EscapesAUShapedTrapThroughItsPlanner) {
-  // a U open to the west around the robot; the only frontier lies east, behind its closed end
-  OccupancyGrid grid = walled_grid(10, 6, 9.0);
-  wall(grid, 3.5, 1.95, 6.0, 2.05);  // south arm
-  wall(grid, 3.5, 3.95, 6.0, 4.05);  // north arm
-  wall(grid, 5.95, 1.95, 6.05, 4.05);  // closed end
-  TrialConfig c;
-  c.planner.name = "reactive";
+// a robot of config `c` in the U of `grid`: trapped by the potentials, out through its escape
+void expect_escapes_the_u(const TrialConfig& c, const OccupancyGrid& grid) {
   ReactiveDrive drive(c, {4.8, 3.0, 0.0});
   const GridGeometry& g = grid.geometry();
   bool trapped_inside = false, escaped = false;
@@ -78,6 +77,21 @@ TEST(Reactive, EscapesAUShapedTrapThroughItsPlanner) {
   for (const Event& e : drive.events) planned = planned || e.type == "PLAN";
   EXPECT_TRUE(planned);
   EXPECT_FALSE(drive.planner->finished());
+}
+
+TEST(Reactive, EscapesAUShapedTrapThroughItsPlanner) {
+  // a U open to the west around the robot; the only frontier lies east, behind its closed end
+  OccupancyGrid grid = walled_grid(10, 6, 9.0);
+  wall(grid, 3.5, 1.95, 6.0, 2.05);  // south arm
+  wall(grid, 3.5, 3.95, 6.0, 4.05);  // north arm
+  wall(grid, 5.95, 1.95, 6.05, 4.05);  // closed end
+  for (const bool follows_path : {true, false}) {
+    SCOPED_TRACE(follows_path ? "escape with the path follower" : "escape with the behaviours (reference)");
+    TrialConfig c;
+    c.planner.name = "reactive";
+    c.planner.settings<ReactiveConfig>().escape_follows_path = follows_path;
+    expect_escapes_the_u(c, grid);
+  }
 }
 
 TEST(Reactive, ReturnsToPrecisePosesOnlyWhenIntegrated) {

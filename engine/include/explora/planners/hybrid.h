@@ -24,7 +24,7 @@ struct HybridConfig {
   int min_gateway_length = 5;     // cells, smallest gateway cluster that is a node; typically 5
   double utility_radius = 8.0;    // m, radius of a leaf's zone (no dilation) whose cells it counts; typically 8
   int planning_period = 15;       // steps between two builds of a robot's tree; typically 15 (7.5 s)
-  int stop_after_zero_plans = 3;  // plans in a row with root value 0 before END; typically 3
+  int stop_after_zero_plans = 3;  // plans in a row with root value 0 before a robot waits (END: every robot); typically 3
   int max_tree_expansions = 400;  // gateway nodes expanded per tree at most (a guard); typically 400
   double threshold_high = 0.06;   // m^2, dispersion above which a robot is badly localised; typically 0.06
   double threshold_low = 0.02;    // m^2, dispersion below which it is well localised again; typically 0.02
@@ -57,7 +57,7 @@ struct HybridConfig {
     v.field("min_gateway_length", min_gateway_length, "cells", "smallest gateway cluster that is a node");
     v.field("utility_radius", utility_radius, "m", "radius of a leaf's zone");
     v.field("planning_period", planning_period, "steps", "steps between two tree builds of a robot");
-    v.field("stop_after_zero_plans", stop_after_zero_plans, "count", "plans in a row with root value 0 before END");
+    v.field("stop_after_zero_plans", stop_after_zero_plans, "count", "plans in a row with root value 0 before a robot waits; END when every robot does");
     v.field("max_tree_expansions", max_tree_expansions, "count", "gateway nodes expanded per tree at most");
     v.field("threshold_high", threshold_high, "m^2", "dispersion above which a robot is badly localised");
     v.field("threshold_low", threshold_low, "m^2", "dispersion below which a robot is well localised");

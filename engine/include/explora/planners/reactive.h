@@ -29,6 +29,10 @@ struct ReactiveConfig {
   BehaviourGain go_to_goal{100.0, 15.0};       // attractive, the carrot of an escape path; typically 100 / 15 m
   double source_radius = 8.0;      // m, half side of the square around the robot whose cells are sources; typically 8
   int escape_cluster_min_size = 4; // cells, smallest frontier cluster an escape plans to; typically 4
+  // the escape path is followed by the path follower (the controller's, as the deliberative
+  // strategies' paths are): true; false = the reference's avoid obstacles + go to goal toward the
+  // path's carrot, which on the whole Willow floor stalls at doors (5 robots, seed 1: 53 % vs 97 %)
+  bool escape_follows_path = true;
   bool integrate_slam = false;     // return to precise poses when badly localised (tec1 ships true); typically false
   double threshold_high = 0.06;    // m^2, dispersion above which a robot is badly localised; typically 0.06
   double threshold_low = 0.02;     // m^2, dispersion below which it is well localised again; typically 0.02
@@ -48,6 +52,8 @@ struct ReactiveConfig {
     v.field("source_radius", source_radius, "m", "half side of the square of source cells around the robot");
     v.field("escape_cluster_min_size", escape_cluster_min_size, "cells",
             "smallest frontier cluster a local-minimum escape plans to");
+    v.field("escape_follows_path", escape_follows_path, "",
+            "follow an escape path with the path follower (false: avoid obstacles + go to goal)");
     v.field("integrate_slam", integrate_slam, "", "return to precise poses when badly localised");
     v.field("threshold_high", threshold_high, "m^2", "dispersion above which a robot is badly localised");
     v.field("threshold_low", threshold_low, "m^2", "dispersion below which a robot is well localised");
