@@ -7,6 +7,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -183,9 +184,19 @@ YAML::Node parse_yaml(const std::string& text, const std::string& source) {
 void SimulationConfig::validate(Validator& check) const {
   check.gt("dt", dt, 0.0);
   check.le("dt", dt, 10.0);
-  check.gt("max_steps", max_steps, 0);
+  check.ge("max_steps", max_steps, 0);
+  check.gt("step_cap_s_per_m2", step_cap_s_per_m2, 0.0);
   check.gt("stuck_time", stuck_time, 0.0);
   check.ge("stuck_distance", stuck_distance, 0.0);
+}
+
+int SimulationConfig::step_cap(double reachable_m2) const {
+  if (max_steps > 0) return max_steps;
+  // a whole floor takes longer than a bundled world: the cap grows with what there is to explore
+  constexpr int kLeast = 20000;
+  const double steps = std::ceil(step_cap_s_per_m2 * std::max(0.0, reachable_m2) / dt);
+  return steps >= static_cast<double>(std::numeric_limits<int>::max()) ? std::numeric_limits<int>::max()
+                                                                        : std::max(kLeast, static_cast<int>(steps));
 }
 
 void RecordingConfig::validate(Validator& check) const { check.ge("grid_every", grid_every, 0); }

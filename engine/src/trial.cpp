@@ -72,6 +72,7 @@ struct Trial::State {
   std::vector<std::uint8_t> reachable;
   std::vector<std::uint8_t> counted;
   long reachable_cells = 0;
+  int step_cap = 0;  // simulation.step_cap of the reachable area
   long explored_cells = 0;
 
   // stuck detector: where each robot was when its current window began
@@ -145,6 +146,8 @@ Trial::Trial(const Scenario& scenario, const TrialConfig& config, const Resource
   s.reachable = s.world.footprint_reachable(s.true_poses, config.robot.passage_radius());
   s.counted.assign(s.reachable.size(), 0);
   for (auto v : s.reachable) s.reachable_cells += v;
+  const double cell_area = s.world.geometry().resolution * s.world.geometry().resolution;
+  s.step_cap = config.simulation.step_cap(static_cast<double>(s.reachable_cells) * cell_area);
 
   // the start poses are known: they fix the global frame of every estimator
   s.slam->initialize(s.true_poses);
@@ -340,9 +343,9 @@ bool Trial::step(TrialRecorder* recorder) {
     termination = "stuck";
     reason = "no robot moved " + Validator::str(c.simulation.stuck_distance) + " m in " +
              Validator::str(c.simulation.stuck_time) + " s";
-  } else if (s.step >= c.simulation.max_steps) {
+  } else if (s.step >= s.step_cap) {
     termination = "step_cap";
-    reason = "step cap of " + std::to_string(c.simulation.max_steps) + " reached";
+    reason = "step cap of " + std::to_string(s.step_cap) + " reached";
   }
   const bool last = !termination.empty();
   if (last || (c.recording.grid_every > 0 && s.step % c.recording.grid_every == 0)) {

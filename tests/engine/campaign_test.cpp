@@ -226,7 +226,7 @@ TEST_F(CampaignTest, BadFilesGivePreciseErrors) {
       {"name: b\nscenarios: [small]\nslam: [ekf, nope]\n", 3, 13, "slam.backend", "must be one of"},
       {"name: b\nscenarios: [small]\nsweep:\n  simulation.max_stepz: [5]\n", 4, 26, "simulation.max_stepz", "unknown key"},
       {"name: b\nscenarios: [small]\nsweep:\n  simulation.max_steps: [5, lots]\n", 4, 29, "simulation.max_steps", "integer"},
-      {"name: b\nscenarios: [small]\nsweep:\n  simulation.max_steps: [-5]\n", 4, 26, "simulation.max_steps", "> 0"},
+      {"name: b\nscenarios: [small]\nsweep:\n  simulation.max_steps: [-5]\n", 4, 26, "simulation.max_steps", ">= 0"},
       {"name: b\nscenarios: [small]\nsweep:\n  simulation.max_steps: 5\n", 4, 25, "sweep.simulation.max_steps", "non-empty list"},
       {"name: b\nscenarios: [small]\nconfig: missing.yaml\n", 3, 9, "config", "no such file"},
   };

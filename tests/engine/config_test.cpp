@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cctype>
+#include <limits>
 
 namespace explora {
 namespace {
@@ -15,11 +16,25 @@ TEST(Config, DefaultsAreValid) {
   EXPECT_TRUE(check.ok());
 }
 
+TEST(Config, TheStepCapGrowsWithTheReachableAreaAboveTheLeastCap) {
+  SimulationConfig sim;  // 20 s per m^2, 0.5 s steps: 40 steps per m^2
+  EXPECT_EQ(sim.step_cap(100.0), 20000) << "a small world keeps the least cap";
+  EXPECT_EQ(sim.step_cap(500.0), 20000);
+  EXPECT_EQ(sim.step_cap(1068.2), 42728) << "the whole Willow floor: 21 364 s";
+  sim.step_cap_s_per_m2 = 5.0;
+  EXPECT_EQ(sim.step_cap(1068.2), 20000);
+  sim.max_steps = 300;
+  EXPECT_EQ(sim.step_cap(1068.2), 300) << "a cap set is the cap";
+  sim.max_steps = 0;
+  sim.step_cap_s_per_m2 = 1e12;
+  EXPECT_EQ(sim.step_cap(1e6), std::numeric_limits<int>::max()) << "no overflow";
+}
+
 TEST(Config, DefaultsMatchTheReferenceTable) {
   // reference section 6, the original tool's defaults
   const TrialConfig c;
   EXPECT_EQ(c.simulation.dt, 0.5);
-  EXPECT_EQ(c.simulation.max_steps, 20000);
+  EXPECT_EQ(c.simulation.step_cap(0.0), 20000);  // the reference's cap: a bundled world's
   EXPECT_EQ(c.robot.v_max, 0.35);
   EXPECT_EQ(c.robot.w_max, 0.25);
   EXPECT_EQ(c.odometry.alpha1, 0.04);

@@ -44,7 +44,7 @@ void explore(const char* scenario_name, const char* data_dir) {
               r.termination.c_str(), r.metrics.steps, r.metrics.explored_fraction, wall);
   EXPECT_EQ(r.status, "finished") << r.reason;
   EXPECT_GE(r.metrics.explored_fraction, 0.90) << r.termination << ": " << r.reason;
-  EXPECT_LE(r.metrics.steps, c.simulation.max_steps);
+  EXPECT_NE(r.termination, "step_cap");
 }
 
 }  // namespace

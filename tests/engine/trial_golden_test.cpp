@@ -71,7 +71,7 @@ TEST_P(TrialGolden, RecordsTheSameBitsInEveryBuild) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Small, TrialGolden,
-                         ::testing::Values(Golden{"none", "5e2eb92d8bc566d6"}, Golden{"ekf", "b062ff0cfac0d4f8"}),
+                         ::testing::Values(Golden{"none", "fe9d93d6ab0f5b16"}, Golden{"ekf", "0e1dedf282015187"}),
                          [](const auto& info) { return std::string(info.param.slam); });
 
 }  // namespace

@@ -36,7 +36,7 @@ TEST_P(SmallTrial, ExploresAlmostAllReachableFreeSpace) {
   EXPECT_EQ(r.termination, "done") << r.reason;
   EXPECT_GE(r.metrics.explored_fraction, 0.95);
   EXPECT_GT(r.metrics.occupancy_accuracy, 0.95);
-  EXPECT_LT(r.metrics.steps, config.simulation.max_steps);
+  EXPECT_LT(r.metrics.steps, config.simulation.step_cap(0.0)) << "small's cap is the least one";
   EXPECT_EQ(r.metrics.exploration_time_s, r.metrics.steps * config.simulation.dt);
   ASSERT_EQ(r.metrics.path_length_m.size(), static_cast<std::size_t>(GetParam()));
   for (double l : r.metrics.path_length_m) EXPECT_GT(l, 1.0);

@@ -24,17 +24,24 @@ namespace explora {
 
 struct SimulationConfig {
   double dt = 0.5;            // s per simulation step; typically 0.5
-  int max_steps = 20000;      // step cap (10 000 s at 0.5 s); typically 20000
+  int max_steps = 0;          // step cap; 0 = from the reachable area (step_cap_s_per_m2); typically 0
+  // s of simulated time per m^2 of reachable free space that the automatic cap allows, and never
+  // less than 20 000 steps (10 000 s at 0.5 s, the fixed cap of before); typically 20
+  double step_cap_s_per_m2 = 20.0;
   double stuck_time = 300.0;  // s, a robot that moved less than stuck_distance in this long is stuck
   double stuck_distance = 0.2;  // m; typically 0.2
 
   template <class V> void visit(V& v) {
     v.field("dt", dt, "s", "simulation step");
-    v.field("max_steps", max_steps, "steps", "step cap");
+    v.field("max_steps", max_steps, "steps", "step cap (0 = from the reachable area)");
+    v.field("step_cap_s_per_m2", step_cap_s_per_m2, "s/m^2",
+            "automatic cap: simulated time per m^2 of reachable free space (at least 20 000 steps)");
     v.field("stuck_time", stuck_time, "s", "window of the stuck detector");
     v.field("stuck_distance", stuck_distance, "m", "least motion in that window");
   }
   void validate(Validator& check) const;
+  /// The step cap of a trial whose reachable free space is `reachable_m2`.
+  int step_cap(double reachable_m2) const;
 };
 
 struct RecordingConfig {

@@ -1,6 +1,7 @@
 #include "explora/deliberative_planner.h"
 
 #include "explora/clearance.h"
+#include "planners/planning_radii.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +11,7 @@ namespace explora {
 
 DeliberativePlanner::DeliberativePlanner(const TrialConfig& config)
     : config_(config), robots_(static_cast<std::size_t>(config.robots)) {
-  cost_map_.set_clearance(config.planner.path_cost.keep_clearance ? config.robot.passage_radius() : 0.0);
+  cost_map_.set_clearance(planning_clearance(config));
 }
 
 const std::vector<std::uint8_t>& DeliberativePlanner::representative_mask(const std::vector<FrontierCluster>& clusters,
@@ -46,7 +47,7 @@ void DeliberativePlanner::plan(const TeamView& view, Comms& comms, std::vector<R
 
   // a goal that was reached but is still a frontier would be chosen forever: blacklist it
   const GridGeometry& geo = view.grid->geometry();
-  const double blacklist_radius = config_.controller.goal_tolerance_cells + 1.0;
+  const double blacklist_radius = goal_blacklist_radius_cells(config_);
   for (int r = 0; r < n; ++r)
     if (view.last_control && (*view.last_control)[r].goal_reached && robots_[r].goal_cell >= 0)
       blacklist_.add(geo, robots_[r].goal_cell, blacklist_radius);
@@ -158,7 +159,7 @@ void DeliberativePlanner::plan(const TeamView& view, Comms& comms, std::vector<R
 void DeliberativePlanner::give_up(int robot, int goal_cell, const TeamView& view, std::vector<Event>& events) {
   const GridGeometry& geo = view.grid->geometry();
   const PlannerConfig& pc = config_.planner;
-  const double radius = config_.controller.goal_tolerance_cells + 1.0;
+  const double radius = goal_blacklist_radius_cells(config_);
   const Eigen::Vector2d at = geo.cell_center(goal_cell);
   if (blacklist_.contains(goal_cell)) {
     // abandoned already (by another robot that failed it in this same step): nothing to retry
@@ -186,7 +187,7 @@ void DeliberativePlanner::give_up(int robot, int goal_cell, const TeamView& view
 }
 
 void DeliberativePlanner::remove_given_up(const GridGeometry& geo, double time, std::vector<int>& cells) const {
-  const double radius = config_.controller.goal_tolerance_cells + 1.0;
+  const double radius = goal_blacklist_radius_cells(config_);
   std::vector<std::pair<int, int>> waiting;  // cell coordinates of goals not yet due
   for (const GivenUp& g : given_up_)
     if (g.retry_at > time) waiting.emplace_back(geo.cell_x(g.cell), geo.cell_y(g.cell));

@@ -14,7 +14,10 @@
 // robot's has. The reference ends at the first robot: on a whole floor a robot's place decides
 // what its tree reaches, so that ended teams with much of the building left to the others.
 //
-// Beyond the reference (each recorded as an event): a local minimum in EXPLORE or ACT_LOC turns
+// Beyond the reference: PLANNED follows a Dijkstra path to the chosen node with the path
+// follower (planned_follows_path; the clearance rule of explora/clearance.h, and a node in a
+// cramped cell is reached at the nearest roomy cell within the blacklist's radius; a node no path
+// reaches is dropped). And (each recorded as an event): a local minimum in EXPLORE or ACT_LOC turns
 // to PLANNED toward the chosen leaf, and one in PLANNED replans at once; a badly localised robot
 // whose tree finds no precise pose worth going to plans as a well-localised one (it must not end
 // the team's exploration for want of precise poses); an excursion that taught the grid nothing
@@ -24,7 +27,9 @@
 #include <nlohmann/json.hpp>
 #include <queue>
 
+#include "explora/clearance.h"
 #include "explora/config.h"
+#include "explora/cost_map.h"
 #include "explora/planner.h"
 #include "explora/planners/hybrid.h"
 #include "planners/behaviours.h"
@@ -32,6 +37,7 @@
 #include "planners/hysteresis.h"
 #include "planners/safe_zone.h"
 #include "planners/visible_utility.h"
+#include "planners/planning_radii.h"
 
 namespace explora {
 
@@ -106,6 +112,7 @@ bool is_frontier(const OccupancyGrid& grid, int c) {
 class HybridPlanner final : public Planner {
  public:
   explicit HybridPlanner(const TrialConfig& config) : config_(config) {
+    cost_map_.set_clearance(planning_clearance(config));
     const HybridConfig& hc = config_.planner.settings<HybridConfig>();
     for (int r = 0; r < config.robots; ++r)
       robots_.push_back(RobotState{State::kExplore, -1, -1000000, 0, true,
@@ -197,6 +204,8 @@ class HybridPlanner final : public Planner {
     std::vector<int> dropped;  // targets it stalled on: not chosen again
     double badly_since;        // s, when it last became badly localised
     bool gave_up_return;       // return_timeout passed: explores although badly localised
+    std::vector<int> path = {};  // PLANNED with planned_follows_path: cells to the target
+    int path_target = -1;        // the target that path was planned to; -1 = none yet
   };
   struct Node {
     NodeType type;
@@ -232,6 +241,7 @@ class HybridPlanner final : public Planner {
     RobotState& s = robots_[r];
     s.replan = false;
     s.planned_step = view.step;
+    s.path_target = -1;  // a new tree: a new path, on the grid of now
     bool badly = s.localisation.badly_localised() && !s.gave_up_return;
     build_tree(view, r, cell, badly);
     std::size_t best = choose_root_child(r);
@@ -406,7 +416,7 @@ class HybridPlanner final : public Planner {
   // (within the goal tolerance + 1 cells) are skipped
   std::size_t choose_root_child(int r) const {
     const GridGeometry& g = geometry_;
-    const double radius = config_.controller.goal_tolerance_cells + 1.0;
+    const double radius = goal_blacklist_radius_cells(config_);
     std::size_t best = 0;
     for (std::size_t k = 1; k < nodes_.size(); ++k) {
       if (nodes_[k].parent != 0 || (best != 0 && nodes_[k].value <= nodes_[best].value)) continue;
@@ -434,6 +444,10 @@ class HybridPlanner final : public Planner {
         (g.cell_center(s.target) - pose.position()).norm() <= cc.goal_tolerance_cells * g.resolution) {
       s.replan = true;  // the gateway is reached: a new tree next step
       d.behaviour = state_name(s.state);
+      return;
+    }
+    if (s.state == State::kPlanned && s.target >= 0 && hc.planned_follows_path) {
+      follow_path_to_target(view, r, cell, pose, d, events);
       return;
     }
     field_.reset(g, pose, cc.window_cells);
@@ -480,9 +494,62 @@ class HybridPlanner final : public Planner {
     d.behaviour = state_name(s.state);
   }
 
+  // PLANNED along a path: planned once per tree and target, to the target cell or, where it is
+  // cramped, to the nearest roomy free cell within the blacklist's radius of it
+  void follow_path_to_target(const TeamView& view, int r, int cell, const Pose2& pose, RobotDirective& d,
+                             std::vector<Event>& events) {
+    const OccupancyGrid& grid = *view.grid;
+    const GridGeometry& g = grid.geometry();
+    RobotState& s = robots_[r];
+    d.behaviour = state_name(s.state);
+    if (s.path_target != s.target) {
+      s.path_target = s.target;
+      s.path.clear();
+      target_mask_.assign(static_cast<std::size_t>(g.size()), 0);
+      int marked = 0;
+      if (!is_cramped(grid, s.target, cost_map_.clearance())) {
+        target_mask_[static_cast<std::size_t>(s.target)] = 1, marked = 1;
+      } else {
+        const double radius = goal_blacklist_radius_cells(config_);
+        const int reach = static_cast<int>(std::ceil(radius));
+        const int tx = g.cell_x(s.target), ty = g.cell_y(s.target);
+        for (int y = std::max(0, ty - reach); y <= std::min(g.height - 1, ty + reach); ++y)
+          for (int x = std::max(0, tx - reach); x <= std::min(g.width - 1, tx + reach); ++x) {
+            const int c = g.index(x, y);
+            if (std::hypot(x - tx, y - ty) <= radius && grid.state(c) == CellState::kFree &&
+                !is_cramped(grid, c, cost_map_.clearance()))
+              target_mask_[static_cast<std::size_t>(c)] = 1, ++marked;
+          }
+      }
+      if (marked > 0) {
+        cost_map_.compute(grid, cell, config_.planner.path_cost, target_mask_, 1);
+        if (!cost_map_.settled_targets().empty()) s.path = cost_map_.path_to(cost_map_.settled_targets().front());
+      }
+      if (s.path.empty()) {
+        // no path keeps the clearance to it: not chosen again, a new tree next step
+        const Eigen::Vector2d at = g.cell_center(s.target);
+        events.push_back(make_event(view.step, r, "UNREACHABLE", {{"goal", {at.x(), at.y()}}}));
+        s.dropped.push_back(s.target);
+        s.target = -1;
+        s.replan = true;
+        d = RobotDirective{};
+        return;
+      }
+    }
+    if ((g.cell_center(s.path.back()) - pose.position()).norm() <=
+        config_.controller.goal_tolerance_cells * g.resolution) {
+      s.replan = true;  // the path's end is reached: a new tree next step
+      return;
+    }
+    d.mode = RobotDirective::Mode::kFollowPath;
+    d.path = s.path;
+  }
+
   TrialConfig config_;
   bool finished_ = false;
   std::vector<RobotState> robots_;
+  CostMap cost_map_;
+  std::vector<std::uint8_t> target_mask_;
   std::vector<Node> nodes_;
   GridGeometry geometry_;
   SafeZone zone_, esz_;

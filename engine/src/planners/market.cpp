@@ -16,6 +16,7 @@
 
 #include "explora/clearance.h"
 #include "planners/builtin.h"
+#include "planners/planning_radii.h"
 
 namespace explora {
 
@@ -42,7 +43,7 @@ MarketPlanner::MarketPlanner(const TrialConfig& config)
       market_(this->config().planner.settings<MarketConfig>()),
       n_(config.robots),
       robots_(static_cast<std::size_t>(config.robots)) {
-  bid_map_.set_clearance(config.planner.path_cost.keep_clearance ? config.robot.passage_radius() : 0.0);
+  bid_map_.set_clearance(planning_clearance(config));
 }
 
 int MarketPlanner::robot_cell(const TeamView& view, int robot) const {
@@ -163,7 +164,7 @@ void MarketPlanner::before_planning(const TeamView& view, Comms& comms, std::vec
     if (!rs.calls.empty()) {
       if (!have_clusters) {
         clusters = cluster_frontiers(*view.grid, find_frontier_cells(*view.grid), config().planner.cluster_min_size);
-        move_goals_out_of_cramped(*view.grid, bid_map_.clearance(), config().controller.goal_tolerance_cells + 1.0, clusters);
+        move_goals_out_of_cramped(*view.grid, bid_map_.clearance(), goal_blacklist_radius_cells(config()), clusters);
       }
       have_clusters = true;
       answer_auctions(view, comms, r, clusters);

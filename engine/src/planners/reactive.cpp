@@ -21,6 +21,7 @@
 #include "planners/behaviours.h"
 #include "planners/builtin.h"
 #include "planners/hysteresis.h"
+#include "planners/planning_radii.h"
 
 namespace explora {
 
@@ -67,7 +68,7 @@ class ReactivePlanner final : public Planner {
     const ReactiveConfig& rc = config_.planner.settings<ReactiveConfig>();
     for (int r = 0; r < config.robots; ++r)
       robots_.push_back({Mode::kExploring, {}, -1, 0.0, {rc.threshold_low, rc.threshold_high}, {}, {}, -1.0, false});
-    cost_map_.set_clearance(config.planner.path_cost.keep_clearance ? config.robot.passage_radius() : 0.0);
+    cost_map_.set_clearance(planning_clearance(config));
   }
 
   bool finished() const override { return finished_; }
@@ -119,13 +120,13 @@ class ReactivePlanner final : public Planner {
             !s.path.empty() && (g.cell_center(s.path.back()) - pose.position()).norm() <=
                                    config_.controller.goal_tolerance_cells * g.resolution;
         if (reached) {
-          if (s.mode == Mode::kEscaping) blacklist_.add(g, s.path.back(), config_.controller.goal_tolerance_cells + 1.0);
+          if (s.mode == Mode::kEscaping) blacklist_.add(g, s.path.back(), goal_blacklist_radius_cells(config_));
           set_mode(view, r, s.mode == Mode::kEscaping ? Mode::kExploring : Mode::kReturning, "escape complete", events);
         } else if (stalled || obstructed(grid, s.path) ||
                    view.time - s.planned_at >= config_.planner.replanning_period - 1e-9) {
           // a goal the robot cannot get to is not planned to again
           if (stalled && s.mode == Mode::kEscaping && !s.path.empty())
-            blacklist_.add(g, s.path.back(), config_.controller.goal_tolerance_cells + 1.0), clusters_valid_ = false;
+            blacklist_.add(g, s.path.back(), goal_blacklist_radius_cells(config_)), clusters_valid_ = false;
           const Escape escape = plan_escape(view, comms, r, cell, s.mode == Mode::kReturningEscape, events);
           if (escape == Escape::kTeamEnds) break;
           if (escape == Escape::kWaiting) {
@@ -277,7 +278,7 @@ class ReactivePlanner final : public Planner {
         std::vector<int> frontier = frontier_cells_;
         blacklist_.remove_from(frontier);
         clusters_ = cluster_frontiers(grid, frontier, rc.escape_cluster_min_size);
-        move_goals_out_of_cramped(grid, cost_map_.clearance(), config_.controller.goal_tolerance_cells + 1.0, clusters_);
+        move_goals_out_of_cramped(grid, cost_map_.clearance(), goal_blacklist_radius_cells(config_), clusters_);
         clusters_valid_ = true;
       }
       for (const auto& c : clusters_) mask_[static_cast<std::size_t>(c.representative)] = 1, ++targets;

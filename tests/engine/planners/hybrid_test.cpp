@@ -60,7 +60,12 @@ struct HybridDrive {
     events.clear();
     planner->plan(view, comms, directives, events);
     comms.take_sent();
-    const VelocityCommand v = directives[0].velocity;
+    // the behaviours' command, or PLANNED's path through the path follower (as the trial does)
+    const VelocityCommand v = directives[0].mode == RobotDirective::Mode::kFollowPath
+                                  ? follow_path(grid, estimate.poses[0], directives[0].path, config.controller,
+                                                config.robot.v_max, config.robot.w_max, config.robot.passage_radius())
+                                        .command
+                                  : directives[0].velocity;
     estimate.poses[0] = unicycle_step(estimate.poses[0], v.v, v.w, config.simulation.dt);
   }
   const Event* find(const std::string& type) const {

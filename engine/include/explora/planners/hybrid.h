@@ -41,6 +41,10 @@ struct HybridConfig {
   // explores as a well-localised one until its dispersion falls below threshold_low (a single
   // EKF robot may never get back below it); 0 = no limit; typically 60
   double return_timeout = 60.0;
+  // PLANNED: a Dijkstra path (planner.path_cost, with the clearance rule) to the chosen node,
+  // followed by the path follower; false = the reference's go to goal + avoid obstacles straight
+  // at it, which does not pass doors a little wider than the footprint; typically true
+  bool planned_follows_path = true;
 
   template <class V> void visit(V& v) {
     v.section("avoid_obstacles", avoid_obstacles);
@@ -71,6 +75,8 @@ struct HybridConfig {
             "a robot that neither moves 0.1 m nor turns 0.2 rad in this long is stalled (0 = off)");
     v.field("return_timeout", return_timeout, "s",
             "longest a badly localised robot tries to return to precise poses (0 = no limit)");
+    v.field("planned_follows_path", planned_follows_path, "",
+            "PLANNED follows a Dijkstra path to the chosen node (false: go to goal + avoid obstacles)");
   }
   void validate(Validator& check) const;
 };
