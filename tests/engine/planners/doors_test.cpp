@@ -10,6 +10,7 @@
 #include "explora/config.h"
 #include "explora/scenario.h"
 #include "explora/trial.h"
+#include "every_strategy.h"
 
 namespace explora {
 namespace {
@@ -61,14 +62,7 @@ TEST_P(DoorTest, EveryStrategyEndsDoneBeforeADoorNarrowerThanTheFootprintWithIts
   for (const double width : {0.45, 0.55}) expect_done_and_explored(GetParam(), width);
 }
 
-INSTANTIATE_TEST_SUITE_P(Strategies, DoorTest,
-                         ::testing::Values("nearest-frontier", "cost-utility", "reactive", "coordinated", "market",
-                                           "integrated", "hybrid"),
-                         [](const auto& info) {
-                           std::string name = info.param;
-                           std::erase(name, '-');
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(Strategies, DoorTest, testing::every_strategy(), testing::StrategyTestName());
 
 }  // namespace
 }  // namespace explora

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "crafted_world.h"
+#include "every_strategy.h"
 
 namespace explora {
 namespace {
@@ -73,14 +74,7 @@ TEST_P(TeammatesTest, TheTeamEndsWhenNoRobotReachesAFrontier) {
   EXPECT_EQ(ends, 1);
 }
 
-INSTANTIATE_TEST_SUITE_P(Strategies, TeammatesTest,
-                         ::testing::Values("nearest-frontier", "cost-utility", "reactive", "coordinated", "market",
-                                           "integrated", "hybrid"),
-                         [](const auto& info) {
-                           std::string name = info.param;
-                           std::erase(name, '-');
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(Strategies, TeammatesTest, testing::every_strategy(), testing::StrategyTestName());
 
 }  // namespace
 }  // namespace explora
