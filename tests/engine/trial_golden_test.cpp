@@ -71,7 +71,7 @@ TEST_P(TrialGolden, RecordsTheSameBitsInEveryBuild) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Small, TrialGolden,
-                         ::testing::Values(Golden{"none", "fe9d93d6ab0f5b16"}, Golden{"ekf", "0e1dedf282015187"}),
+                         ::testing::Values(Golden{"none", "8b3c5703436a49c7"}, Golden{"ekf", "19bbedd09724cab0"}),
                          [](const auto& info) { return std::string(info.param.slam); });
 
 }  // namespace

@@ -17,7 +17,7 @@
 // Beyond the reference: PLANNED follows a Dijkstra path to the chosen node with the path
 // follower (planned_follows_path; the clearance rule of explora/clearance.h, and a node in a
 // cramped cell is reached at the nearest roomy cell within the blacklist's radius; a node no path
-// reaches is dropped). And (each recorded as an event): a local minimum in EXPLORE or ACT_LOC turns
+// reaches, or toward which the robot makes no progress (planner.no_progress_*), is dropped). And (each recorded as an event): a local minimum in EXPLORE or ACT_LOC turns
 // to PLANNED toward the chosen leaf, and one in PLANNED replans at once; a badly localised robot
 // whose tree finds no precise pose worth going to plans as a well-localised one (it must not end
 // the team's exploration for want of precise poses); an excursion that taught the grid nothing
@@ -30,6 +30,7 @@
 #include "explora/clearance.h"
 #include "explora/config.h"
 #include "explora/cost_map.h"
+#include "explora/frontier.h"
 #include "explora/planner.h"
 #include "explora/planners/hybrid.h"
 #include "planners/behaviours.h"
@@ -183,6 +184,7 @@ class HybridPlanner final : public Planner {
       }
       if (s.zero_plans >= hc.stop_after_zero_plans) {
         directives[r] = RobotDirective{};  // waits for what its teammates reveal
+        s.following = false;
         continue;
       }
       act(view, r, pose, cell, directives[r], events);
@@ -206,6 +208,10 @@ class HybridPlanner final : public Planner {
     bool gave_up_return;       // return_timeout passed: explores although badly localised
     std::vector<int> path = {};  // PLANNED with planned_follows_path: cells to the target
     int path_target = -1;        // the target that path was planned to; -1 = none yet
+    bool following = false;  // followed a path last step
+    bool beyond_tree = false;  // the target is the nearest frontier beyond a tree of value 0
+    Eigen::Vector2d progress_at = Eigen::Vector2d::Zero();  // where it was when it last made progress
+    double progress_since = 0.0;                            // s, and when
   };
   struct Node {
     NodeType type;
@@ -238,6 +244,7 @@ class HybridPlanner final : public Planner {
 
   // builds the tree over the robot's map; false after stop_after_zero_plans with root value 0
   bool build_and_choose(const TeamView& view, int r, int cell, std::vector<Event>& events) {
+    const HybridConfig& hc = config_.planner.settings<HybridConfig>();
     RobotState& s = robots_[r];
     s.replan = false;
     s.planned_step = view.step;
@@ -271,6 +278,20 @@ class HybridPlanner final : public Planner {
                            {"precise_leaves", precise}, {"expanded", expanded}, {"root_value", root_value},
                            {"root_robots", nodes_[0].robots_in_zone}, {"badly_localised", badly},
                            {"root_children", std::move(children)}};
+    if ((best == 0 || !(root_value > 0.0)) && hc.planned_follows_path && hc.nearest_frontier_beyond_tree) {
+      if (const int goal = nearest_frontier_goal(view, r, cell); goal >= 0) {
+        s.zero_plans = 0;
+        s.target = goal;
+        s.beyond_tree = true;
+        const Eigen::Vector2d gp = g.cell_center(goal);
+        events.push_back(make_event(view.step, r, "PLAN",
+                          {{"goal", {gp.x(), gp.y()}}, {"score", 0.0},
+                           {"terms", {{"type", "nearest frontier beyond the tree"}, {"cost", cost_map_.cost(goal)}}},
+                           {"tree", std::move(tree)}}));
+        set_state(view, r, State::kPlanned, "tree value 0: nearest frontier", events);
+        return true;
+      }
+    }
     if (best == 0 || !(root_value > 0.0)) {
       ++s.zero_plans;
       events.push_back(make_event(view.step, r, "PLAN",
@@ -280,6 +301,7 @@ class HybridPlanner final : public Planner {
       return s.zero_plans < config_.planner.settings<HybridConfig>().stop_after_zero_plans;
     }
     s.zero_plans = 0;
+    s.beyond_tree = false;
     const Node& b = nodes_[best];
     s.target = b.cell;
     const Eigen::Vector2d gp = g.cell_center(b.cell);
@@ -443,13 +465,17 @@ class HybridPlanner final : public Planner {
     if (s.state == State::kPlanned && s.target >= 0 &&
         (g.cell_center(s.target) - pose.position()).norm() <= cc.goal_tolerance_cells * g.resolution) {
       s.replan = true;  // the gateway is reached: a new tree next step
+      s.following = false;
       d.behaviour = state_name(s.state);
       return;
     }
     if (s.state == State::kPlanned && s.target >= 0 && hc.planned_follows_path) {
+      if (!s.following) s.progress_at = pose.position(), s.progress_since = view.time;
       follow_path_to_target(view, r, cell, pose, d, events);
+      s.following = d.mode == RobotDirective::Mode::kFollowPath;
       return;
     }
+    s.following = false;
     field_.reset(g, pose, cc.window_cells);
     obstacles_.clear();
     occupied_near_window(grid, field_.center_x(), field_.center_y(), field_.half(), hc.avoid_obstacles.sigma, obstacles_);
@@ -492,6 +518,31 @@ class HybridPlanner final : public Planner {
     }
     d.velocity = command_for(steering, pose, toward, cc, config_.robot.v_max, config_.robot.w_max);
     d.behaviour = state_name(s.state);
+  }
+
+  // the goal cell of the frontier cluster of the whole grid nearest along a path (the clearance
+  // rule; cramped goals moved), leaving out the robot's dropped targets and the team's goals
+  // beyond a tree reached; -1 when none is reached
+  int nearest_frontier_goal(const TeamView& view, int r, int cell) {
+    const OccupancyGrid& grid = *view.grid;
+    const GridGeometry& g = grid.geometry();
+    const double radius = goal_blacklist_radius_cells(config_);
+    std::vector<FrontierCluster> clusters =
+        cluster_frontiers(grid, find_frontier_cells(grid), config_.planner.settings<HybridConfig>().min_frontier_length);
+    move_goals_out_of_cramped(grid, cost_map_.clearance(), radius, clusters);
+    target_mask_.assign(static_cast<std::size_t>(g.size()), 0);
+    int marked = 0;
+    const auto near = [&](const std::vector<int>& cells, int cell_at) {
+      return std::any_of(cells.begin(), cells.end(), [&](int d) {
+        return std::hypot(g.cell_x(d) - g.cell_x(cell_at), g.cell_y(d) - g.cell_y(cell_at)) <= radius;
+      });
+    };
+    for (const FrontierCluster& c : clusters)
+      if (!near(robots_[r].dropped, c.representative) && !near(reached_beyond_tree_, c.representative))
+        target_mask_[static_cast<std::size_t>(c.representative)] = 1, ++marked;
+    if (marked == 0) return -1;
+    cost_map_.compute(grid, cell, config_.planner.path_cost, target_mask_, 1);
+    return cost_map_.settled_targets().empty() ? -1 : cost_map_.settled_targets().front();
   }
 
   // PLANNED along a path: planned once per tree and target, to the target cell or, where it is
@@ -539,6 +590,25 @@ class HybridPlanner final : public Planner {
     if ((g.cell_center(s.path.back()) - pose.position()).norm() <=
         config_.controller.goal_tolerance_cells * g.resolution) {
       s.replan = true;  // the path's end is reached: a new tree next step
+      // a frontier beyond the tree reached while still a frontier would be chosen for ever, by
+      // every robot (its cells the laser cannot see): left out for the team
+      if (s.beyond_tree) reached_beyond_tree_.push_back(s.target);
+      return;
+    }
+    // the deliberative strategies' no-progress rule (planner.no_progress_*), over the paths of
+    // consecutive trees: a robot that bumps back and forth at an obstacle moves enough to keep the
+    // stall watch quiet, but gets nowhere; its target is dropped
+    const PlannerConfig& pc = config_.planner;
+    if ((pose.position() - s.progress_at).norm() > pc.no_progress_distance) {
+      s.progress_at = pose.position();
+      s.progress_since = view.time;
+    } else if (pc.no_progress_time > 0.0 && view.time - s.progress_since >= pc.no_progress_time) {
+      const Eigen::Vector2d at = g.cell_center(s.target);
+      events.push_back(make_event(view.step, r, "NO_PROGRESS", {{"goal", {at.x(), at.y()}}, {"after_s", view.time - s.progress_since}}));
+      s.dropped.push_back(s.target);
+      s.target = -1;
+      s.replan = true;
+      d = RobotDirective{};
       return;
     }
     d.mode = RobotDirective::Mode::kFollowPath;
@@ -550,6 +620,7 @@ class HybridPlanner final : public Planner {
   std::vector<RobotState> robots_;
   CostMap cost_map_;
   std::vector<std::uint8_t> target_mask_;
+  std::vector<int> reached_beyond_tree_;  // goals beyond a tree reached while still frontiers
   std::vector<Node> nodes_;
   GridGeometry geometry_;
   SafeZone zone_, esz_;

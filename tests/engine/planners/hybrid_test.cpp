@@ -41,9 +41,11 @@ struct HybridDrive {
   std::vector<Event> events;
   int k = 0;
 
-  explicit HybridDrive(Pose2 start, double threshold_growth = HybridConfig{}.threshold_growth) {
+  explicit HybridDrive(Pose2 start, double threshold_growth = HybridConfig{}.threshold_growth,
+                       void (*adjust)(HybridConfig&) = nullptr) {
     config.planner.name = "hybrid";
     config.planner.settings<HybridConfig>().threshold_growth = threshold_growth;
+    if (adjust) adjust(config.planner.settings<HybridConfig>());
     planner = make_planner(config);
     estimate.poses = {start};
     estimate.pose_covariances = {Eigen::Matrix3d::Zero()};
@@ -190,6 +192,38 @@ TEST(Hybrid, RaisesItsThresholdsInsteadOfReturningWhenTheExcursionTaughtTheGridN
     }
     EXPECT_GT(drive.estimate.poses[0].x, x_before);
   }
+}
+
+// a tree that sees nothing (safe zones of 1 m, no gateways) in a corridor whose frontier is 8 m away
+void blind_tree(HybridConfig& hc) {
+  hc.tree_radius = 1.0;
+  hc.esz_radius = 1.0;
+  hc.utility_radius = 1.0;
+  hc.min_gateway_length = 100000;
+}
+void blind_tree_as_the_reference(HybridConfig& hc) {
+  blind_tree(hc);
+  hc.nearest_frontier_beyond_tree = false;
+}
+
+TEST(Hybrid, GoesToTheNearestFrontierBeyondATreeOfValueZero) {
+  const OccupancyGrid grid = walled_grid(12, 4, 10.0);
+  HybridDrive drive({2.0, 2.0, 0.0}, HybridConfig{}.threshold_growth, blind_tree);
+  bool beyond = false;
+  for (int i = 0; i < 200 && drive.estimate.poses[0].x < 8.5; ++i) {
+    drive.step(grid);
+    if (const Event* plan = drive.find("PLAN"))
+      beyond = beyond || nlohmann::json::parse(plan->data_json)["terms"].value("type", "") == "nearest frontier beyond the tree";
+    ASSERT_FALSE(drive.planner->finished()) << "step " << i;
+  }
+  EXPECT_TRUE(beyond);
+  EXPECT_GE(drive.estimate.poses[0].x, 8.5) << "it drove to the frontier along its path";
+
+  // the reference: three zero plans, and a robot alone ends the exploration
+  HybridDrive reference({2.0, 2.0, 0.0}, HybridConfig{}.threshold_growth, blind_tree_as_the_reference);
+  for (int i = 0; i < 200 && !reference.planner->finished(); ++i) reference.step(grid);
+  EXPECT_TRUE(reference.planner->finished());
+  EXPECT_LT(reference.estimate.poses[0].x, 8.5);
 }
 
 TEST(Hybrid, FinishesSmall) {

@@ -45,6 +45,10 @@ struct HybridConfig {
   // followed by the path follower; false = the reference's go to goal + avoid obstacles straight
   // at it, which does not pass doors a little wider than the footprint; typically true
   bool planned_follows_path = true;
+  // a tree of value 0 (nothing worth going to within its safe zones): PLANNED along a path to the
+  // nearest frontier cluster of the whole grid, as reactive's escape, before the plan counts as a
+  // zero plan; false = the reference (with planned_follows_path only); typically true
+  bool nearest_frontier_beyond_tree = true;
 
   template <class V> void visit(V& v) {
     v.section("avoid_obstacles", avoid_obstacles);
@@ -77,6 +81,8 @@ struct HybridConfig {
             "longest a badly localised robot tries to return to precise poses (0 = no limit)");
     v.field("planned_follows_path", planned_follows_path, "",
             "PLANNED follows a Dijkstra path to the chosen node (false: go to goal + avoid obstacles)");
+    v.field("nearest_frontier_beyond_tree", nearest_frontier_beyond_tree, "",
+            "a tree of value 0 plans a path to the nearest frontier cluster of the grid before it counts as a zero plan");
   }
   void validate(Validator& check) const;
 };
