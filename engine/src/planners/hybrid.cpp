@@ -466,6 +466,9 @@ class HybridPlanner final : public Planner {
         (g.cell_center(s.target) - pose.position()).norm() <= cc.goal_tolerance_cells * g.resolution) {
       s.replan = true;  // the gateway is reached: a new tree next step
       s.following = false;
+      // a frontier beyond the tree reached while still a frontier would be chosen for ever, by
+      // every robot (its cells the laser cannot see): left out for the team
+      if (s.beyond_tree) reached_beyond_tree_.push_back(s.target), s.beyond_tree = false;
       d.behaviour = state_name(s.state);
       return;
     }
@@ -590,9 +593,7 @@ class HybridPlanner final : public Planner {
     if ((g.cell_center(s.path.back()) - pose.position()).norm() <=
         config_.controller.goal_tolerance_cells * g.resolution) {
       s.replan = true;  // the path's end is reached: a new tree next step
-      // a frontier beyond the tree reached while still a frontier would be chosen for ever, by
-      // every robot (its cells the laser cannot see): left out for the team
-      if (s.beyond_tree) reached_beyond_tree_.push_back(s.target);
+      if (s.beyond_tree) reached_beyond_tree_.push_back(s.target), s.beyond_tree = false;  // as above
       return;
     }
     // the deliberative strategies' no-progress rule (planner.no_progress_*), over the paths of
