@@ -442,12 +442,16 @@ class HybridPlanner final : public Planner {
     std::size_t best = 0;
     for (std::size_t k = 1; k < nodes_.size(); ++k) {
       if (nodes_[k].parent != 0 || (best != 0 && nodes_[k].value <= nodes_[best].value)) continue;
-      bool dropped = false;
-      for (int c : robots_[r].dropped)
-        dropped = dropped || std::hypot(g.cell_x(c) - g.cell_x(nodes_[k].cell), g.cell_y(c) - g.cell_y(nodes_[k].cell)) <= radius;
-      if (!dropped) best = k;
+      if (!near_any(g, robots_[r].dropped, nodes_[k].cell, radius)) best = k;
     }
     return best;
+  }
+
+  // whether `cell` lies within `radius` cells of one of `cells`
+  static bool near_any(const GridGeometry& g, const std::vector<int>& cells, int cell, double radius) {
+    return std::any_of(cells.begin(), cells.end(), [&](int c) {
+      return std::hypot(g.cell_x(c) - g.cell_x(cell), g.cell_y(c) - g.cell_y(cell)) <= radius;
+    });
   }
 
   void act(const TeamView& view, int r, const Pose2& pose, int cell, RobotDirective& d, std::vector<Event>& events) {
@@ -535,13 +539,9 @@ class HybridPlanner final : public Planner {
     move_goals_out_of_cramped(grid, cost_map_.clearance(), radius, clusters);
     target_mask_.assign(static_cast<std::size_t>(g.size()), 0);
     int marked = 0;
-    const auto near = [&](const std::vector<int>& cells, int cell_at) {
-      return std::any_of(cells.begin(), cells.end(), [&](int d) {
-        return std::hypot(g.cell_x(d) - g.cell_x(cell_at), g.cell_y(d) - g.cell_y(cell_at)) <= radius;
-      });
-    };
     for (const FrontierCluster& c : clusters)
-      if (!near(robots_[r].dropped, c.representative) && !near(reached_beyond_tree_, c.representative))
+      if (!near_any(g, robots_[r].dropped, c.representative, radius) &&
+          !near_any(g, reached_beyond_tree_, c.representative, radius))
         target_mask_[static_cast<std::size_t>(c.representative)] = 1, ++marked;
     if (marked == 0) return -1;
     cost_map_.compute(grid, cell, config_.planner.path_cost, target_mask_, 1);
