@@ -8,36 +8,53 @@ namespace explora {
 
 void find_cramped_cells(const OccupancyGrid& grid, double radius, std::vector<std::uint8_t>& cramped) {
   const GridGeometry& g = grid.geometry();
-  const int w = g.width, h = g.height;
   cramped.assign(static_cast<std::size_t>(g.size()), 0);
-  if (radius <= 0.0 || g.size() == 0) return;
+  update_cramped_cells(grid, radius, CellRect{0, 0, g.width - 1, g.height - 1}, cramped);
+}
+
+void update_cramped_cells(const OccupancyGrid& grid, double radius, const CellRect& changed,
+                          std::vector<std::uint8_t>& cramped) {
+  const GridGeometry& g = grid.geometry();
+  const int w = g.width, h = g.height;
+  if (radius <= 0.0 || g.size() == 0 || changed.empty()) return;
   const double r = radius / g.resolution;                    // in cells
   const double r2 = r * r - 1e-9;                             // nearer than: at exactly r a cell is not cramped
   int reach = 0;  // rows of the disc above and below the cell
   while ((reach + 1) * (reach + 1) < r2) ++reach;
   // per disc row dy, the half width of the cells strictly nearer than r
   std::vector<int> half(static_cast<std::size_t>(2 * reach + 1), -1);
+  int widest = 0;
   for (int dy = -reach; dy <= reach; ++dy) {
     int hx = -1;
     while ((hx + 1) * (hx + 1) + dy * dy < r2) ++hx;
     half[static_cast<std::size_t>(dy + reach)] = hx;
+    widest = std::max(widest, hx);
   }
-  // per-row prefix counts of occupied cells: row_sum[y * (w + 1) + x] = occupied among [0, x)
+  // the cells whose disc holds a changed cell
+  const CellRect a{std::max(0, changed.x0 - widest), std::max(0, changed.y0 - reach), std::min(w - 1, changed.x1 + widest),
+                   std::min(h - 1, changed.y1 + reach)};
+  if (a.empty()) return;
+  // the rows and columns the region's discs read: per-row prefix counts of occupied cells over
+  // them, row_sum[(y - by0) * (bw + 1) + (x - bx0)] = occupied among [bx0, x)
+  const int bx0 = std::max(0, a.x0 - widest), bx1 = std::min(w - 1, a.x1 + widest);
+  const int by0 = std::max(0, a.y0 - reach), by1 = std::min(h - 1, a.y1 + reach);
+  const int bw = bx1 - bx0 + 1;
   thread_local std::vector<std::int32_t> row_sum;
-  row_sum.assign(static_cast<std::size_t>(h) * static_cast<std::size_t>(w + 1), 0);
+  row_sum.assign(static_cast<std::size_t>(by1 - by0 + 1) * static_cast<std::size_t>(bw + 1), 0);
   const std::uint8_t* st = grid.states().data();
-  for (int y = 0; y < h; ++y) {
-    std::int32_t* row = row_sum.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(w + 1);
-    for (int x = 0; x < w; ++x) row[x + 1] = row[x] + (st[y * w + x] == kOccupiedCell ? 1 : 0);
+  for (int y = by0; y <= by1; ++y) {
+    std::int32_t* row = row_sum.data() + static_cast<std::size_t>(y - by0) * static_cast<std::size_t>(bw + 1);
+    const std::uint8_t* cells = st + static_cast<std::size_t>(y) * w + bx0;
+    for (int x = 0; x < bw; ++x) row[x + 1] = row[x] + (cells[x] == kOccupiedCell ? 1 : 0);
   }
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
+  for (int y = a.y0; y <= a.y1; ++y)
+    for (int x = a.x0; x <= a.x1; ++x) {
       bool near = false;
       for (int dy = -reach; dy <= reach && !near; ++dy) {
         const int yy = y + dy, hx = half[static_cast<std::size_t>(dy + reach)];
         if (yy < 0 || yy >= h || hx < 0) continue;
-        const int x0 = std::max(0, x - hx), x1 = std::min(w - 1, x + hx);
-        const std::int32_t* row = row_sum.data() + static_cast<std::size_t>(yy) * static_cast<std::size_t>(w + 1);
+        const int x0 = std::max(0, x - hx) - bx0, x1 = std::min(w - 1, x + hx) - bx0;
+        const std::int32_t* row = row_sum.data() + static_cast<std::size_t>(yy - by0) * static_cast<std::size_t>(bw + 1);
         near = row[x1 + 1] - row[x0] > 0;
       }
       cramped[static_cast<std::size_t>(y * w + x)] = near ? 1 : 0;

@@ -16,22 +16,24 @@ namespace {
 constexpr std::array<int, 8> kMoveDx = {1, -1, 0, 0, 1, -1, 1, -1};
 constexpr std::array<int, 8> kMoveDy = {0, 0, 1, -1, 1, 1, -1, -1};
 
-// summed-area table: sum[(y + 1) * (w + 1) + (x + 1)] = sum of v over cells [0, x] x [0, y]
-template <class F> void build_sum(std::vector<std::int32_t>& sum, int w, int h, F value) {
-  const int sw = w + 1;
-  sum.assign(static_cast<std::size_t>(sw) * static_cast<std::size_t>(h + 1), 0);
-  for (int y = 0; y < h; ++y) {
+// summed-area table over the block [bx0, bx0 + bw) x [by0, by0 + bh) of a grid w cells wide:
+// sum[(y + 1) * (bw + 1) + (x + 1)] = sum of v over the block's cells [0, x] x [0, y]
+template <class F> void build_sum(std::vector<std::int32_t>& sum, int w, int bx0, int by0, int bw, int bh, F value) {
+  const int sw = bw + 1;
+  sum.assign(static_cast<std::size_t>(sw) * static_cast<std::size_t>(bh + 1), 0);
+  for (int y = 0; y < bh; ++y) {
     std::int32_t row = 0;
-    for (int x = 0; x < w; ++x) {
-      row += value(y * w + x);
+    const int base = (by0 + y) * w + bx0;
+    for (int x = 0; x < bw; ++x) {
+      row += value(base + x);
       sum[static_cast<std::size_t>((y + 1) * sw + x + 1)] = sum[static_cast<std::size_t>(y * sw + x + 1)] + row;
     }
   }
 }
 
-// sum over the clipped rectangle [x0, x1] x [y0, y1] (inclusive, already inside the grid)
-std::int32_t box_sum(const std::vector<std::int32_t>& sum, int w, int x0, int y0, int x1, int y1) {
-  const int sw = w + 1;
+// sum over the rectangle [x0, x1] x [y0, y1] of block coordinates (inclusive, inside the block)
+std::int32_t box_sum(const std::vector<std::int32_t>& sum, int bw, int x0, int y0, int x1, int y1) {
+  const int sw = bw + 1;
   return sum[static_cast<std::size_t>((y1 + 1) * sw + x1 + 1)] - sum[static_cast<std::size_t>(y0 * sw + x1 + 1)] -
          sum[static_cast<std::size_t>((y1 + 1) * sw + x0)] + sum[static_cast<std::size_t>(y0 * sw + x0)];
 }
@@ -46,29 +48,63 @@ void PathCostConfig::validate(Validator& check) const {
   check.ge("inflated_cost", inflated_cost, 0.0);
 }
 
-void CostMap::compute_penalties(const OccupancyGrid& grid, const PathCostConfig& config) {
+void CostMap::update_penalties(const OccupancyGrid& grid, const PathCostConfig& config, const CellRect& changed) {
   const GridGeometry& g = grid.geometry();
   const int w = g.width, h = g.height, r = config.inflate_cells;
+  // the cells whose window holds a changed cell, and the block their windows read
+  const CellRect a{std::max(0, changed.x0 - r), std::max(0, changed.y0 - r), std::min(w - 1, changed.x1 + r),
+                   std::min(h - 1, changed.y1 + r)};
+  if (a.empty()) return;
+  const int bx0 = std::max(0, a.x0 - r), by0 = std::max(0, a.y0 - r);
+  const int bw = std::min(w - 1, a.x1 + r) - bx0 + 1, bh = std::min(h - 1, a.y1 + r) - by0 + 1;
   const std::uint8_t* pct = grid.percents().data();
   const std::uint8_t* st = grid.states().data();
-  build_sum(percent_sum_, w, h, [pct](int c) { return static_cast<std::int32_t>(pct[c]); });
-  build_sum(occupied_sum_, w, h, [st](int c) { return static_cast<std::int32_t>(st[c] == kOccupiedCell); });
+  build_sum(percent_sum_, w, bx0, by0, bw, bh, [pct](int c) { return static_cast<std::int32_t>(pct[c]); });
+  build_sum(occupied_sum_, w, bx0, by0, bw, bh, [st](int c) { return static_cast<std::int32_t>(st[c] == kOccupiedCell); });
 
   const int area = (2 * r + 1) * (2 * r + 1);
   const double weight = config.proximity_weight / area;
-  penalty_.resize(static_cast<std::size_t>(g.size()));
-  for (int y = 0; y < h; ++y) {
+  for (int y = a.y0; y <= a.y1; ++y) {
     const int y0 = std::max(0, y - r), y1 = std::min(h - 1, y + r);
-    for (int x = 0; x < w; ++x) {
+    for (int x = a.x0; x <= a.x1; ++x) {
       const int x0 = std::max(0, x - r), x1 = std::min(w - 1, x + r);
       // cells outside the grid count as occupied (percent 100)
       const int outside = area - (x1 - x0 + 1) * (y1 - y0 + 1);
-      const std::int32_t percent_sum = box_sum(percent_sum_, w, x0, y0, x1, y1) + 100 * outside;
-      const bool near_obstacle = outside > 0 || box_sum(occupied_sum_, w, x0, y0, x1, y1) > 0;
+      const std::int32_t percent_sum = box_sum(percent_sum_, bw, x0 - bx0, y0 - by0, x1 - bx0, y1 - by0) + 100 * outside;
+      const bool near_obstacle = outside > 0 || box_sum(occupied_sum_, bw, x0 - bx0, y0 - by0, x1 - bx0, y1 - by0) > 0;
       penalty_[static_cast<std::size_t>(y * w + x)] =
           static_cast<float>(weight * percent_sum + (near_obstacle ? config.inflated_cost : 0.0));
     }
   }
+}
+
+void CostMap::refresh_derived(const OccupancyGrid& grid, const PathCostConfig& config) {
+  const GridGeometry& g = grid.geometry();
+  const CellRect whole{0, 0, g.width - 1, g.height - 1};
+  const bool same_terms = derived_stamp_ != 0 && derived_geometry_ == g && derived_inflate_cells_ == config.inflate_cells &&
+                          derived_proximity_weight_ == config.proximity_weight &&
+                          derived_inflated_cost_ == config.inflated_cost && derived_clearance_ == clearance_;
+  changes_.clear();
+  // where the grid says what changed since the maps were derived, only the cells near that;
+  // else (another grid, other terms, a change log that does not reach back) all of them
+  if (!same_terms || !grid.changes_since(derived_stamp_, changes_)) changes_.assign(1, whole);
+  long area = 0;
+  for (const CellRect& c : changes_) area += c.area();
+  if (area >= whole.area()) changes_.assign(1, whole);
+  if (changes_.size() == 1 && changes_.front() == whole) {
+    penalty_.resize(static_cast<std::size_t>(g.size()));
+    cramped_.assign(static_cast<std::size_t>(g.size()), 0);
+  }
+  for (const CellRect& c : changes_) {
+    update_penalties(grid, config, c);
+    update_cramped_cells(grid, clearance_, c, cramped_);
+  }
+  derived_stamp_ = grid.stamp();
+  derived_geometry_ = g;
+  derived_inflate_cells_ = config.inflate_cells;
+  derived_proximity_weight_ = config.proximity_weight;
+  derived_inflated_cost_ = config.inflated_cost;
+  derived_clearance_ = clearance_;
 }
 
 void CostMap::compute(const OccupancyGrid& grid, int start, const PathCostConfig& config,
@@ -79,48 +115,70 @@ void CostMap::compute(const OccupancyGrid& grid, int start, const PathCostConfig
   assert(targets.empty() || static_cast<int>(targets.size()) == n);
 
   start_ = start;
-  compute_penalties(grid, config);
-  find_cramped_cells(grid, clearance_, cramped_);
+  refresh_derived(grid, config);
 
   int need = 0;  // marked targets to settle before stopping; 0 = run to exhaustion
   if (!targets.empty()) {
     const int marked = static_cast<int>(std::count_if(targets.begin(), targets.end(), [](std::uint8_t t) { return t != 0; }));
     need = stop_after <= 0 ? marked : std::min(stop_after, marked);
   }
-  search(grid, config, targets, need, -1.0);
   // no target at all: the robot may stand in a roomy cell among cramped ones (a pocket of a tight
   // passage, or a room whose door the grid has narrowed since); the cells within twice the
-  // clearance of the start are then open to it whatever their clearance, so it is planned out
-  if (clearance_ > 0.0 && need > 0 && settled_targets_.empty()) {
-    const double reach = 2.0 * clearance_ / g.resolution;
-    search(grid, config, targets, need, reach * reach);
-  }
+  // clearance of the start are then open to it whatever their clearance, so it is planned out.
+  // That second search differs from the first only where the first turned away from a cramped
+  // cell that near the start, so it runs only then.
+  const double reach = 2.0 * clearance_ / g.resolution;
+  search(grid, config, targets, need, -1.0, reach * reach);
+  if (clearance_ > 0.0 && need > 0 && settled_targets_.empty() && refused_near_start_)
+    search(grid, config, targets, need, reach * reach, -1.0);
 }
 
 void CostMap::search(const OccupancyGrid& grid, const PathCostConfig& config, const std::vector<std::uint8_t>& targets,
-                     int need, double start_reach2) {
+                     int need, double start_reach2, double watch_reach2) {
   const GridGeometry& g = grid.geometry();
-  const int n = g.size(), w = g.width, start = start_;
+  const int n = g.size(), w = g.width, h = g.height, start = start_;
   const int sx = start % w, sy = start / w;
-  cost_.assign(static_cast<std::size_t>(n), kUnreachable);
-  parent_.assign(static_cast<std::size_t>(n), -1);
+  // reset only the cells the last search reached: on a big grid a search reaches a small part
+  if (cost_.size() != static_cast<std::size_t>(n)) {
+    cost_.assign(static_cast<std::size_t>(n), kUnreachable);
+    parent_.assign(static_cast<std::size_t>(n), -1);
+  } else {
+    for (const int c : reached_) {
+      cost_[static_cast<std::size_t>(c)] = kUnreachable;
+      parent_[static_cast<std::size_t>(c)] = -1;
+    }
+  }
+  reached_.clear();
   settled_targets_.clear();
-  const std::uint8_t* cramped = cramped_.data();
+  refused_near_start_ = false;
+  // raw pointers: the arrays keep their size during the search, and the compiler need not reload
+  // them after every push into a bucket
+  double* const cost = cost_.data();
+  int* const parent = parent_.data();
+  const float* const penalty = penalty_.data();
+  const std::uint8_t* const cramped = cramped_.data();
+  const std::uint8_t* const st = grid.states().data();
+  const std::uint8_t* const target = targets.empty() ? nullptr : targets.data();
 
-  const std::uint8_t* st = grid.states().data();
   std::array<double, 8> step{};
-  for (int k = 0; k < 8; ++k) step[static_cast<std::size_t>(k)] = k < 4 ? config.straight_cost : config.diagonal_cost;
+  std::array<int, 8> offset{};
+  for (int k = 0; k < 8; ++k) {
+    step[static_cast<std::size_t>(k)] = k < 4 ? config.straight_cost : config.diagonal_cost;
+    offset[static_cast<std::size_t>(k)] = kMoveDy[static_cast<std::size_t>(k)] * w + kMoveDx[static_cast<std::size_t>(k)];
+  }
 
   // bucket queue: a bucket spans the cheapest step, so no cell of the bucket being settled can
   // improve another one of it; sorting the bucket then settles cells in exact (cost, index)
   // order, as a binary heap would, at a fraction of the cost
   const double width = std::min(config.straight_cost, config.diagonal_cost);
-  const double max_penalty = penalty_.empty() ? 0.0 : *std::max_element(penalty_.begin(), penalty_.end());
+  // no penalty exceeds a window of percent 100 plus the inflated cost (the ring needs a bound only)
+  const double max_penalty = config.proximity_weight * 100.0 + config.inflated_cost;
   const double max_step = std::max(config.straight_cost, config.diagonal_cost) + max_penalty;
   const double inv_width = 1.0 / width;
   const auto ring = static_cast<std::size_t>(std::ceil(max_step / width)) + 3;
   if (buckets_.size() < ring) buckets_.resize(ring);
-  cost_[static_cast<std::size_t>(start)] = 0.0;
+  cost[start] = 0.0;
+  reached_.push_back(start);
   buckets_[0].emplace_back(0.0, start);
   std::size_t pending = 1;  // entries in the ring
   bool stopped = false;
@@ -131,14 +189,14 @@ void CostMap::search(const OccupancyGrid& grid, const PathCostConfig& config, co
     // stale entries (a cheaper one came later) stay stale: drop them before sorting
     const std::size_t before = bucket.size();
     bucket.erase(std::remove_if(bucket.begin(), bucket.end(),
-                                [this](const std::pair<double, int>& e) { return e.first != cost_[static_cast<std::size_t>(e.second)]; }),
+                                [cost](const std::pair<double, int>& e) { return e.first != cost[e.second]; }),
                  bucket.end());
     pending -= before - bucket.size();
     std::sort(bucket.begin(), bucket.end());
     std::size_t i = 0;
     for (; i < bucket.size(); ++i) {
       const auto [d, c] = bucket[i];
-      if (need > 0 && targets[static_cast<std::size_t>(c)] != 0) {
+      if (need > 0 && target[c] != 0) {
         settled_targets_.push_back(c);
         if (static_cast<int>(settled_targets_.size()) >= need) {
           stopped = true;
@@ -146,22 +204,29 @@ void CostMap::search(const OccupancyGrid& grid, const PathCostConfig& config, co
         }
       }
       const int x = c % w, y = c / w;
+      // away from the border every neighbour is inside
+      const bool inner = x > 0 && y > 0 && x < w - 1 && y < h - 1;
       for (int k = 0; k < 8; ++k) {
-        const int dx = kMoveDx[static_cast<std::size_t>(k)], dy = kMoveDy[static_cast<std::size_t>(k)];
-        const int nx = x + dx, ny = y + dy;
-        if (!g.in_bounds(nx, ny)) continue;
-        const int m = ny * w + nx;
+        const int nx = x + kMoveDx[static_cast<std::size_t>(k)], ny = y + kMoveDy[static_cast<std::size_t>(k)];
+        if (!inner && !g.in_bounds(nx, ny)) continue;
+        const int m = c + offset[static_cast<std::size_t>(k)];
         if (st[m] != kFreeCell) continue;
         // a cramped cell only from a cramped one (or near the start, see compute): out of a tight
         // place, never into one
-        if (cramped[m] != 0 && cramped[c] == 0 &&
-            static_cast<double>((nx - sx) * (nx - sx) + (ny - sy) * (ny - sy)) > start_reach2) continue;
+        if (cramped[m] != 0 && cramped[c] == 0) {
+          const double d2 = static_cast<double>((nx - sx) * (nx - sx) + (ny - sy) * (ny - sy));
+          if (d2 > start_reach2) {
+            refused_near_start_ = refused_near_start_ || d2 <= watch_reach2;
+            continue;
+          }
+        }
         // no corner cutting between two blocked orthogonal neighbours
         if (k >= 4 && st[y * w + nx] != kFreeCell && st[ny * w + x] != kFreeCell) continue;
-        const double nd = d + step[static_cast<std::size_t>(k)] + penalty_[static_cast<std::size_t>(m)];
-        if (nd < cost_[static_cast<std::size_t>(m)]) {
-          cost_[static_cast<std::size_t>(m)] = nd;
-          parent_[static_cast<std::size_t>(m)] = c;
+        const double nd = d + step[static_cast<std::size_t>(k)] + penalty[m];
+        if (nd < cost[m]) {
+          if (cost[m] == kUnreachable) reached_.push_back(m);
+          cost[m] = nd;
+          parent[m] = c;
           // at least the next bucket, whatever the rounding of the division
           const auto b = std::max(static_cast<std::size_t>(nd * inv_width), current + 1);
           buckets_[b % ring].emplace_back(nd, m);
@@ -171,10 +236,10 @@ void CostMap::search(const OccupancyGrid& grid, const PathCostConfig& config, co
     }
     if (stopped) {
       // tentative costs of unsettled cells are not final: report them unreachable
-      auto forget = [this](const std::pair<double, int>& e) {
-        if (e.first == cost_[static_cast<std::size_t>(e.second)]) {
-          cost_[static_cast<std::size_t>(e.second)] = kUnreachable;
-          parent_[static_cast<std::size_t>(e.second)] = -1;
+      auto forget = [cost, parent](const std::pair<double, int>& e) {
+        if (e.first == cost[e.second]) {
+          cost[e.second] = kUnreachable;
+          parent[e.second] = -1;
         }
       };
       for (std::size_t j = i + 1; j < bucket.size(); ++j) forget(bucket[j]);

@@ -45,8 +45,9 @@ MemoryEstimate estimate_trial_memory(const Scenario& scenario, const TrialConfig
 
   // the ray-casting buckets span the bounds, every wall and every landmark
   const Bounds extent = scenario.extent();
-  const double buckets = std::ceil(extent.width() / World::kBucketSize + 1) * std::ceil(extent.height() / World::kBucketSize + 1);
-  e.index_bytes = 2 * 4 * buckets;  // CSR offsets of walls and of landmarks
+  // (the walls' buckets at their smallest side, an upper bound)
+  auto buckets = [&](double side) { return std::ceil(extent.width() / side + 1) * std::ceil(extent.height() / side + 1); };
+  e.index_bytes = 4 * (buckets(World::kMinBucketSize) + buckets(World::kLandmarkBucketSize));  // CSR offsets of walls and of landmarks
 
   // the back end's own estimate, registered beside it (engine/src/slam/*.cpp)
   const SlamMemory slam = slam_memory_estimate(config, static_cast<double>(scenario.landmarks.size()));

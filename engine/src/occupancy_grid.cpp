@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <atomic>
 #include <cstdlib>
 
 namespace explora {
@@ -12,6 +13,13 @@ namespace explora {
 namespace {
 
 constexpr double kLutScale = 64.0;  // log-odds bins per unit
+constexpr std::size_t kChangeLogLength = 256;  // modifications remembered (a step of 10 robots makes 10)
+
+// one counter for every grid: a stamp names one state of one grid's contents
+std::uint64_t next_stamp() {
+  static std::atomic<std::uint64_t> counter{0};
+  return ++counter;
+}
 
 // this scan's pending update of a cell (touched_ values); a hit outranks a miss
 constexpr std::uint8_t kNone = 0;
@@ -58,6 +66,35 @@ OccupancyGrid::OccupancyGrid(const GridGeometry& geometry, const GridConfig& con
   changed_mark_.assign(n, 0);
   touched_list_.reserve(1 << 14);
   changed_.reserve(1 << 14);
+  stamp_ = log_base_ = next_stamp();
+}
+
+void OccupancyGrid::record_change(const CellRect& changed) {
+  if (changed.empty()) return;
+  if (log_.size() >= kChangeLogLength) {
+    // forget the older half at once: the log is trimmed rarely, not at every change
+    const std::size_t drop = log_.size() / 2;
+    log_base_ = log_stamps_[drop - 1];
+    log_.erase(log_.begin(), log_.begin() + static_cast<std::ptrdiff_t>(drop));
+    log_stamps_.erase(log_stamps_.begin(), log_stamps_.begin() + static_cast<std::ptrdiff_t>(drop));
+  }
+  stamp_ = next_stamp();
+  log_.push_back(changed);
+  log_stamps_.push_back(stamp_);
+}
+
+bool OccupancyGrid::changes_since(std::uint64_t since, std::vector<CellRect>& out) const {
+  if (since == stamp_) return true;
+  std::size_t first;
+  if (since == log_base_) {
+    first = 0;
+  } else {
+    const auto it = std::find(log_stamps_.begin(), log_stamps_.end(), since);
+    if (it == log_stamps_.end()) return false;
+    first = static_cast<std::size_t>(it - log_stamps_.begin()) + 1;
+  }
+  out.insert(out.end(), log_.begin() + static_cast<std::ptrdiff_t>(first), log_.end());
+  return true;
 }
 
 inline std::uint8_t OccupancyGrid::log_odds_percent(float l) const {
@@ -101,9 +138,10 @@ inline void OccupancyGrid::update_cell(int index, bool hit) {
   // a known cell never reads 50, and its percent agrees with its state
   if (next == CellState::kFree) pct = std::min<std::uint8_t>(pct, 49);
   else pct = std::max<std::uint8_t>(pct, 51);
+  const auto prev = static_cast<CellState>(state_[c]);
+  if (pct != percent_[c] || prev != next) pending_.add(geometry_.cell_x(index), geometry_.cell_y(index));
   percent_[c] = pct;
 
-  const auto prev = static_cast<CellState>(state_[c]);
   if (prev == next) return;
   if (prev == CellState::kUnknown) ++known_cells_;
   state_[c] = static_cast<std::uint8_t>(next);
@@ -184,11 +222,13 @@ void OccupancyGrid::integrate(const LaserScan& scan, const LaserConfig& laser) {
     }
   }
 
+  pending_ = CellRect{};
   for (const int c : touched_list_) {
     update_cell(c, touched[c] == kHit);
     touched[c] = kNone;
   }
   touched_list_.clear();
+  record_change(pending_);
 }
 
 void OccupancyGrid::set_state(int index, CellState state) {
@@ -206,6 +246,8 @@ void OccupancyGrid::set_state(int index, CellState state) {
   if (state == CellState::kUnknown) percent_[c] = 50;
   else if (!occ_count_.empty()) percent_[c] = occupied ? 100 : 0;
   else percent_[c] = std::clamp<std::uint8_t>(log_odds_percent(log_odds_[c]), occupied ? 51 : 0, occupied ? 100 : 49);
+  // one cell: stamped as changed whatever it held, which is cheap and never wrong
+  record_change(CellRect{geometry_.cell_x(index), geometry_.cell_y(index), geometry_.cell_x(index), geometry_.cell_y(index)});
   const auto prev = static_cast<CellState>(state_[c]);
   if (prev == state) return;
   if (prev == CellState::kUnknown) ++known_cells_;

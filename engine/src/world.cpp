@@ -44,7 +44,17 @@ World::World(const Scenario& scenario, double resolution, double margin)
       segments_(scenario.all_segments()) {
   // the bucket grid spans the bounds, every wall and every landmark
   const Bounds extent = scenario.extent();
-  bucket_size_ = kBucketSize;
+  // twice the mean wall length: long walls (drawn buildings) keep the largest buckets, a map's
+  // pixel faces get small ones
+  double total_length = 0.0;
+  for (const Segment& s : segments_) total_length += (s.b - s.a).norm();
+  bucket_size_ = segments_.empty() ? kBucketSize
+                                   : std::clamp(2.0 * total_length / static_cast<double>(segments_.size()), kMinBucketSize, kBucketSize);
+  ray_walls_.reserve(segments_.size());
+  for (const Segment& s : segments_) {
+    const Eigen::Vector2d e = s.b - s.a;
+    ray_walls_.push_back({s.a, s.b, e, 1e-12 * e.norm()});
+  }
   bucket_x0_ = extent.xmin - 1e-3;
   bucket_y0_ = extent.ymin - 1e-3;
   buckets_x_ = std::max(1, static_cast<int>(std::ceil((extent.xmax + 1e-3 - bucket_x0_) / bucket_size_)));
@@ -89,17 +99,25 @@ World::World(const Scenario& scenario, double resolution, double margin)
     }
   }
 
-  // landmarks hashed into the same buckets
-  landmark_bucket_start_.assign(nb + 1, 0);
+  // landmarks hashed into buckets of their own
+  landmark_x0_ = extent.xmin - 1e-3;
+  landmark_y0_ = extent.ymin - 1e-3;
+  landmark_buckets_x_ = std::max(1, static_cast<int>(std::ceil((extent.xmax + 1e-3 - landmark_x0_) / kLandmarkBucketSize)));
+  landmark_buckets_y_ = std::max(1, static_cast<int>(std::ceil((extent.ymax + 1e-3 - landmark_y0_) / kLandmarkBucketSize)));
+  const int nl = landmark_buckets_x_ * landmark_buckets_y_;
+  auto lbucket = [&](const Eigen::Vector3d& p) {
+    const int ix = std::clamp(static_cast<int>(std::floor((p.x() - landmark_x0_) / kLandmarkBucketSize)), 0, landmark_buckets_x_ - 1);
+    const int iy = std::clamp(static_cast<int>(std::floor((p.y() - landmark_y0_) / kLandmarkBucketSize)), 0, landmark_buckets_y_ - 1);
+    return iy * landmark_buckets_x_ + ix;
+  };
+  landmark_bucket_start_.assign(nl + 1, 0);
   const auto& lms = scenario.landmarks;
-  for (const Landmark& l : lms) ++landmark_bucket_start_[by(l.position.y()) * buckets_x_ + bx(l.position.x()) + 1];
-  for (int i = 0; i < nb; ++i) landmark_bucket_start_[i + 1] += landmark_bucket_start_[i];
+  for (const Landmark& l : lms) ++landmark_bucket_start_[lbucket(l.position) + 1];
+  for (int i = 0; i < nl; ++i) landmark_bucket_start_[i + 1] += landmark_bucket_start_[i];
   landmark_bucket_items_.assign(lms.size(), 0);
   {
     std::vector<int> fill(landmark_bucket_start_.begin(), landmark_bucket_start_.end() - 1);
-    for (int i = 0; i < static_cast<int>(lms.size()); ++i) {
-      landmark_bucket_items_[fill[by(lms[i].position.y()) * buckets_x_ + bx(lms[i].position.x())]++] = i;
-    }
+    for (int i = 0; i < static_cast<int>(lms.size()); ++i) landmark_bucket_items_[fill[lbucket(lms[i].position)]++] = i;
   }
 
   // truth raster: supercover lines keep every wall 4-connected, so no diagonal gap lets a flood
@@ -211,12 +229,26 @@ void World::walk_buckets(const Eigen::Vector2d& a, const Eigen::Vector2d& b, F&&
   }
 }
 
+inline double World::ray_wall_distance(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction,
+                                       const RayWall& wall) const {
+  // ray_segment_distance's arithmetic with e and the tolerance computed once; u is tested before
+  // t is divided out, since most walls of a bucket lie beside the ray
+  const Eigen::Vector2d& e = wall.e;
+  const Eigen::Vector2d w = wall.a - origin;
+  const double denom = direction.x() * e.y() - direction.y() * e.x();
+  if (std::abs(denom) <= wall.parallel_tolerance) return ray_segment_distance(origin, direction, Segment{wall.a, wall.b});
+  const double u = (w.x() * direction.y() - w.y() * direction.x()) / denom;
+  if (u < 0.0 || u > 1.0) return -1.0;
+  const double t = (w.x() * e.y() - w.y() * e.x()) / denom;
+  return t < 0.0 ? -1.0 : t;
+}
+
 double World::cast_ray(const Eigen::Vector2d& origin, double angle, double max_range) const {
   const Eigen::Vector2d dir(std::cos(angle), std::sin(angle));
   double best = std::numeric_limits<double>::infinity();
   walk_buckets(origin, origin + max_range * dir, [&](int bucket, double s_exit) {
     for (int k = bucket_start_[bucket]; k < bucket_start_[bucket + 1]; ++k) {
-      const double t = ray_segment_distance(origin, dir, segments_[bucket_items_[k]]);
+      const double t = ray_wall_distance(origin, dir, ray_walls_[static_cast<std::size_t>(bucket_items_[k])]);
       if (t >= 0.0 && t < best) best = t;
     }
     return best <= s_exit * max_range + 1e-9;
@@ -233,7 +265,7 @@ bool World::line_of_sight(const Eigen::Vector2d& a, const Eigen::Vector2d& b, do
   bool blocked = false;
   walk_buckets(a, b, [&](int bucket, double s_exit) {
     for (int k = bucket_start_[bucket]; k < bucket_start_[bucket + 1]; ++k) {
-      const double t = ray_segment_distance(a, dir, segments_[bucket_items_[k]]);
+      const double t = ray_wall_distance(a, dir, ray_walls_[static_cast<std::size_t>(bucket_items_[k])]);
       if (t >= 0.0 && t <= limit) {
         blocked = true;
         return true;
@@ -528,16 +560,16 @@ void World::landmarks_near(const Eigen::Vector2d& p, double radius, std::vector<
   const auto& lms = scenario_->landmarks;
   if (lms.empty()) return;
   auto bx = [&](double x) {
-    return std::clamp(static_cast<int>(std::floor((x - bucket_x0_) / bucket_size_)), 0, buckets_x_ - 1);
+    return std::clamp(static_cast<int>(std::floor((x - landmark_x0_) / kLandmarkBucketSize)), 0, landmark_buckets_x_ - 1);
   };
   auto by = [&](double y) {
-    return std::clamp(static_cast<int>(std::floor((y - bucket_y0_) / bucket_size_)), 0, buckets_y_ - 1);
+    return std::clamp(static_cast<int>(std::floor((y - landmark_y0_) / kLandmarkBucketSize)), 0, landmark_buckets_y_ - 1);
   };
   const double r2 = radius * radius;
   const int x0 = bx(p.x() - radius), x1 = bx(p.x() + radius), y0 = by(p.y() - radius), y1 = by(p.y() + radius);
   for (int iy = y0; iy <= y1; ++iy) {
     for (int ix = x0; ix <= x1; ++ix) {
-      const int b = iy * buckets_x_ + ix;
+      const int b = iy * landmark_buckets_x_ + ix;
       for (int k = landmark_bucket_start_[b]; k < landmark_bucket_start_[b + 1]; ++k) {
         const int i = landmark_bucket_items_[k];
         if ((lms[i].position.head<2>() - p).squaredNorm() <= r2) out.push_back(i);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 
 #include "hand_made_grid.h"
@@ -203,6 +204,57 @@ TEST(CostMap, ReusedObjectGivesTheSameAnswer) {
   b.compute(grid, g.index(15, 15), PathCostConfig{});
   b.compute(grid, g.index(0, 0), PathCostConfig{});
   for (int c = 0; c < g.size(); ++c) EXPECT_EQ(a.cost(c), b.cost(c));
+}
+
+// The penalties and the cramped mask follow the grid's change log instead of being derived anew;
+// a cost map kept across scans must give the costs of a fresh one, bit for bit.
+TEST(CostMap, KeptAcrossScansItGivesTheCostsOfAFreshOne) {
+  GridGeometry g;
+  g.resolution = 0.1;
+  g.width = 80;
+  g.height = 60;
+  OccupancyGrid grid(g, GridConfig{});
+  LaserConfig laser;
+  laser.beams = 90;
+  laser.range_max = 3.0;
+  PathCostConfig config;
+  CostMap kept;
+  kept.set_clearance(0.3);
+  // scans from a robot walking along a line, the beams ending on a ring of "walls"
+  for (int k = 0; k < 12; ++k) {
+    LaserScan scan;
+    scan.sensor_pose = {1.0 + 0.5 * k, 3.0, 0.3 * k};
+    for (int i = 0; i < laser.beams; ++i) {
+      scan.ranges.push_back(static_cast<float>(1.2 + 0.8 * std::abs(std::sin(0.37 * i + k))));
+      scan.hit.push_back(i % 7 != 0);
+    }
+    grid.integrate(scan, laser);
+    if (k == 5) grid.set_state(g.index(30, 30), CellState::kOccupied);
+    const int start = g.index_at(scan.sensor_pose.x, scan.sensor_pose.y);
+    kept.compute(grid, start, config);
+    CostMap fresh;
+    fresh.set_clearance(0.3);
+    fresh.compute(grid, start, config);
+    int reached = 0;
+    for (int c = 0; c < g.size(); ++c) {
+      ASSERT_EQ(kept.cost(c), fresh.cost(c)) << "scan " << k << " cell " << c;
+      reached += fresh.reachable(c);
+    }
+    EXPECT_GT(reached, 50) << "scan " << k;
+  }
+  // other terms (or another grid) derive everything again
+  PathCostConfig heavier = config;
+  heavier.inflated_cost = 5000;
+  const int start = g.index(20, 30);
+  kept.compute(grid, start, heavier);
+  CostMap fresh;
+  fresh.set_clearance(0.3);
+  fresh.compute(grid, start, heavier);
+  for (int c = 0; c < g.size(); ++c) ASSERT_EQ(kept.cost(c), fresh.cost(c)) << c;
+  const OccupancyGrid other = make_grid(80, 60, CellState::kFree);
+  kept.compute(other, start, heavier);
+  fresh.compute(other, start, heavier);
+  for (int c = 0; c < g.size(); ++c) ASSERT_EQ(kept.cost(c), fresh.cost(c)) << c;
 }
 
 }  // namespace

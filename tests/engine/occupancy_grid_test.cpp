@@ -220,6 +220,52 @@ TEST(OccupancyGrid, TakeChangedListsEachChangedCellOnce) {
   EXPECT_TRUE(grid.take_changed().empty());  // no state changed
 }
 
+TEST(OccupancyGrid, ItsChangeLogBoundsWhatChangedSinceAStamp) {
+  OccupancyGrid grid(small_geometry(), GridConfig{});
+  const std::uint64_t empty = grid.stamp();
+  std::vector<CellRect> changes;
+  EXPECT_TRUE(grid.changes_since(empty, changes));
+  EXPECT_TRUE(changes.empty());
+  // a beam from (0.55, 0.55) along +x for 1 m: cells x 5..15 of row 5 change
+  grid.integrate(scan_at(0.55, 0.55, 0.0, {1.0f}, {true}), forward_laser(1));
+  const std::uint64_t after_one = grid.stamp();
+  EXPECT_NE(after_one, empty);
+  ASSERT_TRUE(grid.changes_since(empty, changes));
+  ASSERT_EQ(changes.size(), 1u);
+  EXPECT_EQ(changes[0], (CellRect{5, 5, 15, 5}));
+  // a cell set by hand is a change of its own
+  grid.set_state(small_geometry().index(30, 20), CellState::kOccupied);
+  changes.clear();
+  ASSERT_TRUE(grid.changes_since(after_one, changes));
+  ASSERT_EQ(changes.size(), 1u);
+  EXPECT_EQ(changes[0], (CellRect{30, 20, 30, 20}));
+  // a copy holds the same cells, so it keeps the stamp and the log
+  const OccupancyGrid copy = grid;
+  EXPECT_EQ(copy.stamp(), grid.stamp());
+  // a stamp of another grid is not in this one's history
+  const OccupancyGrid other(small_geometry(), GridConfig{});
+  changes.clear();
+  EXPECT_FALSE(grid.changes_since(other.stamp(), changes));
+}
+
+TEST(OccupancyGrid, AScanThatChangesNothingKeepsTheStamp) {
+  GridConfig config;
+  OccupancyGrid grid(small_geometry(), config);
+  // enough scans to clamp every cell of the beam: further ones change no percent or state
+  for (int i = 0; i < 40; ++i) grid.integrate(scan_at(0.55, 0.55, 0.0, {1.0f}, {true}), forward_laser(1));
+  const std::uint64_t saturated = grid.stamp();
+  grid.integrate(scan_at(0.55, 0.55, 0.0, {1.0f}, {true}), forward_laser(1));
+  EXPECT_EQ(grid.stamp(), saturated);
+}
+
+TEST(OccupancyGrid, AChangeLogThatDoesNotReachBackSaysSo) {
+  OccupancyGrid grid(small_geometry(), GridConfig{});
+  const std::uint64_t first = grid.stamp();
+  for (int i = 0; i < 1000; ++i) grid.set_state(i % small_geometry().size(), i % 2 ? CellState::kFree : CellState::kOccupied);
+  std::vector<CellRect> changes;
+  EXPECT_FALSE(grid.changes_since(first, changes));
+}
+
 TEST(OccupancyGrid, SetStateMakesHandMadeMaps) {
   OccupancyGrid grid(small_geometry(), GridConfig{});
   grid.set_state(3, CellState::kFree);

@@ -85,6 +85,29 @@ TEST(World, CastRayAgreesWithBruteForceAmongRandomWalls) {
         ASSERT_NEAR(world.cast_ray({x, y}, k * kPi / 4, 30.0), brute_force_ray(segs, {x, y}, k * kPi / 4, 30.0), 1e-9);
 }
 
+// a real map's walls are its pixel faces, 5-10 cm long: the index then uses smaller buckets,
+// which must not change a single distance
+TEST(World, CastRayAmongManyShortWallsIsExactlyTheBruteForceNearest) {
+  Scenario s = box_scenario(12.0, 9.0);
+  Rng rng(5);
+  for (int i = 0; i < 3000; ++i) {
+    const Eigen::Vector2d a(0.05 * std::floor(rng.uniform(0.0, 240.0)), 0.05 * std::floor(rng.uniform(0.0, 180.0)));
+    s.walls.push_back({a, a + (i % 2 ? Eigen::Vector2d(0.05, 0.0) : Eigen::Vector2d(0.0, 0.05))});
+  }
+  const World world(s, 0.1, 1.0);
+  const auto segs = s.all_segments();
+  for (int i = 0; i < 1500; ++i) {
+    const Eigen::Vector2d o(rng.uniform(0.0, 12.0), rng.uniform(0.0, 9.0));
+    const double ang = rng.uniform(-kPi, kPi);
+    ASSERT_EQ(world.cast_ray(o, ang, 6.0), brute_force_ray(segs, o, ang, 6.0)) << i;
+  }
+  // along the pixel faces and through their corners
+  for (int k = 0; k < 200; ++k) {
+    const Eigen::Vector2d o(0.05 * (k % 240), 0.05 * ((7 * k) % 180));
+    for (int j = 0; j < 8; ++j) ASSERT_EQ(world.cast_ray(o, j * kPi / 4, 6.0), brute_force_ray(segs, o, j * kPi / 4, 6.0)) << k;
+  }
+}
+
 TEST(World, LineOfSightBlockedByWallsExceptNearTheEnd) {
   Scenario s = box_scenario(10.0, 10.0);
   s.walls.push_back({{5.0, 2.0}, {5.0, 8.0}});

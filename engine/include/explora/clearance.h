@@ -16,6 +16,11 @@ namespace explora {
 /// centre (cells outside the grid do not count); all 0 when radius <= 0. `cramped` is resized.
 void find_cramped_cells(const OccupancyGrid& grid, double radius, std::vector<std::uint8_t>& cramped);
 
+/// find_cramped_cells again for the cells whose disc holds a cell of `changed` only; `cramped`
+/// holds one value per cell already. For consumers that follow the grid's changes.
+void update_cramped_cells(const OccupancyGrid& grid, double radius, const CellRect& changed,
+                          std::vector<std::uint8_t>& cramped);
+
 /// Whether one cell is cramped for radius (m), as find_cramped_cells says.
 bool is_cramped(const OccupancyGrid& grid, int cell, double radius);
 

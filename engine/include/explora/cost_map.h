@@ -61,11 +61,16 @@ class CostMap {
   double max_target_cost() const;
 
  private:
-  void compute_penalties(const OccupancyGrid& grid, const PathCostConfig& config);
+  /// Brings penalty_ and cramped_ up to the grid: only near the cells changed since they were
+  /// derived, where the grid's change log says which (same results as deriving them anew).
+  void refresh_derived(const OccupancyGrid& grid, const PathCostConfig& config);
+  /// penalty_ again for the cells whose window holds a cell of `changed`.
+  void update_penalties(const OccupancyGrid& grid, const PathCostConfig& config, const CellRect& changed);
   /// Dijkstra from start_ until `need` targets are settled (0 = exhaustion); a cramped cell is
-  /// entered from a roomy one only within sqrt(start_reach2) cells of the start.
+  /// entered from a roomy one only within sqrt(start_reach2) cells of the start. Sets
+  /// refused_near_start_ when it turned away from one within sqrt(watch_reach2) cells.
   void search(const OccupancyGrid& grid, const PathCostConfig& config, const std::vector<std::uint8_t>& targets,
-              int need, double start_reach2);
+              int need, double start_reach2, double watch_reach2);
 
   double clearance_ = 0.0;  // m
   int start_ = -1;
@@ -74,6 +79,14 @@ class CostMap {
   std::vector<float> penalty_;  // per-cell extra step cost
   std::vector<std::uint8_t> cramped_;  // per cell, 1 = nearer than clearance_ to an occupied cell
   std::vector<int> settled_targets_;
+  std::vector<int> reached_;  // cells given a cost by the last search (reset by the next)
+  bool refused_near_start_ = false;
+  // what penalty_ and cramped_ were derived from: the grid's stamp (0 = nothing yet) and the terms
+  std::uint64_t derived_stamp_ = 0;
+  GridGeometry derived_geometry_;
+  int derived_inflate_cells_ = -1;
+  double derived_proximity_weight_ = 0.0, derived_inflated_cost_ = 0.0, derived_clearance_ = 0.0;
+  std::vector<CellRect> changes_;
   // scratch reused between calls: summed-area tables ((W+1) x (H+1)) and the Dijkstra queue, a
   // ring of cost buckets as wide as the cheapest step (each bucket is sorted when reached, so
   // cells settle in exact (cost, index) order)

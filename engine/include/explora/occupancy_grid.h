@@ -40,6 +40,19 @@ struct GridConfig {
   void validate(Validator& check) const;
 };
 
+/// An inclusive rectangle of cells, [x0, x1] x [y0, y1]; empty when x0 > x1.
+struct CellRect {
+  int x0 = 0, y0 = 0, x1 = -1, y1 = -1;
+  bool empty() const { return x0 > x1 || y0 > y1; }
+  long area() const { return empty() ? 0 : static_cast<long>(x1 - x0 + 1) * (y1 - y0 + 1); }
+  void add(int x, int y) {
+    if (empty()) { x0 = x1 = x; y0 = y1 = y; return; }
+    x0 = x < x0 ? x : x0; x1 = x > x1 ? x : x1;
+    y0 = y < y0 ? y : y0; y1 = y > y1 ? y : y1;
+  }
+  bool operator==(const CellRect&) const = default;
+};
+
 enum class CellState : std::uint8_t { kUnknown = 0, kFree = 1, kOccupied = 2 };
 /// The raw values of CellState as the grid's state array holds them, for loops over that array.
 inline constexpr std::uint8_t kUnknownCell = static_cast<std::uint8_t>(CellState::kUnknown);
@@ -63,6 +76,15 @@ class OccupancyGrid {
   /// Cells whose state changed since the last call (for incremental consumers); clears the list.
   std::vector<int> take_changed();
   int known_cells() const { return known_cells_; }
+  /// A stamp of the grid's contents: it changes with every change of a cell's state or percent,
+  /// and no two states of any grids share one (stamps come from one process-wide counter), so a
+  /// consumer that kept the stamp of what it derived knows whether that is still this grid's. A
+  /// copy keeps the stamp: it holds the same cells.
+  std::uint64_t stamp() const { return stamp_; }
+  /// The rectangles holding every cell whose state or percent changed since the grid's contents
+  /// had `since` (appended to `out`); false when the grid does not remember that far back (or
+  /// never had that stamp), so the consumer must derive everything again.
+  bool changes_since(std::uint64_t since, std::vector<CellRect>& out) const;
   /// Forces one cell to a state, as if fully observed (free: log-odds min / no hits; occupied:
   /// log-odds max / all hits; unknown: never observed). For hand-made maps in tests and tools.
   void set_state(int index, CellState state);
@@ -75,6 +97,8 @@ class OccupancyGrid {
 
  private:
   void update_cell(int index, bool hit);
+  /// Closes one modification: a new stamp, and the rectangle of what changed in the log.
+  void record_change(const CellRect& changed);
   std::uint8_t log_odds_percent(float l) const;  // round(100 p), exact, via percent_lut_
 
   GridGeometry geometry_;
@@ -94,6 +118,13 @@ class OccupancyGrid {
   std::vector<std::uint8_t> percent_lut_lo_;
   std::vector<std::uint8_t> percent_lut_hi_;
   int known_cells_ = 0;
+  // the change log: stamp_ is the contents now; log_[i] the change that led to log_stamps_[i],
+  // oldest first, after the contents of log_base_
+  std::uint64_t stamp_ = 0;
+  std::uint64_t log_base_ = 0;
+  std::vector<std::uint64_t> log_stamps_;
+  std::vector<CellRect> log_;
+  CellRect pending_;  // cells changed by the scan being integrated
 };
 
 }  // namespace explora

@@ -15,8 +15,13 @@ namespace explora {
 
 class World {
  public:
-  /// Side of the buckets of the ray-casting index; a few walls per bucket in building-like scenarios.
-  static constexpr double kBucketSize = 1.0;  // m
+  /// Largest side of the buckets of the ray-casting index: a few walls per bucket in building-like
+  /// scenarios. Worlds of many short walls (a real map's pixel faces) get smaller buckets, down to
+  /// kMinBucketSize, so that a ray tests fewer walls; the side never changes a result.
+  static constexpr double kBucketSize = 1.0;      // m
+  static constexpr double kMinBucketSize = 0.25;  // m
+  /// Side of the buckets of the landmark hash.
+  static constexpr double kLandmarkBucketSize = 1.0;  // m
 
   /// Compiles the scenario at the given raster resolution (m/cell), with `margin` metres of
   /// raster beyond the scenario bounds.
@@ -75,9 +80,18 @@ class World {
   template <class F> bool touching_segments(const std::vector<Eigen::Vector2d>& polygon, F&& touch) const;
   template <class F> void walk_buckets(const Eigen::Vector2d& a, const Eigen::Vector2d& b, F&& visit) const;
 
+  /// A wall with what every ray test of it needs computed once (the same arithmetic as
+  /// ray_segment_distance, so the same distances to the bit).
+  struct RayWall {
+    Eigen::Vector2d a, b, e;   // ends, and e = b - a
+    double parallel_tolerance;  // 1e-12 |e|
+  };
+  double ray_wall_distance(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction, const RayWall& wall) const;
+
   const Scenario* scenario_;
   GridGeometry geometry_;
   std::vector<Segment> segments_;
+  std::vector<RayWall> ray_walls_;  // segments_, prepared
   std::vector<std::uint8_t> occupied_;
   // uniform bucket grid over the bounds, each bucket listing the segments that cross it
   double bucket_size_ = 1.0;
@@ -85,6 +99,9 @@ class World {
   int buckets_x_ = 0, buckets_y_ = 0;
   std::vector<int> bucket_start_;   // CSR offsets, size buckets_x_*buckets_y_+1
   std::vector<int> bucket_items_;   // segment indices
+  // the landmark hash, on its own buckets of kLandmarkBucketSize
+  double landmark_x0_ = 0.0, landmark_y0_ = 0.0;
+  int landmark_buckets_x_ = 0, landmark_buckets_y_ = 0;
   std::vector<int> landmark_bucket_start_;
   std::vector<int> landmark_bucket_items_;
 };
