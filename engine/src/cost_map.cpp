@@ -88,6 +88,21 @@ void CostMap::refresh_derived(const OccupancyGrid& grid, const PathCostConfig& c
   // where the grid says what changed since the maps were derived, only the cells near that;
   // else (another grid, other terms, a change log that does not reach back) all of them
   if (!same_terms || !grid.changes_since(derived_stamp_, changes_)) changes_.assign(1, whole);
+  // the scans of one robot in successive steps overlap: join two rectangles where their union
+  // costs no more work than both, each counted with the margin its windows read
+  const int margin = 2 * std::max(config.inflate_cells, static_cast<int>(std::ceil(clearance_ / g.resolution)));
+  auto work = [margin](const CellRect& c) {
+    return static_cast<long>(c.x1 - c.x0 + 1 + margin) * static_cast<long>(c.y1 - c.y0 + 1 + margin);
+  };
+  for (std::size_t i = 0; i < changes_.size(); ++i)
+    for (std::size_t j = i + 1; j < changes_.size(); ++j) {
+      const CellRect a = changes_[i], b = changes_[j];
+      const CellRect u{std::min(a.x0, b.x0), std::min(a.y0, b.y0), std::max(a.x1, b.x1), std::max(a.y1, b.y1)};
+      if (work(u) > work(a) + work(b)) continue;
+      changes_[i] = u;
+      changes_.erase(changes_.begin() + static_cast<std::ptrdiff_t>(j));
+      j = i;  // the grown rectangle may now join ones already passed
+    }
   long area = 0;
   for (const CellRect& c : changes_) area += c.area();
   if (area >= whole.area()) changes_.assign(1, whole);
