@@ -71,7 +71,7 @@ TEST_P(TrialGolden, RecordsTheSameBitsInEveryBuild) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Small, TrialGolden,
-                         ::testing::Values(Golden{"none", "8b3c5703436a49c7"}, Golden{"ekf", "19bbedd09724cab0"}),
+                         ::testing::Values(Golden{"none", "ead39317636f8f24"}, Golden{"ekf", "82ff7d30cbe2c78d"}),
                          [](const auto& info) { return std::string(info.param.slam); });
 
 }  // namespace

@@ -69,6 +69,8 @@ void HybridConfig::validate(Validator& check) const {
   check.ge("excursion_min_gain", excursion_min_gain, 0.0);
   check.ge("stall_time", stall_time, 0.0);
   check.ge("return_timeout", return_timeout, 0.0);
+  check.ge("passed_frontier_radius", passed_frontier_radius, 0.0);
+  check.ge("min_leaf_unknown_area", min_leaf_unknown_area, 0.0);
 }
 
 namespace {
@@ -132,6 +134,8 @@ class HybridPlanner final : public Planner {
     const HybridConfig& hc = config_.planner.settings<HybridConfig>();
     const OccupancyGrid& grid = *view.grid;
     const GridGeometry& g = grid.geometry();
+    if (hc.passed_frontier_radius > 0.0)
+      for (int r = 0; r < n; ++r) mark_passed_frontiers(grid, view.estimate->poses[r], hc.passed_frontier_radius);
     for (int r = 0; r < n && !finished_; ++r) {
       RobotState& s = robots_[r];
       const Pose2& pose = view.estimate->poses[r];
@@ -390,13 +394,14 @@ class HybridPlanner final : public Planner {
       add_children(gateway_cells_, hc.min_gateway_length, NodeType::kGateway);
       leaf_cells_.clear();
       for (int c : filter_)
-        if (badly ? pp.precise(c) : is_frontier(grid, c)) leaf_cells_.push_back(c);
+        if (badly ? pp.precise(c) : is_frontier(grid, c) && !passed(c)) leaf_cells_.push_back(c);
       add_children(leaf_cells_, badly ? 1 : hc.min_frontier_length, badly ? NodeType::kPrecise : NodeType::kFrontier);
       for (int c : filter_) processed_[static_cast<std::size_t>(c)] = done;
     }
 
     // values, children before parents (a child is created after its parent)
     const int util_r = static_cast<int>(std::lround(hc.utility_radius / res));
+    const double min_leaf_cells = hc.min_leaf_unknown_area / (res * res);
     std::vector<double> best_child(nodes_.size(), 0.0);
     for (std::size_t k = nodes_.size(); k-- > 0;) {
       Node& nd = nodes_[k];
@@ -409,6 +414,7 @@ class HybridPlanner final : public Planner {
           nd.points = count;
         } else {
           nd.points = region_.count_unknown(grid, nd.cell, util_r);
+          if (nd.points < min_leaf_cells) nd.points = 0;
         }
         const double cost = std::max(nd.cost, 1.0);
         nd.value = nd.points / (cost * cost);
@@ -446,6 +452,54 @@ class HybridPlanner final : public Planner {
     }
     return best;
   }
+
+  // the frontier cells within radius (m) of the robot, in the laser's field of view and with no
+  // occupied cell on the grid line to them: seen up close, so a frontier that stays one borders
+  // what no laser reaches
+  void mark_passed_frontiers(const OccupancyGrid& grid, const Pose2& pose, double radius) {
+    const GridGeometry& g = grid.geometry();
+    if (passed_.size() != static_cast<std::size_t>(g.size())) passed_.assign(static_cast<std::size_t>(g.size()), 0);
+    const int cx = g.world_to_cell_x(pose.x), cy = g.world_to_cell_y(pose.y);
+    if (!g.in_bounds(cx, cy)) return;
+    const double rc = radius / g.resolution;
+    const int reach = static_cast<int>(std::ceil(rc));
+    const double half_fov = 0.5 * (config_.laser.angle_max_deg - config_.laser.angle_min_deg) * M_PI / 180.0;
+    const double mid = pose.theta + 0.5 * (config_.laser.angle_max_deg + config_.laser.angle_min_deg) * M_PI / 180.0;
+    const std::uint8_t* st = grid.states().data();
+    for (int y = std::max(0, cy - reach); y <= std::min(g.height - 1, cy + reach); ++y)
+      for (int x = std::max(0, cx - reach); x <= std::min(g.width - 1, cx + reach); ++x) {
+        const int c = g.index(x, y);
+        if (passed_[static_cast<std::size_t>(c)] || std::hypot(x - cx, y - cy) > rc || !borders_unknown(grid, c)) continue;
+        if ((x != cx || y != cy) && std::abs(wrap_angle(std::atan2(y - cy, x - cx) - mid)) > half_fov) continue;
+        // Bresenham from the robot's cell: no occupied cell before this one
+        bool clear = true;
+        int px = cx, py = cy;
+        const int dx = std::abs(x - cx), dy = -std::abs(y - cy), sx = cx < x ? 1 : -1, sy = cy < y ? 1 : -1;
+        int err = dx + dy;
+        while ((px != x || py != y) && clear) {
+          clear = st[g.index(px, py)] != kOccupiedCell;
+          const int e2 = 2 * err;
+          if (e2 >= dy) err += dy, px += sx;
+          if (e2 <= dx) err += dx, py += sy;
+        }
+        if (clear) passed_[static_cast<std::size_t>(c)] = 1;
+      }
+  }
+
+  // a free cell with an unknown one among its 8 neighbours: a frontier cell by either definition
+  // (the tree's, which also wants no occupied neighbour, and the grid's)
+  static bool borders_unknown(const OccupancyGrid& grid, int c) {
+    const GridGeometry& g = grid.geometry();
+    const std::uint8_t* st = grid.states().data();
+    if (st[c] != kFreeCell) return false;
+    const int x = g.cell_x(c), y = g.cell_y(c);
+    for (int ny = std::max(0, y - 1); ny <= std::min(g.height - 1, y + 1); ++ny)
+      for (int nx = std::max(0, x - 1); nx <= std::min(g.width - 1, x + 1); ++nx)
+        if (st[g.index(nx, ny)] == kUnknownCell) return true;
+    return false;
+  }
+
+  bool passed(int cell) const { return !passed_.empty() && passed_[static_cast<std::size_t>(cell)] != 0; }
 
   // whether `cell` lies within `radius` cells of one of `cells`
   static bool near_any(const GridGeometry& g, const std::vector<int>& cells, int cell, double radius) {
@@ -502,7 +556,7 @@ class HybridPlanner final : public Planner {
         unknown_.clear();
         for (int c : esz_.cells()) {
           if (grid.state(c) == CellState::kUnknown) unknown_.push_back(c);
-          else if (is_frontier(grid, c)) sources_.push_back(c);
+          else if (is_frontier(grid, c) && !passed(c)) sources_.push_back(c);
         }
         field_.add(sources_, hc.go_to_frontier, true);
         field_.add(unknown_, hc.go_to_unexplored, true);
@@ -534,8 +588,10 @@ class HybridPlanner final : public Planner {
     const OccupancyGrid& grid = *view.grid;
     const GridGeometry& g = grid.geometry();
     const double radius = goal_blacklist_radius_cells(config_);
+    std::vector<int> frontier = find_frontier_cells(grid);
+    std::erase_if(frontier, [this](int c) { return passed(c); });
     std::vector<FrontierCluster> clusters =
-        cluster_frontiers(grid, find_frontier_cells(grid), config_.planner.settings<HybridConfig>().min_frontier_length);
+        cluster_frontiers(grid, frontier, config_.planner.settings<HybridConfig>().min_frontier_length);
     move_goals_out_of_cramped(grid, cost_map_.clearance(), radius, clusters);
     target_mask_.assign(static_cast<std::size_t>(g.size()), 0);
     int marked = 0;
@@ -622,6 +678,7 @@ class HybridPlanner final : public Planner {
   CostMap cost_map_;
   std::vector<std::uint8_t> target_mask_;
   std::vector<int> reached_beyond_tree_;  // goals beyond a tree reached while still frontiers
+  std::vector<std::uint8_t> passed_;      // frontier cells a robot saw up close (passed_frontier_radius)
   std::vector<Node> nodes_;
   GridGeometry geometry_;
   SafeZone zone_, esz_;

@@ -226,6 +226,61 @@ TEST(Hybrid, GoesToTheNearestFrontierBeyondATreeOfValueZero) {
   EXPECT_LT(reference.estimate.poses[0].x, 8.5);
 }
 
+// a fully known room with one pocket of unknown cells in the middle of the floor, as the inside
+// of clutter no laser sees into (the planner alone runs here, so the grid never learns it)
+OccupancyGrid room_with_a_pocket() {
+  OccupancyGrid grid = walled_grid(8, 4, 100.0);
+  const GridGeometry& g = grid.geometry();
+  for (int y = g.world_to_cell_y(1.9); y < g.world_to_cell_y(2.2); ++y)
+    for (int x = g.world_to_cell_x(5.9); x < g.world_to_cell_x(6.2); ++x) grid.set_state(g.index(x, y), CellState::kUnknown);
+  return grid;
+}
+
+// the pocket's 9 cells are less unknown area than min_leaf_unknown_area: 0 lets its leaf count
+void pocket_counts(HybridConfig& hc) { hc.min_leaf_unknown_area = 0.0; }
+void pocket_as_the_reference(HybridConfig& hc) {
+  hc.min_leaf_unknown_area = 0.0;
+  hc.passed_frontier_radius = 0.0;
+}
+
+TEST(Hybrid, ALeafThatSeesLessUnknownAreaThanTheMinimumHasNoValue) {
+  const OccupancyGrid grid = room_with_a_pocket();
+  auto root_value = [&](void (*adjust)(HybridConfig&)) {
+    HybridDrive drive({1.5, 2.0, 0.0}, HybridConfig{}.threshold_growth, adjust);
+    drive.step(grid);
+    const Event* plan = drive.find("PLAN");
+    EXPECT_NE(plan, nullptr);
+    return plan ? nlohmann::json::parse(plan->data_json)["tree"]["root_value"].get<double>() : -1.0;
+  };
+  EXPECT_EQ(root_value(nullptr), 0.0);
+  EXPECT_GT(root_value(pocket_counts), 0.0);
+}
+
+TEST(Hybrid, AFrontierSeenUpCloseThatStaysOneIsNoTargetAnyMore) {
+  const OccupancyGrid grid = room_with_a_pocket();
+  HybridDrive drive({1.5, 2.0, 0.0}, HybridConfig{}.threshold_growth, pocket_counts);
+  double nearest = 1e9;
+  bool stalled = false;
+  for (int i = 0; i < 600 && !drive.planner->finished(); ++i) {
+    drive.step(grid);
+    nearest = std::min(nearest, std::hypot(drive.estimate.poses[0].x - 6.05, drive.estimate.poses[0].y - 2.05));
+    stalled = stalled || drive.find("STALLED");
+  }
+  EXPECT_TRUE(drive.planner->finished()) << "the pocket stayed a target";
+  EXPECT_LT(nearest, 1.2) << "it went to look at the pocket first";
+  EXPECT_FALSE(stalled) << "it let the pocket go once seen, without stalling at it";
+
+  // the reference chases the pocket's value until the robot stalls at it (each pocket in turn,
+  // on a real floor full of clutter)
+  HybridDrive reference({1.5, 2.0, 0.0}, HybridConfig{}.threshold_growth, pocket_as_the_reference);
+  bool reference_stalled = false;
+  for (int i = 0; i < 600 && !reference.planner->finished(); ++i) {
+    reference.step(grid);
+    reference_stalled = reference_stalled || reference.find("STALLED");
+  }
+  EXPECT_TRUE(reference_stalled);
+}
+
 TEST(Hybrid, FinishesSmall) {
   for (const char* slam : {"none", "ekf"})
     for (int robots : {1, 3}) testing::expect_explores_small("hybrid", robots, slam);

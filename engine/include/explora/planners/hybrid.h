@@ -49,6 +49,16 @@ struct HybridConfig {
   // nearest frontier cluster of the whole grid, as reactive's escape, before the plan counts as a
   // zero plan; false = the reference (with planned_follows_path only); typically true
   bool nearest_frontier_beyond_tree = true;
+  // m: a frontier cell that a robot had within this distance, in its laser's field of view and
+  // line of sight on the grid, and that stayed a frontier, is no leaf, no reactive source and no
+  // goal beyond the tree for the team from then on: the unknown cells it borders are the inside
+  // of clutter no laser sees into (a real map's table legs, glimpsed corners), whose value trees
+  // would chase for ever; 0 = the reference; typically 1
+  double passed_frontier_radius = 1.0;
+  // m^2: a frontier leaf that sees less unknown area than this within utility_radius has no value
+  // (a pocket of a few cells inside clutter, or a corner glimpsed past a wall end, teaches the
+  // grid nothing, yet its value kept trees chasing it); 0 = the reference; typically 0.25
+  double min_leaf_unknown_area = 0.25;
 
   template <class V> void visit(V& v) {
     v.section("avoid_obstacles", avoid_obstacles);
@@ -83,6 +93,10 @@ struct HybridConfig {
             "PLANNED follows a Dijkstra path to the chosen node (false: go to goal + avoid obstacles)");
     v.field("nearest_frontier_beyond_tree", nearest_frontier_beyond_tree, "",
             "a tree of value 0 plans a path to the nearest frontier cluster of the grid before it counts as a zero plan");
+    v.field("passed_frontier_radius", passed_frontier_radius, "m",
+            "a frontier cell seen this near that stays one is no target for the team (0 = the reference)");
+    v.field("min_leaf_unknown_area", min_leaf_unknown_area, "m^2",
+            "a frontier leaf seeing less unknown area than this has no value (0 = the reference)");
   }
   void validate(Validator& check) const;
 };
