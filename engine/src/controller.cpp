@@ -7,28 +7,12 @@
 #include <cstdlib>
 #include <limits>
 
+#include "grid_line_of_sight.h"
 #include "unit_range.h"
 
 namespace explora {
 
 namespace {
-
-// True when every cell of the Bresenham line after (x0, y0) up to (x1, y1) lies in the grid and
-// is not occupied; unknown cells do not block sight, nor does the robot's own cell.
-bool line_of_sight(const OccupancyGrid& grid, int x0, int y0, int x1, int y1) {
-  const GridGeometry& g = grid.geometry();
-  const std::uint8_t* st = grid.states().data();
-  const int dx = std::abs(x1 - x0), dy = -std::abs(y1 - y0);
-  const int sx = x0 < x1 ? 1 : -1, sy = y0 < y1 ? 1 : -1;
-  int x = x0, y = y0, err = dx + dy;
-  while (x != x1 || y != y1) {
-    const int e2 = 2 * err;
-    if (e2 >= dy) { err += dy; x += sx; }
-    if (e2 <= dx) { err += dx; y += sy; }
-    if (!g.in_bounds(x, y) || st[g.index(x, y)] == kOccupiedCell) return false;
-  }
-  return true;
-}
 
 // exp(-d2 / (2 sigma^2)) by integer squared distance, rebuilt only when the parameters change
 const std::vector<double>& gaussian_table(double sigma_cells, int max_d2) {
@@ -115,7 +99,7 @@ Eigen::Vector2d choose_carrot(const OccupancyGrid& grid, const Pose2& pose, cons
   const int rx = g.world_to_cell_x(p.x()), ry = g.world_to_cell_y(p.y());
   for (int i = last; i >= nearest; --i) {
     const int c = path[static_cast<std::size_t>(i)];
-    if (line_of_sight(grid, rx, ry, g.cell_x(c), g.cell_y(c)) &&
+    if (grid_line_of_sight(grid, rx, ry, g.cell_x(c), g.cell_y(c)) &&
         (clearance <= 0.0 || line_keeps_clear(grid, p, g.cell_center(c), clearance)))
       return g.cell_center(c);
   }

@@ -39,6 +39,7 @@
 #include "planners/safe_zone.h"
 #include "planners/visible_utility.h"
 #include "planners/planning_radii.h"
+#include "grid_line_of_sight.h"
 
 namespace explora {
 
@@ -465,24 +466,12 @@ class HybridPlanner final : public Planner {
     const int reach = static_cast<int>(std::ceil(rc));
     const double half_fov = 0.5 * (config_.laser.angle_max_deg - config_.laser.angle_min_deg) * M_PI / 180.0;
     const double mid = pose.theta + 0.5 * (config_.laser.angle_max_deg + config_.laser.angle_min_deg) * M_PI / 180.0;
-    const std::uint8_t* st = grid.states().data();
     for (int y = std::max(0, cy - reach); y <= std::min(g.height - 1, cy + reach); ++y)
       for (int x = std::max(0, cx - reach); x <= std::min(g.width - 1, cx + reach); ++x) {
         const int c = g.index(x, y);
         if (passed_[static_cast<std::size_t>(c)] || std::hypot(x - cx, y - cy) > rc || !borders_unknown(grid, c)) continue;
         if ((x != cx || y != cy) && std::abs(wrap_angle(std::atan2(y - cy, x - cx) - mid)) > half_fov) continue;
-        // Bresenham from the robot's cell: no occupied cell before this one
-        bool clear = true;
-        int px = cx, py = cy;
-        const int dx = std::abs(x - cx), dy = -std::abs(y - cy), sx = cx < x ? 1 : -1, sy = cy < y ? 1 : -1;
-        int err = dx + dy;
-        while ((px != x || py != y) && clear) {
-          clear = st[g.index(px, py)] != kOccupiedCell;
-          const int e2 = 2 * err;
-          if (e2 >= dy) err += dy, px += sx;
-          if (e2 <= dx) err += dx, py += sy;
-        }
-        if (clear) passed_[static_cast<std::size_t>(c)] = 1;
+        if (grid_line_of_sight(grid, cx, cy, x, y)) passed_[static_cast<std::size_t>(c)] = 1;
       }
   }
 
