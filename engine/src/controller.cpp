@@ -70,6 +70,7 @@ void ControllerConfig::validate(Validator& check) const {
   check.ge("goal_tolerance_cells", goal_tolerance_cells, 0.0);
   check.ge("bump_backoff_time", bump_backoff_time, 0.0);
   check.gt("bump_backoff_speed", bump_backoff_speed, 0.0);
+  check.ge("guard_margin", guard_margin, 0.0);
 }
 
 Eigen::Vector2d choose_carrot(const OccupancyGrid& grid, const Pose2& pose, const std::vector<int>& path,

@@ -174,6 +174,8 @@ void CostMap::search(const OccupancyGrid& grid, const PathCostConfig& config, co
   const std::uint8_t* const cramped = cramped_.data();
   const std::uint8_t* const st = grid.states().data();
   const std::uint8_t* const target = targets.empty() ? nullptr : targets.data();
+  const std::uint8_t* const closed =
+      closed_ && static_cast<int>(closed_->size()) == n && (*closed_)[static_cast<std::size_t>(start)] == 0 ? closed_->data() : nullptr;
 
   std::array<double, 8> step{};
   std::array<int, 8> offset{};
@@ -226,6 +228,7 @@ void CostMap::search(const OccupancyGrid& grid, const PathCostConfig& config, co
         if (!inner && !g.in_bounds(nx, ny)) continue;
         const int m = c + offset[static_cast<std::size_t>(k)];
         if (st[m] != kFreeCell) continue;
+        if (closed && closed[m] != 0) continue;
         // a cramped cell only from a cramped one (or near the start, see compute): out of a tight
         // place, never into one
         if (cramped[m] != 0 && cramped[c] == 0) {

@@ -12,6 +12,7 @@
 #include "explora/error.h"
 #include "explora/frontier.h"
 #include "explora/laser.h"
+#include "explora/motion_guard.h"
 #include "explora/rng.h"
 #include "explora/stereo_camera.h"
 #include "explora/version.h"
@@ -267,6 +268,15 @@ bool Trial::step(TrialRecorder* recorder) {
       out = follow_path(s.grid, est.poses[r], d.path, c.controller, c.robot.v_max, c.robot.w_max, s.carrot_clearance);
     else if (d.mode == RobotDirective::Mode::kVelocity)
       out.command = d.velocity;
+    // right after a blocked motion the bumper has the robot (its back-off and escapes): a guard
+    // that turned a blocked command into a turn the walls block too would repeat it for ever
+    if (d.mode != RobotDirective::Mode::kIdle && !s.collided[r]) {
+      const Eigen::Vector2d* target = d.mode == RobotDirective::Mode::kFollowPath ? &out.carrot : d.has_goal ? &d.goal : nullptr;
+      const GuardedCommand guarded = guard_command(s.grid, est.poses[r], s.footprint, out.command, target, c.controller,
+                                                   c.robot.v_max, c.robot.w_max, dt);
+      s.result.metrics.guarded_commands += guarded.action != GuardAction::kPassed && guarded.action != GuardAction::kNoSafeMotion;
+      out.command = guarded.command;
+    }
     out.command = s.bumpers[r].command(out.command);
     s.control[r] = out;
   }

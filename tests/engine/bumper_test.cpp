@@ -3,6 +3,7 @@
 // cannot reverse either slides along the wall.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <memory>
 #include <vector>
 
@@ -51,6 +52,7 @@ double smallest_x_after_bump(double backoff_time) {
   TrialConfig c;
   c.planner.name = "test-forward";
   c.controller.bump_backoff_time = backoff_time;
+  c.controller.footprint_guard = false;  // the guard would stop the robot short of the wall it sees
   c.recording.robot_steps = false;
   Trial trial(scenario, c);
   double smallest = 1e9;
@@ -83,6 +85,7 @@ TEST(Bumper, AContactMarksTheWallCellAheadInTheGrid) {
     TrialConfig c;
     c.planner.name = "test-forward";
     c.grid.bumper_contacts = marks;
+    c.controller.footprint_guard = false;
     c.recording.robot_steps = false;
     Trial trial(scenario, c);
     for (int k = 0; k < 20; ++k) trial.step();
@@ -100,6 +103,34 @@ TEST(Bumper, AContactMarksTheWallCellAheadInTheGrid) {
     EXPECT_EQ(trial.grid().state(ahead), CellState::kOccupied);
     EXPECT_GE(contacts, 1);
     EXPECT_LE(contacts, 2);  // the same place, bumped again and again
+  }
+}
+
+// The footprint guard (motion_guard.h) in a whole trial: the same robot, driven at the same wall,
+// which its laser shows in the grid long before it gets there, stops short of it and never
+// touches it; without the guard it bumps again and again.
+TEST(Bumper, TheFootprintGuardKeepsARobotDrivenAtAWallItSeesFromTouchingIt) {
+  register_planner({"test-forward", "always straight ahead (test)",
+                    [](const TrialConfig&) { return std::make_unique<ForwardPlanner>(); }});
+  const Scenario scenario = parse_scenario(kWallAhead, "<wall-ahead>");
+  for (const bool guard : {true, false}) {
+    TrialConfig c;
+    c.planner.name = "test-forward";
+    c.controller.footprint_guard = guard;
+    c.recording.robot_steps = false;
+    Trial trial(scenario, c);
+    double largest_x = 0.0;
+    for (int k = 0; k < 60; ++k) {
+      trial.step();
+      largest_x = std::max(largest_x, trial.true_poses()[0].x);
+    }
+    if (guard) {
+      EXPECT_EQ(trial.result().metrics.collisions, 0);
+      EXPECT_GT(trial.result().metrics.guarded_commands, 0);
+      EXPECT_GT(largest_x, 5.1);  // it does drive up to the wall (front edge within 0.25 m of it)
+    } else {
+      EXPECT_GT(trial.result().metrics.collisions, 5);
+    }
   }
 }
 

@@ -71,7 +71,7 @@ TEST_P(TrialGolden, RecordsTheSameBitsInEveryBuild) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Small, TrialGolden,
-                         ::testing::Values(Golden{"none", "ead39317636f8f24"}, Golden{"ekf", "82ff7d30cbe2c78d"}),
+                         ::testing::Values(Golden{"none", "4575bec9aafb2c3a"}, Golden{"ekf", "c38069eb41518e13"}),
                          [](const auto& info) { return std::string(info.param.slam); });
 
 }  // namespace

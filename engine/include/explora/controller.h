@@ -25,6 +25,8 @@ struct ControllerConfig {
   double bump_backoff_time = 1.0;     // s, reversing after a blocked motion (bumper), 0 = off; typically 1
   double bump_backoff_speed = 0.1;    // m/s, speed of that reversing; typically 0.1
   bool pursue_carrot_at_minimum = true;  // on a local minimum, drive at the carrot (in sight) instead of standing; typically true
+  bool footprint_guard = true;  // check each command's footprint against the grid before it goes out (motion_guard.h); false = the reference
+  double guard_margin = 0.05;   // m, how near an occupied cell's centre a guarded motion may bring the footprint; typically 0.05
 
   template <class V> void visit(V& v) {
     v.field("carrot_distance", carrot_distance, "m", "farthest path point in sight used as carrot");
@@ -41,6 +43,9 @@ struct ControllerConfig {
     v.field("bump_backoff_speed", bump_backoff_speed, "m/s", "speed of the reversing after a bump");
     v.field("pursue_carrot_at_minimum", pursue_carrot_at_minimum, "1",
             "path following: on a local minimum drive at the carrot, in sight by construction (false = stop and turn, the reference)");
+    v.field("footprint_guard", footprint_guard, "1",
+            "refuse a command whose footprint would come within guard_margin of an occupied cell of the grid; drive at the carrot or turn instead (false = the reference)");
+    v.field("guard_margin", guard_margin, "m", "footprint guard: nearest approach to an occupied cell's centre");
   }
   void validate(Validator& check) const;
 };

@@ -45,6 +45,10 @@ class CostMap {
   /// from robot.passage_radius() where path_cost.keep_clearance holds.
   void set_clearance(double radius) { clearance_ = radius; }
   double clearance() const { return clearance_; }
+  /// Cells no path enters (mask[c] != 0; one byte per cell, owned by the caller, which keeps it
+  /// alive and the grid's size): passages a robot failed to get through. nullptr = none. A
+  /// search that starts in a closed cell ignores the mask, so that no robot is shut in.
+  void set_closed(const std::vector<std::uint8_t>* mask) { closed_ = mask; }
   /// Runs Dijkstra from `start` (a cell index; its own state is not checked). When `targets` is
   /// non-empty the search stops once `stop_after` of the marked cells (targets[i] != 0) are
   /// settled (0 = all of them); `settled_targets()` lists them in settling order.
@@ -73,6 +77,7 @@ class CostMap {
               int need, double start_reach2, double watch_reach2);
 
   double clearance_ = 0.0;  // m
+  const std::vector<std::uint8_t>* closed_ = nullptr;
   int start_ = -1;
   std::vector<double> cost_;
   std::vector<int> parent_;

@@ -5,7 +5,11 @@
 // while a teammate has a goal; the reference ended at the first such robot). Beyond the reference, a
 // goal a robot made no progress toward is retried after a back-off (planner.no_progress_*): a
 // robot whose only targets left are such goals waits for their retry instead of ending the
-// team's exploration, and only a goal that failed its last try is abandoned for good. A strategy only says
+// team's exploration, and only a goal that failed its last try is abandoned for good. The place
+// just ahead of the stalled robot is closed to every path of the team for the same back-off, and
+// for good after the same number of failures there (planner.close_stalled_passages): a door the
+// grid shows wide enough but the footprint does not pass otherwise sends the robots at every
+// frontier behind it in turn (a 0.55 m door: 33 goals failed over 1,300 s). A strategy only says
 // which goal a robot takes; strategies written outside the library can derive from this too.
 #pragma once
 
@@ -60,6 +64,9 @@ class DeliberativePlanner : public Planner {
                                std::vector<Event>& /*events*/) {}
 
   const TrialConfig& config() const { return config_; }
+  /// Cells closed to paths (CostMap::set_closed) where robots stalled, or nullptr when none; a
+  /// strategy with cost maps of its own closes them there too.
+  const std::vector<std::uint8_t>* closed_cells() const { return closed_count_ > 0 ? &closed_ : nullptr; }
   /// A mask (one byte per cell) with the representatives of `clusters` set; reused scratch.
   const std::vector<std::uint8_t>& representative_mask(const std::vector<FrontierCluster>& clusters, int cells);
 
@@ -80,19 +87,37 @@ class DeliberativePlanner : public Planner {
     int tries = 0;
     double retry_at = 0.0;  // s
   };
+  /// A place where a robot made no progress: the cell of its path a passage radius and a cell
+  /// ahead of it (what it could not get past: a door too tight for the footprint, clutter the grid
+  /// does not show), closed to every path within the passage radius until `until` (s; infinite
+  /// once planner.no_progress_tries failures happened there).
+  struct Stall {
+    int cell = -1;
+    int tries = 0;
+    double until = 0.0;
+  };
   bool needs_replan(int robot, const TeamView& view) const;
+  /// Records where `robot` stalled (planner.close_stalled_passages) into `data` (the event's).
+  void record_stall(int robot, const TeamView& view, nlohmann::json& data);
+  /// closed_ for the stalls still closed at `time`.
+  void refresh_closed(const GridGeometry& geometry, double time);
   /// Records that `robot` made no progress toward goal_cell: a retry later, or the blacklist.
   void give_up(int robot, int goal_cell, const TeamView& view, std::vector<Event>& events);
   /// Takes the frontier cells near goals given up and not yet due for a retry out of cells.
   void remove_given_up(const GridGeometry& geometry, double time, std::vector<int>& cells) const;
-  /// The earliest retry of a given-up goal after time, or a negative value when none is pending.
-  double next_retry(double time) const;
+  /// The earliest retry of a given-up goal (or reopening of a stall, `with_stalls`) after time,
+  /// or a negative value when none is pending.
+  double next_retry(double time, bool with_stalls) const;
 
   TrialConfig config_;
   bool finished_ = false;
   std::vector<RobotPlan> robots_;
   FrontierBlacklist blacklist_;  // around goals already reached, or abandoned after their last try
   std::vector<GivenUp> given_up_;
+  std::vector<Stall> stalls_;
+  std::vector<std::uint8_t> closed_;  // per cell: within the passage radius of a stall still closed
+  std::vector<int> closed_list_;      // the cells set in closed_, to clear them
+  int closed_count_ = 0;
   std::vector<std::uint8_t> mask_;
   CostMap cost_map_;
 };

@@ -24,6 +24,7 @@ struct TrialMetrics {
   std::vector<double> path_length_m;  // per robot, true path
   double path_length_total_m = 0;
   int collisions = 0;               // steps on which a robot's motion was blocked
+  int guarded_commands = 0;         // robot-steps whose command the footprint guard replaced (motion_guard.h)
   // SLAM (NaN when the back end is `none`)
   double map_error_rms_m = kNoValue;
   double map_error_mean_m = kNoValue;
@@ -71,6 +72,7 @@ struct TrialMetrics {
     v.field("path_length_m", self.path_length_total_m);
     v.field("path_length_per_robot_m", self.path_length_m);
     v.field("collisions", self.collisions);
+    v.field("guarded_commands", self.guarded_commands);
     v.field("map_error_rms_m", self.map_error_rms_m);
     v.field("map_error_mean_m", self.map_error_mean_m);
     v.field("map_error_mrxt", self.map_error_mrxt);

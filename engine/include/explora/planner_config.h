@@ -25,6 +25,9 @@ struct PlannerConfig {
   double no_progress_distance = 0.5;  // m, the movement that counts as progress; typically 0.5
   double no_progress_backoff = 60.0;  // s, a goal given up is no target for this long, doubled at each further try; typically 60
   int no_progress_tries = 3;          // tries of one goal before the team abandons it for good; 1 = the first failure; typically 3
+  // the place just ahead of a robot that made no progress is closed to the team's paths for the
+  // same back-off, for good after no_progress_tries failures there (deliberative strategies); false = not
+  bool close_stalled_passages = true;
   PathCostConfig path_cost;
   SettingsList strategies = registered_strategy_settings();  // planner.cost_utility.*, planner.market.*, ...
 
@@ -40,6 +43,8 @@ struct PlannerConfig {
     v.field("no_progress_distance", no_progress_distance, "m", "the movement that counts as progress toward a goal");
     v.field("no_progress_backoff", no_progress_backoff, "s", "a goal given up is no target for this long, doubled at each further try");
     v.field("no_progress_tries", no_progress_tries, "count", "tries of one goal before the team abandons it for good (1 = at the first failure)");
+    v.field("close_stalled_passages", close_stalled_passages, "bool",
+            "close the place just ahead of a robot that made no progress to paths for the back-off, for good after no_progress_tries there");
     v.section("path_cost", path_cost);
     strategies.visit(v);
   }

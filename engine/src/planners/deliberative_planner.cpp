@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 namespace explora {
@@ -67,6 +68,9 @@ void DeliberativePlanner::plan(const TeamView& view, Comms& comms, std::vector<R
     }
   }
 
+  refresh_closed(geo, view.time);
+  cost_map_.set_closed(closed_cells());
+
   std::vector<int> replanning;
   for (int r = 0; r < n; ++r)
     if (view.time >= robots_[r].waiting_until && needs_replan(r, view)) replanning.push_back(r);
@@ -94,7 +98,8 @@ void DeliberativePlanner::plan(const TeamView& view, Comms& comms, std::vector<R
     RobotPlan& p = robots_[r];
     p.waiting_until = -1.0;
     if (!choice) {
-      if (const double retry = next_retry(view.time); retry >= 0.0) {
+      // a closed passage is worth waiting for only while some frontier is left (behind it, maybe)
+      if (const double retry = next_retry(view.time, !clusters.empty()); retry >= 0.0) {
         // only goals given up are left (or none reachable now): wait for the next retry, or at
         // most a replanning period, for what the others may reveal meanwhile
         p.has_plan = false;
@@ -151,7 +156,8 @@ void DeliberativePlanner::plan(const TeamView& view, Comms& comms, std::vector<R
   // no reachable target for any robot: the first of them ends the team's exploration (reference 2.0)
   const int r = stranded.front();
   comms.send({r, -1, "END", {}, view.step});
-  events.push_back(make_event(view.step, r, "END", {{"reason", "no reachable frontier"}}));
+  const auto closed_for_good = std::count_if(stalls_.begin(), stalls_.end(), [](const Stall& q) { return std::isinf(q.until); });
+  events.push_back(make_event(view.step, r, "END", {{"reason", "no reachable frontier"}, {"passages_closed", closed_for_good}}));
   finished_ = true;
   for (auto& d : directives) d = RobotDirective{};
 }
@@ -163,8 +169,9 @@ void DeliberativePlanner::give_up(int robot, int goal_cell, const TeamView& view
   const Eigen::Vector2d at = geo.cell_center(goal_cell);
   if (blacklist_.contains(goal_cell)) {
     // abandoned already (by another robot that failed it in this same step): nothing to retry
-    events.push_back(make_event(view.step, robot, "NO_PROGRESS",
-                                {{"goal", {at.x(), at.y()}}, {"after_s", view.time - robots_[robot].progress_since}, {"abandoned", true}}));
+    nlohmann::json data = {{"goal", {at.x(), at.y()}}, {"after_s", view.time - robots_[robot].progress_since}, {"abandoned", true}};
+    record_stall(robot, view, data);
+    events.push_back(make_event(view.step, robot, "NO_PROGRESS", std::move(data)));
     return;
   }
   // the same place as an earlier failure when within the blacklist's radius of it
@@ -183,7 +190,61 @@ void DeliberativePlanner::give_up(int robot, int goal_cell, const TeamView& view
     same->retry_at = view.time + pc.no_progress_backoff * std::pow(2.0, same->tries - 1);
     data["retry_at_s"] = same->retry_at;
   }
+  record_stall(robot, view, data);
   events.push_back(make_event(view.step, robot, "NO_PROGRESS", std::move(data)));
+}
+
+void DeliberativePlanner::record_stall(int robot, const TeamView& view, nlohmann::json& data) {
+  const PlannerConfig& pc = config_.planner;
+  const RobotPlan& p = robots_[robot];
+  if (!pc.close_stalled_passages || p.path.empty()) return;
+  const GridGeometry& geo = view.grid->geometry();
+  const Eigen::Vector2d here = view.estimate->poses[robot].position();
+  // from the path cell nearest the robot, on to the first one a passage radius and a cell away
+  const double radius = config_.robot.passage_radius();
+  std::size_t i = 0;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < p.path.size(); ++k)
+    if (const double d = (geo.cell_center(p.path[k]) - here).squaredNorm(); d < best) best = d, i = k;
+  while (i + 1 < p.path.size() && (geo.cell_center(p.path[i]) - here).norm() < radius + geo.resolution) ++i;
+  const int cell = p.path[i];
+  const double same_place = radius / geo.resolution;  // cells
+  auto same = std::find_if(stalls_.begin(), stalls_.end(), [&](const Stall& q) {
+    return std::hypot(geo.cell_x(q.cell) - geo.cell_x(cell), geo.cell_y(q.cell) - geo.cell_y(cell)) <= same_place;
+  });
+  if (same == stalls_.end()) same = stalls_.insert(stalls_.end(), Stall{cell, 0, 0.0});
+  if (std::isinf(same->until)) return;  // closed for good already
+  same->cell = cell;
+  ++same->tries;
+  same->until = same->tries >= pc.no_progress_tries
+                    ? std::numeric_limits<double>::infinity()
+                    : view.time + pc.no_progress_backoff * std::pow(2.0, same->tries - 1);
+  const Eigen::Vector2d c = geo.cell_center(cell);
+  data["stall"] = {c.x(), c.y()};
+  data["stall_tries"] = same->tries;
+  if (std::isinf(same->until)) data["passage_closed"] = true;
+  else data["passage_closed_until_s"] = same->until;
+}
+
+void DeliberativePlanner::refresh_closed(const GridGeometry& geo, double time) {
+  for (const int c : closed_list_) closed_[static_cast<std::size_t>(c)] = 0;
+  closed_list_.clear();
+  closed_count_ = 0;
+  if (stalls_.empty()) return;
+  if (closed_.size() != static_cast<std::size_t>(geo.size())) closed_.assign(static_cast<std::size_t>(geo.size()), 0);
+  const int r = static_cast<int>(std::floor(config_.robot.passage_radius() / geo.resolution + 1e-9));
+  for (const Stall& q : stalls_) {
+    if (q.until <= time) continue;
+    const int cx = geo.cell_x(q.cell), cy = geo.cell_y(q.cell);
+    for (int y = std::max(0, cy - r); y <= std::min(geo.height - 1, cy + r); ++y)
+      for (int x = std::max(0, cx - r); x <= std::min(geo.width - 1, cx + r); ++x) {
+        if ((x - cx) * (x - cx) + (y - cy) * (y - cy) > r * r) continue;
+        auto& m = closed_[static_cast<std::size_t>(geo.index(x, y))];
+        if (m == 0) closed_list_.push_back(geo.index(x, y));
+        m = 1;
+      }
+  }
+  closed_count_ = static_cast<int>(closed_list_.size());
 }
 
 void DeliberativePlanner::remove_given_up(const GridGeometry& geo, double time, std::vector<int>& cells) const {
@@ -201,10 +262,13 @@ void DeliberativePlanner::remove_given_up(const GridGeometry& geo, double time, 
   });
 }
 
-double DeliberativePlanner::next_retry(double time) const {
+double DeliberativePlanner::next_retry(double time, bool with_stalls) const {
   double next = -1.0;
   for (const GivenUp& g : given_up_)
     if (g.retry_at > time && (next < 0.0 || g.retry_at < next)) next = g.retry_at;
+  if (with_stalls)
+    for (const Stall& q : stalls_)
+      if (q.until > time && !std::isinf(q.until) && (next < 0.0 || q.until < next)) next = q.until;
   return next;
 }
 

@@ -133,6 +133,7 @@ void MarketPlanner::answer_auctions(const TeamView& view, Comms& comms, int robo
   for (const FrontierCluster& c : clusters) mask_[static_cast<std::size_t>(c.representative)] = 1;
   for (const MarketTarget& t : rs.targets) mask_[static_cast<std::size_t>(t.cell)] = 1;
   for (const AuctionCall& a : rs.calls) mask_[static_cast<std::size_t>(a.cell)] = 1;
+  bid_map_.set_closed(closed_cells());
   bid_map_.compute(grid, robot_cell(view, robot), config().planner.path_cost, mask_, 0);
   const double max_cost = bid_map_.max_target_cost();
   for (const AuctionCall& a : rs.calls) {
