@@ -64,5 +64,32 @@ TEST_P(DoorTest, EveryStrategyEndsDoneBeforeADoorNarrowerThanTheFootprintWithIts
 
 INSTANTIATE_TEST_SUITE_P(Strategies, DoorTest, testing::every_strategy(), testing::StrategyTestName());
 
+// The grid's 10 cm cells show the 0.55 m door a little wider than it is, so the planner finds paths
+// through it and the robot stalls there. With planner.close_stalled_passages the door is closed
+// after three failures at it and the trial ends; without, the robot is sent at every frontier
+// behind it in turn (33 failures, 1,305 s, before the footprint guard; with it the robot shuttles
+// before the door and the trial ends `stuck`).
+TEST(StalledPassages, ADoorTheFootprintDoesNotPassIsClosedAfterThreeFailuresThere) {
+  const Scenario scenario = two_rooms_with_door(0.55);
+  for (const bool close : {true, false}) {
+    TrialConfig c;
+    c.planner.name = "nearest-frontier";
+    c.planner.close_stalled_passages = close;
+    c.robots = 1;
+    c.slam.backend = "none";
+    apply_scenario_defaults(c, scenario);
+    const TrialResult r = run_trial(scenario, c);
+    if (close) {
+      EXPECT_EQ(r.termination, "done") << r.reason;
+      EXPECT_LT(r.metrics.exploration_time_s, 600.0);
+    } else {
+      // with the footprint guard the robot no longer bumps the jambs; shuttling before the door
+      // it ends `stuck` (no robot moved 0.2 m in 300 s) after its first goals
+      EXPECT_TRUE(r.termination != "done" || r.metrics.exploration_time_s > 900.0)
+          << r.termination << " at " << r.metrics.exploration_time_s << " s";
+    }
+  }
+}
+
 }  // namespace
 }  // namespace explora
