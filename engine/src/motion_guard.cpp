@@ -74,21 +74,31 @@ GuardedCommand guard_command(const OccupancyGrid& grid, const Pose2& pose, const
     return true;
   };
   if (passes(command)) return out;
+  double alpha = 0.0;
   if (target && (*target - pose.position()).squaredNorm() > 0.0) {
     const Eigen::Vector2d direction = *target - pose.position();
+    alpha = wrap_angle(std::atan2(direction.y(), direction.x()) - pose.theta);
+    // toward the target, at full speed, then slower: a gap the grid shows just wide enough is
+    // crept through instead of being refused for the length of a full step
     const VelocityCommand pursue = unicycle_law(pose, direction, config, v_max, w_max);
-    if (passes(pursue)) return {pursue, GuardAction::kToTarget};
+    for (const double scale : {1.0, 0.5, 0.25}) {
+      const VelocityCommand c{scale * pursue.v, pursue.w};
+      if (passes(c)) return {c, GuardAction::kToTarget};
+    }
     // a turn of no more than a few degrees would leave the robot where it is for ever
-    const double alpha = wrap_angle(std::atan2(direction.y(), direction.x()) - pose.theta);
     if (std::abs(alpha) > 0.05) {
       const VelocityCommand turn{0.0, std::clamp(config.k_turn * alpha, -w_max, w_max)};
       if (passes(turn)) return {turn, GuardAction::kTurnInPlace};
     }
   }
-  // where the body cannot turn (a square in a corridor not much wider than itself), straight back
-  // the way it came
-  const VelocityCommand back{-config.bump_backoff_speed, 0.0};
-  if (passes(back)) return {back, GuardAction::kReverse};
+  // where the body cannot turn toward a target behind it (a square in a corridor not much wider
+  // than itself), straight back the way it came; with the target ahead, backing off would only
+  // shuttle the robot before the same gap
+  const bool behind = !target || std::abs(alpha) > 0.5 * kPi;
+  if (behind) {
+    const VelocityCommand back{-config.bump_backoff_speed, 0.0};
+    if (passes(back)) return {back, GuardAction::kReverse};
+  }
   out.action = GuardAction::kNoSafeMotion;
   return out;
 }

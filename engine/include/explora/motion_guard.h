@@ -37,9 +37,12 @@ struct GuardedCommand {
 /// end): it passes unless the footprint would come nearer than config.guard_margin to an occupied
 /// cell's centre, or nearer than it already is where that is less (a robot by a wall may move
 /// along it or away). A refused command is replaced by the first that passes of: the unicycle law
-/// toward `target` (the carrot or the goal, when given), turning in place toward it, reversing
-/// straight at controller.bump_backoff_speed. When none passes the command goes on unchanged (the
-/// bumper decides): the guard never holds a robot still.
+/// toward `target` (the carrot or the goal, when given) at full, half and a quarter of its speed;
+/// turning in place toward it; reversing straight at controller.bump_backoff_speed, only with the
+/// target behind the robot (or none: backing off from a target ahead would shuttle the robot before
+/// the same gap). When none passes the command goes on unchanged (kNoSafeMotion) and the bumper
+/// decides: the guard never holds a robot still (a robot standing before a door the grid shows
+/// just wide enough was ended `stuck`).
 GuardedCommand guard_command(const OccupancyGrid& grid, const Pose2& pose, const std::vector<Eigen::Vector2d>& footprint,
                              const VelocityCommand& command, const Eigen::Vector2d* target,
                              const ControllerConfig& config, double v_max, double w_max, double dt);
