@@ -204,8 +204,13 @@ void DeliberativePlanner::record_stall(int robot, const TeamView& view, nlohmann
   const double radius = config_.robot.passage_radius();
   std::size_t i = 0;
   double best = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k < p.path.size(); ++k)
-    if (const double d = (geo.cell_center(p.path[k]) - here).squaredNorm(); d < best) best = d, i = k;
+  for (std::size_t k = 0; k < p.path.size(); ++k) {
+    const double d = (geo.cell_center(p.path[k]) - here).squaredNorm();
+    if (d < best) {
+      best = d;
+      i = k;
+    }
+  }
   while (i + 1 < p.path.size() && (geo.cell_center(p.path[i]) - here).norm() < radius + geo.resolution) ++i;
   const int cell = p.path[i];
   const double same_place = radius / geo.resolution;  // cells
