@@ -21,6 +21,7 @@
 #include "explora/cost_map.h"
 #include "explora/frontier.h"
 #include "explora/planner.h"
+#include "explora/stalled_passages.h"
 
 namespace explora {
 
@@ -64,9 +65,9 @@ class DeliberativePlanner : public Planner {
                                std::vector<Event>& /*events*/) {}
 
   const TrialConfig& config() const { return config_; }
-  /// Cells closed to paths (CostMap::set_closed) where robots stalled, or nullptr when none; a
-  /// strategy with cost maps of its own closes them there too.
-  const std::vector<std::uint8_t>* closed_cells() const { return closed_count_ > 0 ? &closed_ : nullptr; }
+  /// Cells closed to paths (CostMap::set_closed) where robots stalled, this step, or nullptr when
+  /// none; a strategy with cost maps of its own closes them there too.
+  const std::vector<std::uint8_t>* closed_cells() const { return closed_; }
   /// A mask (one byte per cell) with the representatives of `clusters` set; reused scratch.
   const std::vector<std::uint8_t>& representative_mask(const std::vector<FrontierCluster>& clusters, int cells);
 
@@ -87,20 +88,9 @@ class DeliberativePlanner : public Planner {
     int tries = 0;
     double retry_at = 0.0;  // s
   };
-  /// A place where a robot made no progress: the cell of its path a passage radius and a cell
-  /// ahead of it (what it could not get past: a door too tight for the footprint, clutter the grid
-  /// does not show), closed to every path within the passage radius until `until` (s; infinite
-  /// once planner.no_progress_tries failures happened there).
-  struct Stall {
-    int cell = -1;
-    int tries = 0;
-    double until = 0.0;
-  };
   bool needs_replan(int robot, const TeamView& view) const;
   /// Records where `robot` stalled (planner.close_stalled_passages) into `data` (the event's).
   void record_stall(int robot, const TeamView& view, nlohmann::json& data);
-  /// closed_ for the stalls still closed at `time`.
-  void refresh_closed(const GridGeometry& geometry, double time);
   /// Records that `robot` made no progress toward goal_cell: a retry later, or the blacklist.
   void give_up(int robot, int goal_cell, const TeamView& view, std::vector<Event>& events);
   /// Takes the frontier cells near goals given up and not yet due for a retry out of cells.
@@ -114,10 +104,8 @@ class DeliberativePlanner : public Planner {
   std::vector<RobotPlan> robots_;
   FrontierBlacklist blacklist_;  // around goals already reached, or abandoned after their last try
   std::vector<GivenUp> given_up_;
-  std::vector<Stall> stalls_;
-  std::vector<std::uint8_t> closed_;  // per cell: within the passage radius of a stall still closed
-  std::vector<int> closed_list_;      // the cells set in closed_, to clear them
-  int closed_count_ = 0;
+  StalledPassages stalls_;
+  const std::vector<std::uint8_t>* closed_ = nullptr;  // stalls_'s closed cells this step
   std::vector<std::uint8_t> mask_;
   CostMap cost_map_;
 };

@@ -25,8 +25,9 @@ struct PlannerConfig {
   double no_progress_distance = 0.5;  // m, the movement that counts as progress; typically 0.5
   double no_progress_backoff = 60.0;  // s, a goal given up is no target for this long, doubled at each further try; typically 60
   int no_progress_tries = 3;          // tries of one goal before the team abandons it for good; 1 = the first failure; typically 3
-  // the place just ahead of a robot that made no progress is closed to the team's paths for the
-  // same back-off, for good after no_progress_tries failures there (deliberative strategies); false = not
+  // the place just ahead of a robot that made no progress (a reactive escape that stalled) is
+  // closed to the team's paths for the same back-off, for good after no_progress_tries failures
+  // there (explora/stalled_passages.h); false = not
   bool close_stalled_passages = true;
   PathCostConfig path_cost;
   SettingsList strategies = registered_strategy_settings();  // planner.cost_utility.*, planner.market.*, ...
@@ -44,7 +45,7 @@ struct PlannerConfig {
     v.field("no_progress_backoff", no_progress_backoff, "s", "a goal given up is no target for this long, doubled at each further try");
     v.field("no_progress_tries", no_progress_tries, "count", "tries of one goal before the team abandons it for good (1 = at the first failure)");
     v.field("close_stalled_passages", close_stalled_passages, "bool",
-            "close the place just ahead of a robot that made no progress to paths for the back-off, for good after no_progress_tries there");
+            "close the place just ahead of a robot that made no progress (or whose reactive escape stalled) to paths for the back-off, for good after no_progress_tries there");
     v.section("path_cost", path_cost);
     strategies.visit(v);
   }

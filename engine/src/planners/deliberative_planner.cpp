@@ -5,13 +5,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <nlohmann/json.hpp>
 
 namespace explora {
 
 DeliberativePlanner::DeliberativePlanner(const TrialConfig& config)
-    : config_(config), robots_(static_cast<std::size_t>(config.robots)) {
+    : config_(config),
+      robots_(static_cast<std::size_t>(config.robots)),
+      stalls_(config.robot.passage_radius(), config.planner.no_progress_backoff, config.planner.no_progress_tries) {
   cost_map_.set_clearance(planning_clearance(config));
 }
 
@@ -68,8 +69,8 @@ void DeliberativePlanner::plan(const TeamView& view, Comms& comms, std::vector<R
     }
   }
 
-  refresh_closed(geo, view.time);
-  cost_map_.set_closed(closed_cells());
+  closed_ = stalls_.closed(geo, view.time);
+  cost_map_.set_closed(closed_);
 
   std::vector<int> replanning;
   for (int r = 0; r < n; ++r)
@@ -156,8 +157,7 @@ void DeliberativePlanner::plan(const TeamView& view, Comms& comms, std::vector<R
   // no reachable target for any robot: the first of them ends the team's exploration (reference 2.0)
   const int r = stranded.front();
   comms.send({r, -1, "END", {}, view.step});
-  const auto closed_for_good = std::count_if(stalls_.begin(), stalls_.end(), [](const Stall& q) { return std::isinf(q.until); });
-  events.push_back(make_event(view.step, r, "END", {{"reason", "no reachable frontier"}, {"passages_closed", closed_for_good}}));
+  events.push_back(make_event(view.step, r, "END", {{"reason", "no reachable frontier"}, {"passages_closed", stalls_.closed_for_good()}}));
   finished_ = true;
   for (auto& d : directives) d = RobotDirective{};
 }
@@ -195,61 +195,8 @@ void DeliberativePlanner::give_up(int robot, int goal_cell, const TeamView& view
 }
 
 void DeliberativePlanner::record_stall(int robot, const TeamView& view, nlohmann::json& data) {
-  const PlannerConfig& pc = config_.planner;
-  const RobotPlan& p = robots_[robot];
-  if (!pc.close_stalled_passages || p.path.empty()) return;
-  const GridGeometry& geo = view.grid->geometry();
-  const Eigen::Vector2d here = view.estimate->poses[robot].position();
-  // from the path cell nearest the robot, on to the first one a passage radius and a cell away
-  const double radius = config_.robot.passage_radius();
-  std::size_t i = 0;
-  double best = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k < p.path.size(); ++k) {
-    const double d = (geo.cell_center(p.path[k]) - here).squaredNorm();
-    if (d < best) {
-      best = d;
-      i = k;
-    }
-  }
-  while (i + 1 < p.path.size() && (geo.cell_center(p.path[i]) - here).norm() < radius + geo.resolution) ++i;
-  const int cell = p.path[i];
-  const double same_place = radius / geo.resolution;  // cells
-  auto same = std::find_if(stalls_.begin(), stalls_.end(), [&](const Stall& q) {
-    return std::hypot(geo.cell_x(q.cell) - geo.cell_x(cell), geo.cell_y(q.cell) - geo.cell_y(cell)) <= same_place;
-  });
-  if (same == stalls_.end()) same = stalls_.insert(stalls_.end(), Stall{cell, 0, 0.0});
-  if (std::isinf(same->until)) return;  // closed for good already
-  same->cell = cell;
-  ++same->tries;
-  same->until = same->tries >= pc.no_progress_tries
-                    ? std::numeric_limits<double>::infinity()
-                    : view.time + pc.no_progress_backoff * std::pow(2.0, same->tries - 1);
-  const Eigen::Vector2d c = geo.cell_center(cell);
-  data["stall"] = {c.x(), c.y()};
-  data["stall_tries"] = same->tries;
-  if (std::isinf(same->until)) data["passage_closed"] = true;
-  else data["passage_closed_until_s"] = same->until;
-}
-
-void DeliberativePlanner::refresh_closed(const GridGeometry& geo, double time) {
-  for (const int c : closed_list_) closed_[static_cast<std::size_t>(c)] = 0;
-  closed_list_.clear();
-  closed_count_ = 0;
-  if (stalls_.empty()) return;
-  if (closed_.size() != static_cast<std::size_t>(geo.size())) closed_.assign(static_cast<std::size_t>(geo.size()), 0);
-  const int r = static_cast<int>(std::floor(config_.robot.passage_radius() / geo.resolution + 1e-9));
-  for (const Stall& q : stalls_) {
-    if (q.until <= time) continue;
-    const int cx = geo.cell_x(q.cell), cy = geo.cell_y(q.cell);
-    for (int y = std::max(0, cy - r); y <= std::min(geo.height - 1, cy + r); ++y)
-      for (int x = std::max(0, cx - r); x <= std::min(geo.width - 1, cx + r); ++x) {
-        if ((x - cx) * (x - cx) + (y - cy) * (y - cy) > r * r) continue;
-        auto& m = closed_[static_cast<std::size_t>(geo.index(x, y))];
-        if (m == 0) closed_list_.push_back(geo.index(x, y));
-        m = 1;
-      }
-  }
-  closed_count_ = static_cast<int>(closed_list_.size());
+  if (!config_.planner.close_stalled_passages) return;
+  stalls_.record(view.grid->geometry(), robots_[robot].path, view.estimate->poses[robot].position(), view.time, data);
 }
 
 void DeliberativePlanner::remove_given_up(const GridGeometry& geo, double time, std::vector<int>& cells) const {
@@ -271,9 +218,8 @@ double DeliberativePlanner::next_retry(double time, bool with_stalls) const {
   double next = -1.0;
   for (const GivenUp& g : given_up_)
     if (g.retry_at > time && (next < 0.0 || g.retry_at < next)) next = g.retry_at;
-  if (with_stalls)
-    for (const Stall& q : stalls_)
-      if (q.until > time && !std::isinf(q.until) && (next < 0.0 || q.until < next)) next = q.until;
+  if (const double reopening = stalls_.next_reopening(time); with_stalls && reopening >= 0.0 && (next < 0.0 || reopening < next))
+    next = reopening;
   return next;
 }
 

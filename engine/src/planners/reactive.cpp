@@ -18,6 +18,7 @@
 #include "explora/frontier.h"
 #include "explora/planner.h"
 #include "explora/planners/reactive.h"
+#include "explora/stalled_passages.h"
 #include "planners/behaviours.h"
 #include "planners/builtin.h"
 #include "planners/hysteresis.h"
@@ -64,7 +65,9 @@ const char* mode_name(Mode m) {
 
 class ReactivePlanner final : public Planner {
  public:
-  explicit ReactivePlanner(const TrialConfig& config) : config_(config) {
+  explicit ReactivePlanner(const TrialConfig& config)
+      : config_(config),
+        stalls_(config.robot.passage_radius(), config.planner.no_progress_backoff, config.planner.no_progress_tries) {
     const ReactiveConfig& rc = config_.planner.settings<ReactiveConfig>();
     for (int r = 0; r < config.robots; ++r)
       robots_.push_back({Mode::kExploring, {}, -1, 0.0, {rc.threshold_low, rc.threshold_high}, {}, {}, -1.0, false});
@@ -114,7 +117,14 @@ class ReactivePlanner final : public Planner {
         continue;
       }
       const bool stalled = s.stall.stalled(pose, view.time, rc.stall_time);
-      if (stalled) events.push_back(make_event(view.step, r, "STALLED", {{"mode", mode_name(s.mode)}}));
+      if (stalled) {
+        nlohmann::json data = {{"mode", mode_name(s.mode)}};
+        // an escape stalled on its path: the place ahead is closed to the team's escapes, as the
+        // deliberative strategies' stalled passages (planner.close_stalled_passages)
+        if ((s.mode == Mode::kEscaping || s.mode == Mode::kReturningEscape) && config_.planner.close_stalled_passages)
+          stalls_.record(g, s.path, pose.position(), view.time, data);
+        events.push_back(make_event(view.step, r, "STALLED", std::move(data)));
+      }
       if (s.mode == Mode::kEscaping || s.mode == Mode::kReturningEscape) {
         const bool reached =
             !s.path.empty() && (g.cell_center(s.path.back()) - pose.position()).norm() <=
@@ -285,22 +295,29 @@ class ReactivePlanner final : public Planner {
     }
     const int goal = [&] {
       if (targets == 0) return -1;
+      cost_map_.set_closed(stalls_.closed(g, view.time));
       cost_map_.compute(grid, cell, config_.planner.path_cost, mask_, 1);
       return cost_map_.settled_targets().empty() ? -1 : cost_map_.settled_targets().front();
     }();
     if (goal < 0) {
       s.stranded = true;
       s.path.clear();
-      if (std::any_of(robots_.begin(), robots_.end(), [](const RobotState& q) { return !q.stranded; })) {
+      // a passage closed for a while may hide the targets left: wait for it to reopen
+      const double reopening = targets > 0 ? stalls_.next_reopening(view.time) : -1.0;
+      const bool teammates = std::any_of(robots_.begin(), robots_.end(), [](const RobotState& q) { return !q.stranded; });
+      if (reopening >= 0.0 || teammates) {
         s.planned_at = view.time;
         s.waiting_until = view.time + config_.planner.replanning_period;
+        if (reopening >= 0.0) s.waiting_until = std::min(s.waiting_until, reopening);
         s.stall.reset();
         events.push_back(make_event(view.step, r, "WAITING",
-                                    {{"until_s", s.waiting_until}, {"reason", "no frontier it can reach; teammates exploring"}}));
+                                    {{"until_s", s.waiting_until},
+                                     {"reason", teammates ? "no frontier it can reach; teammates exploring"
+                                                          : "no frontier it can reach; a passage closed after stalls reopens"}}));
         return Escape::kWaiting;
       }
       comms.send({r, -1, "END", {}, view.step});
-      events.push_back(make_event(view.step, r, "END", {{"reason", "no reachable frontier"}}));
+      events.push_back(make_event(view.step, r, "END", {{"reason", "no reachable frontier"}, {"passages_closed", stalls_.closed_for_good()}}));
       finished_ = true;
       return Escape::kTeamEnds;
     }
@@ -325,6 +342,7 @@ class ReactivePlanner final : public Planner {
   }
 
   TrialConfig config_;
+  StalledPassages stalls_;
   bool finished_ = false;
   std::vector<RobotState> robots_;
   std::vector<int> frontier_cells_;

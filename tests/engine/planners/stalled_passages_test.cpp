@@ -1,0 +1,104 @@
+// Stalled passages (explora/stalled_passages.h) and the cost map's closed cells (CostMap::set_closed).
+#include "explora/stalled_passages.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "explora/cost_map.h"
+
+namespace explora {
+namespace {
+
+GridGeometry geometry(int width, int height) {
+  GridGeometry g;
+  g.resolution = 0.1;
+  g.width = width;
+  g.height = height;
+  return g;
+}
+
+// a straight path along row y from x0 to x1 (cells)
+std::vector<int> row_path(const GridGeometry& g, int y, int x0, int x1) {
+  std::vector<int> path;
+  for (int x = x0; x <= x1; ++x) path.push_back(g.index(x, y));
+  return path;
+}
+
+TEST(StalledPassages, ClosesThePlaceAheadOfTheRobotForTheBackOffThenForGood) {
+  const GridGeometry g = geometry(60, 20);
+  StalledPassages stalls(0.3, 60.0, 3);
+  const std::vector<int> path = row_path(g, 10, 10, 50);
+  const Eigen::Vector2d robot = g.cell_center(10, 10);
+  EXPECT_EQ(stalls.closed(g, 0.0), nullptr);
+
+  nlohmann::json data = nlohmann::json::object();
+  stalls.record(g, path, robot, 100.0, data);
+  // the first path cell at least 0.4 m (passage radius and a cell) from the robot: 4 cells on
+  ASSERT_TRUE(data.contains("stall"));
+  EXPECT_NEAR(data["stall"][0].get<double>(), g.cell_center(14, 10).x(), 1e-9);
+  EXPECT_EQ(data["stall_tries"].get<int>(), 1);
+  EXPECT_DOUBLE_EQ(data["passage_closed_until_s"].get<double>(), 160.0);
+  const std::vector<std::uint8_t>* closed = stalls.closed(g, 120.0);
+  ASSERT_NE(closed, nullptr);
+  int count = 0;
+  for (std::uint8_t c : *closed) count += c;
+  EXPECT_EQ(count, 29);  // the cells within 3 cells of the stall's
+  EXPECT_TRUE((*closed)[g.index(14, 13)]);
+  EXPECT_FALSE((*closed)[g.index(14, 14)]);
+  EXPECT_FALSE((*closed)[g.index(10, 10)]);  // not the robot's own cell
+  EXPECT_DOUBLE_EQ(stalls.next_reopening(120.0), 160.0);
+  EXPECT_EQ(stalls.closed(g, 160.0), nullptr);  // reopened
+
+  // the second failure at the same place (within the passage radius) doubles the back-off ...
+  data = nlohmann::json::object();
+  stalls.record(g, path, g.cell_center(11, 10), 200.0, data);
+  EXPECT_EQ(data["stall_tries"].get<int>(), 2);
+  EXPECT_DOUBLE_EQ(data["passage_closed_until_s"].get<double>(), 320.0);
+  // ... and the third closes it for good
+  data = nlohmann::json::object();
+  stalls.record(g, path, robot, 400.0, data);
+  EXPECT_EQ(data["stall_tries"].get<int>(), 3);
+  EXPECT_TRUE(data.value("passage_closed", false));
+  EXPECT_EQ(stalls.closed_for_good(), 1);
+  EXPECT_LT(stalls.next_reopening(400.0), 0.0);
+  EXPECT_NE(stalls.closed(g, 1e9), nullptr);
+
+  // elsewhere is another place; an empty path records nothing
+  data = nlohmann::json::object();
+  stalls.record(g, path, g.cell_center(40, 10), 500.0, data);
+  EXPECT_EQ(data["stall_tries"].get<int>(), 1);
+  data = nlohmann::json::object();
+  stalls.record(g, {}, robot, 500.0, data);
+  EXPECT_TRUE(data.empty());
+}
+
+TEST(CostMap, NoPathEntersAClosedCellUnlessItStartsInOne) {
+  // a free corridor 5 cells high; a closed disc across it cuts the far end off
+  GridGeometry g = geometry(40, 5);
+  OccupancyGrid grid(g, GridConfig{});
+  for (int c = 0; c < g.size(); ++c) grid.set_state(c, CellState::kFree);
+  std::vector<std::uint8_t> closed(static_cast<std::size_t>(g.size()), 0);
+  for (int y = 0; y < 5; ++y) closed[static_cast<std::size_t>(g.index(20, y))] = 1;
+  CostMap map;
+  const PathCostConfig config;
+  map.compute(grid, g.index(2, 2), config);
+  EXPECT_TRUE(map.reachable(g.index(35, 2)));
+  map.set_closed(&closed);
+  map.compute(grid, g.index(2, 2), config);
+  EXPECT_FALSE(map.reachable(g.index(35, 2)));
+  EXPECT_FALSE(map.reachable(g.index(20, 2)));
+  EXPECT_TRUE(map.reachable(g.index(19, 2)));
+  // a robot standing in a closed cell is not shut in
+  map.compute(grid, g.index(20, 2), config);
+  EXPECT_TRUE(map.reachable(g.index(35, 2)));
+  EXPECT_TRUE(map.reachable(g.index(2, 2)));
+  map.set_closed(nullptr);
+  map.compute(grid, g.index(2, 2), config);
+  EXPECT_TRUE(map.reachable(g.index(35, 2)));
+}
+
+}  // namespace
+}  // namespace explora
