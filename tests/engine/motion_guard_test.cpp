@@ -5,21 +5,14 @@
 #include <vector>
 
 #include "explora/robot.h"
+#include "hand_made_grid.h"
 
 namespace explora {
 namespace {
 
 constexpr double kVMax = 0.35, kWMax = 0.25, kDt = 0.5;
 
-OccupancyGrid free_grid(int width, int height) {
-  GridGeometry g;
-  g.resolution = 0.1;
-  g.width = width;
-  g.height = height;
-  OccupancyGrid grid(g, GridConfig{});
-  for (int c = 0; c < g.size(); ++c) grid.set_state(c, CellState::kFree);
-  return grid;
-}
+OccupancyGrid free_grid(int width, int height) { return testing::hand_made_grid(width, height, CellState::kFree); }
 
 void occupy(OccupancyGrid& grid, double x, double y) {
   grid.set_state(grid.geometry().index_at(x, y), CellState::kOccupied);

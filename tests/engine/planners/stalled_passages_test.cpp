@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "explora/cost_map.h"
+#include "../hand_made_grid.h"
 
 namespace explora {
 namespace {
@@ -77,9 +78,8 @@ TEST(StalledPassages, ClosesThePlaceAheadOfTheRobotForTheBackOffThenForGood) {
 
 TEST(CostMap, NoPathEntersAClosedCellUnlessItStartsInOne) {
   // a free corridor 5 cells high; a closed disc across it cuts the far end off
-  GridGeometry g = geometry(40, 5);
-  OccupancyGrid grid(g, GridConfig{});
-  for (int c = 0; c < g.size(); ++c) grid.set_state(c, CellState::kFree);
+  const OccupancyGrid grid = testing::hand_made_grid(40, 5, CellState::kFree);
+  const GridGeometry& g = grid.geometry();
   std::vector<std::uint8_t> closed(static_cast<std::size_t>(g.size()), 0);
   for (int y = 0; y < 5; ++y) closed[static_cast<std::size_t>(g.index(20, y))] = 1;
   CostMap map;
