@@ -218,8 +218,10 @@ double DeliberativePlanner::next_retry(double time, bool with_stalls) const {
   double next = -1.0;
   for (const GivenUp& g : given_up_)
     if (g.retry_at > time && (next < 0.0 || g.retry_at < next)) next = g.retry_at;
-  if (const double reopening = stalls_.next_reopening(time); with_stalls && reopening >= 0.0 && (next < 0.0 || reopening < next))
-    next = reopening;
+  if (with_stalls) {
+    const double reopening = stalls_.next_reopening(time);
+    if (reopening >= 0.0 && (next < 0.0 || reopening < next)) next = reopening;
+  }
   return next;
 }
 

@@ -13,14 +13,6 @@
 namespace explora {
 namespace {
 
-GridGeometry geometry(int width, int height) {
-  GridGeometry g;
-  g.resolution = 0.1;
-  g.width = width;
-  g.height = height;
-  return g;
-}
-
 // a straight path along row y from x0 to x1 (cells)
 std::vector<int> row_path(const GridGeometry& g, int y, int x0, int x1) {
   std::vector<int> path;
@@ -29,7 +21,7 @@ std::vector<int> row_path(const GridGeometry& g, int y, int x0, int x1) {
 }
 
 TEST(StalledPassages, ClosesThePlaceAheadOfTheRobotForTheBackOffThenForGood) {
-  const GridGeometry g = geometry(60, 20);
+  const GridGeometry g = testing::hand_made_grid(60, 20, CellState::kFree).geometry();
   StalledPassages stalls(0.3, 60.0, 3);
   const std::vector<int> path = row_path(g, 10, 10, 50);
   const Eigen::Vector2d robot = g.cell_center(10, 10);
