@@ -7,6 +7,7 @@
 #include <array>
 #include <cassert>
 #include <cmath>
+#include <stdexcept>
 
 namespace explora {
 
@@ -39,6 +40,49 @@ std::int32_t box_sum(const std::vector<std::int32_t>& sum, int bw, int x0, int y
 }
 
 }  // namespace
+
+// The moves a search makes from a cell: onto a free neighbour, never into a closed cell, never
+// from a roomy cell into a cramped one farther than sqrt(start_reach2) cells from the start (and
+// it notes such a refusal within sqrt(watch_reach2)), no corner cutting between two blocked
+// orthogonal neighbours. Shared by the Dijkstra search and the reachability check, so that both
+// reach the same cells.
+struct CostMap::MoveRules {
+  const std::uint8_t* state;
+  const std::uint8_t* closed;   // nullptr = none closed
+  const std::uint8_t* cramped;
+  int width, height, start_x, start_y;
+  double start_reach2, watch_reach2;
+  std::array<int, 8> offset;
+
+  // calls visit(m, k) for each allowed move k from cell c to cell m, and sets `refused` where a
+  // move into a cramped cell was refused within the watch radius. A neighbour m for which
+  // skip(m) holds is passed over: skip may only name cells that visit would ignore and whose
+  // move no rule would refuse.
+  template <class Skip, class Visit> void for_each_move(int c, Skip&& skip, Visit&& visit, bool& refused) const {
+    const int x = c % width, y = c / width;
+    // away from the border every neighbour is inside
+    const bool inner = x > 0 && y > 0 && x < width - 1 && y < height - 1;
+    for (int k = 0; k < 8; ++k) {
+      const int nx = x + kMoveDx[static_cast<std::size_t>(k)], ny = y + kMoveDy[static_cast<std::size_t>(k)];
+      if (!inner && (nx < 0 || ny < 0 || nx >= width || ny >= height)) continue;
+      const int m = c + offset[static_cast<std::size_t>(k)];
+      if (skip(m)) continue;
+      if (state[m] != kFreeCell) continue;
+      if (closed && closed[m] != 0) continue;
+      // a cramped cell only from a cramped one (or near the start, see compute): out of a tight
+      // place, never into one
+      if (cramped[m] != 0 && cramped[c] == 0) {
+        const double d2 = static_cast<double>((nx - start_x) * (nx - start_x) + (ny - start_y) * (ny - start_y));
+        if (d2 > start_reach2) {
+          refused = refused || d2 <= watch_reach2;
+          continue;
+        }
+      }
+      if (k >= 4 && state[y * width + nx] != kFreeCell && state[ny * width + x] != kFreeCell) continue;
+      visit(m, k);
+    }
+  }
+};
 
 void PathCostConfig::validate(Validator& check) const {
   check.ge("inflate_cells", inflate_cells, 0);
@@ -143,16 +187,113 @@ void CostMap::compute(const OccupancyGrid& grid, int start, const PathCostConfig
   // That second search differs from the first only where the first turned away from a cramped
   // cell that near the start, so it runs only then.
   const double reach = 2.0 * clearance_ / g.resolution;
+  deferred_ = false;
+  if (need > 0 && check_reachability_) {
+    // a search that settles no target runs to exhaustion, over every cell it can reach: on a big
+    // floor that is the costliest search there is, and the robots that wait for a frontier run
+    // one at every replanning. Whether any target can be reached does not depend on the costs, so
+    // a plain flood fill of the same moves answers it first, at a fraction of the cost.
+    bool reached = reaches_a_target(grid, targets, -1.0, reach * reach);
+    if (!reached && clearance_ > 0.0 && refused_near_start_) {
+      second_search_ = true;
+      reached = reaches_a_target(grid, targets, reach * reach, -1.0);
+    } else {
+      second_search_ = false;
+    }
+    if (!reached) {
+      // none: the costs of the cells it reaches are computed only if someone asks for one (see
+      // cost()); every other cell, every target among them, is unreachable now
+      if (cost_.size() != static_cast<std::size_t>(n)) {
+        cost_.assign(static_cast<std::size_t>(n), kUnreachable);
+        parent_.assign(static_cast<std::size_t>(n), -1);
+      } else {
+        for (const int c : reached_) {
+          cost_[static_cast<std::size_t>(c)] = kUnreachable;
+          parent_[static_cast<std::size_t>(c)] = -1;
+        }
+      }
+      reached_.clear();
+      settled_targets_.clear();
+      deferred_ = true;
+      deferred_grid_ = &grid;
+      deferred_stamp_ = grid.stamp();
+      deferred_config_ = config;
+      deferred_reach2_ = reach * reach;
+      return;
+    }
+  }
   search(grid, config, targets, need, -1.0, reach * reach);
   if (clearance_ > 0.0 && need > 0 && settled_targets_.empty() && refused_near_start_)
     search(grid, config, targets, need, reach * reach, -1.0);
 }
 
+void CostMap::run_deferred() {
+  deferred_ = false;
+  if (deferred_grid_->stamp() != deferred_stamp_)
+    throw std::logic_error("CostMap: a cost was asked for after the grid of the search changed");
+  // no target is reachable, so the searches run to exhaustion whatever the targets; the second
+  // one (cramped cells near the start opened) where the first turned away from one
+  search(*deferred_grid_, deferred_config_, {}, 0, -1.0, deferred_reach2_);
+  if (second_search_) search(*deferred_grid_, deferred_config_, {}, 0, deferred_reach2_, -1.0);
+}
+
+CostMap::MoveRules CostMap::move_rules(const OccupancyGrid& grid, double start_reach2, double watch_reach2) const {
+  const GridGeometry& g = grid.geometry();
+  const int n = g.size(), w = g.width;
+  MoveRules rules{grid.states().data(),
+                  closed_ && static_cast<int>(closed_->size()) == n && (*closed_)[static_cast<std::size_t>(start_)] == 0
+                      ? closed_->data()
+                      : nullptr,
+                  cramped_.data(),
+                  w,
+                  g.height,
+                  start_ % w,
+                  start_ / w,
+                  start_reach2,
+                  watch_reach2,
+                  {}};
+  for (int k = 0; k < 8; ++k)
+    rules.offset[static_cast<std::size_t>(k)] = kMoveDy[static_cast<std::size_t>(k)] * w + kMoveDx[static_cast<std::size_t>(k)];
+  return rules;
+}
+
+bool CostMap::reaches_a_target(const OccupancyGrid& grid, const std::vector<std::uint8_t>& targets,
+                               double start_reach2, double watch_reach2) {
+  const int n = grid.geometry().size();
+  // unmark the last fill's cells only (a fill reaches a small part of a big grid)
+  if (mark_.size() != static_cast<std::size_t>(n)) mark_.assign(static_cast<std::size_t>(n), 0);
+  else
+    for (const int c : fill_) mark_[static_cast<std::size_t>(c)] = 0;
+  const MoveRules rules = move_rules(grid, start_reach2, watch_reach2);
+  const std::uint8_t* const target = targets.data();
+  std::uint8_t* const mark = mark_.data();
+  refused_near_start_ = false;
+  fill_.clear();
+  fill_.push_back(start_);
+  mark[start_] = 1;
+  bool refused = false;
+  for (std::size_t i = 0; i < fill_.size(); ++i) {
+    const int c = fill_[i];
+    if (target[c] != 0) return true;
+    // most neighbours are marked already: a marked cell is free and open, so of the rules only
+    // the refusal of a cramped cell can still apply to it, and that only from a roomy cell
+    const bool roomy = rules.cramped[c] == 0;
+    rules.for_each_move(
+        c, [&](int m) { return mark[m] != 0 && (!roomy || rules.cramped[m] == 0); },
+        [&](int m, int) {
+          if (mark[m] != 0) return;
+          mark[m] = 1;
+          fill_.push_back(m);
+        },
+        refused);
+  }
+  refused_near_start_ = refused;
+  return false;
+}
+
 void CostMap::search(const OccupancyGrid& grid, const PathCostConfig& config, const std::vector<std::uint8_t>& targets,
                      int need, double start_reach2, double watch_reach2) {
-  const GridGeometry& g = grid.geometry();
-  const int n = g.size(), w = g.width, h = g.height, start = start_;
-  const int sx = start % w, sy = start / w;
+  const int n = grid.geometry().size();
   // reset only the cells the last search reached: on a big grid a search reaches a small part
   if (cost_.size() != static_cast<std::size_t>(n)) {
     cost_.assign(static_cast<std::size_t>(n), kUnreachable);
@@ -165,24 +306,17 @@ void CostMap::search(const OccupancyGrid& grid, const PathCostConfig& config, co
   }
   reached_.clear();
   settled_targets_.clear();
-  refused_near_start_ = false;
+  bool refused = false;
   // raw pointers: the arrays keep their size during the search, and the compiler need not reload
   // them after every push into a bucket
   double* const cost = cost_.data();
   int* const parent = parent_.data();
   const float* const penalty = penalty_.data();
-  const std::uint8_t* const cramped = cramped_.data();
-  const std::uint8_t* const st = grid.states().data();
   const std::uint8_t* const target = targets.empty() ? nullptr : targets.data();
-  const std::uint8_t* const closed =
-      closed_ && static_cast<int>(closed_->size()) == n && (*closed_)[static_cast<std::size_t>(start)] == 0 ? closed_->data() : nullptr;
+  const MoveRules rules = move_rules(grid, start_reach2, watch_reach2);
 
   std::array<double, 8> step{};
-  std::array<int, 8> offset{};
-  for (int k = 0; k < 8; ++k) {
-    step[static_cast<std::size_t>(k)] = k < 4 ? config.straight_cost : config.diagonal_cost;
-    offset[static_cast<std::size_t>(k)] = kMoveDy[static_cast<std::size_t>(k)] * w + kMoveDx[static_cast<std::size_t>(k)];
-  }
+  for (int k = 0; k < 8; ++k) step[static_cast<std::size_t>(k)] = k < 4 ? config.straight_cost : config.diagonal_cost;
 
   // bucket queue: a bucket spans the cheapest step, so no cell of the bucket being settled can
   // improve another one of it; sorting the bucket then settles cells in exact (cost, index)
@@ -194,9 +328,9 @@ void CostMap::search(const OccupancyGrid& grid, const PathCostConfig& config, co
   const double inv_width = 1.0 / width;
   const auto ring = static_cast<std::size_t>(std::ceil(max_step / width)) + 3;
   if (buckets_.size() < ring) buckets_.resize(ring);
-  cost[start] = 0.0;
-  reached_.push_back(start);
-  buckets_[0].emplace_back(0.0, start);
+  cost[start_] = 0.0;
+  reached_.push_back(start_);
+  buckets_[0].emplace_back(0.0, start_);
   std::size_t pending = 1;  // entries in the ring
   bool stopped = false;
   std::size_t current = 0;  // absolute bucket number
@@ -220,26 +354,7 @@ void CostMap::search(const OccupancyGrid& grid, const PathCostConfig& config, co
           break;
         }
       }
-      const int x = c % w, y = c / w;
-      // away from the border every neighbour is inside
-      const bool inner = x > 0 && y > 0 && x < w - 1 && y < h - 1;
-      for (int k = 0; k < 8; ++k) {
-        const int nx = x + kMoveDx[static_cast<std::size_t>(k)], ny = y + kMoveDy[static_cast<std::size_t>(k)];
-        if (!inner && !g.in_bounds(nx, ny)) continue;
-        const int m = c + offset[static_cast<std::size_t>(k)];
-        if (st[m] != kFreeCell) continue;
-        if (closed && closed[m] != 0) continue;
-        // a cramped cell only from a cramped one (or near the start, see compute): out of a tight
-        // place, never into one
-        if (cramped[m] != 0 && cramped[c] == 0) {
-          const double d2 = static_cast<double>((nx - sx) * (nx - sx) + (ny - sy) * (ny - sy));
-          if (d2 > start_reach2) {
-            refused_near_start_ = refused_near_start_ || d2 <= watch_reach2;
-            continue;
-          }
-        }
-        // no corner cutting between two blocked orthogonal neighbours
-        if (k >= 4 && st[y * w + nx] != kFreeCell && st[ny * w + x] != kFreeCell) continue;
+      rules.for_each_move(c, [](int) { return false; }, [&](int m, int k) {
         const double nd = d + step[static_cast<std::size_t>(k)] + penalty[m];
         if (nd < cost[m]) {
           if (cost[m] == kUnreachable) reached_.push_back(m);
@@ -250,7 +365,7 @@ void CostMap::search(const OccupancyGrid& grid, const PathCostConfig& config, co
           buckets_[b % ring].emplace_back(nd, m);
           ++pending;
         }
-      }
+      }, refused);
     }
     if (stopped) {
       // tentative costs of unsettled cells are not final: report them unreachable
@@ -268,9 +383,10 @@ void CostMap::search(const OccupancyGrid& grid, const PathCostConfig& config, co
     bucket.clear();
   }
   for (auto& bucket : buckets_) bucket.clear();
+  refused_near_start_ = refused;
 }
 
-std::vector<int> CostMap::path_to(int goal) const {
+std::vector<int> CostMap::path_to(int goal) {
   std::vector<int> path;
   if (goal < 0 || goal >= static_cast<int>(cost_.size()) || !reachable(goal)) return path;
   for (int c = goal; c != -1; c = parent_[static_cast<std::size_t>(c)]) path.push_back(c);

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <random>
+#include <stdexcept>
 
 #include "hand_made_grid.h"
 
@@ -255,6 +257,81 @@ TEST(CostMap, KeptAcrossScansItGivesTheCostsOfAFreshOne) {
   kept.compute(other, start, heavier);
   fresh.compute(other, start, heavier);
   for (int c = 0; c < g.size(); ++c) ASSERT_EQ(kept.cost(c), fresh.cost(c)) << c;
+}
+
+
+// Rooms of random walls and blobs, some unknown, some cells closed: a cost map that first checks
+// whether any target can be reached (and skips the search where none can) must give the targets,
+// and the cost of every cell, of one that always searches. That holds where the costs of a search
+// that reached no target are computed only when asked for.
+TEST(CostMap, TheReachabilityCheckChangesNoResult) {
+  std::mt19937 random(7);
+  int skipped = 0, searched = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    OccupancyGrid grid = make_grid(48, 40, CellState::kFree);
+    const GridGeometry& g = grid.geometry();
+    std::uniform_int_distribution<int> x_of(0, g.width - 1), y_of(0, g.height - 1);
+    // walls across the grid with gaps of 2-9 cells, so that doors of every width come out
+    for (int wall = 0; wall < 3; ++wall) {
+      const bool vertical = random() % 2 == 0;
+      const int at = vertical ? x_of(random) : y_of(random);
+      const int gap = 2 + static_cast<int>(random() % 8), gap_at = static_cast<int>(random() % 30);
+      for (int i = 0; i < (vertical ? g.height : g.width); ++i)
+        if (i < gap_at || i >= gap_at + gap)
+          grid.set_state(vertical ? g.index(at, i) : g.index(i, at), CellState::kOccupied);
+    }
+    for (int blob = 0; blob < 25; ++blob)
+      grid.set_state(g.index(x_of(random), y_of(random)), random() % 3 == 0 ? CellState::kUnknown : CellState::kOccupied);
+    std::vector<std::uint8_t> closed(static_cast<std::size_t>(g.size()), 0);
+    for (int i = 0; i < 4; ++i) {
+      const int cx = x_of(random), cy = y_of(random);
+      for (int dy = -2; dy <= 2; ++dy)
+        for (int dx = -2; dx <= 2; ++dx)
+          if (g.in_bounds(cx + dx, cy + dy)) closed[static_cast<std::size_t>(g.index(cx + dx, cy + dy))] = 1;
+    }
+    std::vector<std::uint8_t> targets(static_cast<std::size_t>(g.size()), 0);
+    for (int i = 0; i < 1 + trial % 4; ++i) targets[static_cast<std::size_t>(g.index(x_of(random), y_of(random)))] = 1;
+    int start = g.index(x_of(random), y_of(random));
+    while (grid.state(start) != CellState::kFree) start = g.index(x_of(random), y_of(random));
+    const double clearance = trial % 5 == 0 ? 0.0 : 0.15 + 0.05 * (trial % 4);
+    const int stop_after = trial % 3;
+    CostMap checked, always;
+    checked.set_clearance(clearance);
+    always.set_clearance(clearance);
+    always.set_reachability_check(false);
+    if (trial % 2 == 0) {
+      checked.set_closed(&closed);
+      always.set_closed(&closed);
+    }
+    // once from elsewhere first, so that the checked map carries an earlier search's state
+    checked.compute(grid, g.index(0, 0), PathCostConfig{}, targets, stop_after);
+    checked.compute(grid, start, PathCostConfig{}, targets, stop_after);
+    always.compute(grid, start, PathCostConfig{}, targets, stop_after);
+    ASSERT_EQ(checked.settled_targets(), always.settled_targets()) << "trial " << trial;
+    (checked.settled_targets().empty() ? skipped : searched) += 1;
+    for (int c = 0; c < g.size(); ++c) ASSERT_EQ(checked.cost(c), always.cost(c)) << "trial " << trial << " cell " << c;
+    EXPECT_EQ(checked.path_to(g.index(1, 1)), always.path_to(g.index(1, 1))) << "trial " << trial;
+  }
+  // both kinds of search were met
+  EXPECT_GT(skipped, 5);
+  EXPECT_GT(searched, 5);
+}
+
+// The costs a skipped search did not compute come from the grid it was asked about: asking after
+// that grid changed is a mistake, and says so.
+TEST(CostMap, ACostOfASkippedSearchAfterTheGridChangedIsRefused) {
+  OccupancyGrid grid = make_grid(20, 10, CellState::kFree);
+  const GridGeometry& g = grid.geometry();
+  for (int y = 0; y < g.height; ++y) grid.set_state(g.index(10, y), CellState::kOccupied);
+  std::vector<std::uint8_t> targets(static_cast<std::size_t>(g.size()), 0);
+  targets[static_cast<std::size_t>(g.index(15, 5))] = 1;  // beyond the wall
+  CostMap map;
+  map.compute(grid, g.index(2, 5), plain(), targets, 1);
+  EXPECT_TRUE(map.settled_targets().empty());
+  EXPECT_FALSE(map.reachable(g.index(15, 5)));
+  map.compute(grid, g.index(2, 5), plain(), targets, 1);
+  grid.set_state(g.index(0, 0), CellState::kOccupied);
+  EXPECT_THROW(map.cost(g.index(3, 5)), std::logic_error);
 }
 
 }  // namespace

@@ -55,14 +55,23 @@ class CostMap {
   void compute(const OccupancyGrid& grid, int start, const PathCostConfig& config,
                const std::vector<std::uint8_t>& targets = {}, int stop_after = 0);
 
-  double cost(int index) const { return cost_[index]; }
-  bool reachable(int index) const { return cost_[index] != kUnreachable; }
+  /// The cost from the start (kUnreachable where none). Where the search reached no target its
+  /// costs are computed when first asked for, from the same grid, which must not have changed.
+  double cost(int index) {
+    if (deferred_ && mark_[static_cast<std::size_t>(index)] != 0) run_deferred();
+    return cost_[static_cast<std::size_t>(index)];
+  }
+  bool reachable(int index) { return cost(index) != kUnreachable; }
   int start() const { return start_; }
   const std::vector<int>& settled_targets() const { return settled_targets_; }
   /// Cells from start to goal inclusive (empty when unreachable).
-  std::vector<int> path_to(int goal) const;
+  std::vector<int> path_to(int goal);
   /// Largest finite cost among settled targets (seed eq. 4's max L), 0 when none.
   double max_target_cost() const;
+  /// Whether compute() first checks that a target can be reached at all (a flood fill) before
+  /// the search, and skips the search when none can; the results are the same either way. On by
+  /// default; off only to compare.
+  void set_reachability_check(bool on) { check_reachability_ = on; }
 
  private:
   /// Brings penalty_ and cramped_ up to the grid: only near the cells changed since they were
@@ -75,6 +84,15 @@ class CostMap {
   /// refused_near_start_ when it turned away from one within sqrt(watch_reach2) cells.
   void search(const OccupancyGrid& grid, const PathCostConfig& config, const std::vector<std::uint8_t>& targets,
               int need, double start_reach2, double watch_reach2);
+  /// Whether a flood fill from start_ with the search's moves (same radii) meets a marked target;
+  /// where it does not, mark_ is set on exactly the cells the search would reach, and
+  /// refused_near_start_ is what the search would set.
+  bool reaches_a_target(const OccupancyGrid& grid, const std::vector<std::uint8_t>& targets, double start_reach2,
+                        double watch_reach2);
+  /// The exhaustive searches compute() skipped, run now that a reached cell's cost is wanted.
+  void run_deferred();
+  struct MoveRules;
+  MoveRules move_rules(const OccupancyGrid& grid, double start_reach2, double watch_reach2) const;
 
   double clearance_ = 0.0;  // m
   const std::vector<std::uint8_t>* closed_ = nullptr;
@@ -86,6 +104,18 @@ class CostMap {
   std::vector<int> settled_targets_;
   std::vector<int> reached_;  // cells given a cost by the last search (reset by the next)
   bool refused_near_start_ = false;
+  // the reachability check: mark_ != 0 on the cells of its last fill (listed in fill_); a search
+  // that reached no target and was not run (deferred_) runs on the kept grid and terms when a
+  // reached cell's cost is wanted
+  bool check_reachability_ = true;
+  std::vector<std::uint8_t> mark_;
+  std::vector<int> fill_;
+  bool deferred_ = false;
+  bool second_search_ = false;
+  const OccupancyGrid* deferred_grid_ = nullptr;
+  std::uint64_t deferred_stamp_ = 0;
+  PathCostConfig deferred_config_;
+  double deferred_reach2_ = 0.0;
   // what penalty_ and cramped_ were derived from: the grid's stamp (0 = nothing yet) and the terms
   std::uint64_t derived_stamp_ = 0;
   GridGeometry derived_geometry_;
