@@ -193,14 +193,7 @@ void CostMap::compute(const OccupancyGrid& grid, int start, const PathCostConfig
     // floor that is the costliest search there is, and the robots that wait for a frontier run
     // one at every replanning. Whether any target can be reached does not depend on the costs, so
     // a plain flood fill of the same moves answers it first, at a fraction of the cost.
-    bool reached = reaches_a_target(grid, targets, -1.0, reach * reach);
-    if (!reached && clearance_ > 0.0 && refused_near_start_) {
-      second_search_ = true;
-      reached = reaches_a_target(grid, targets, reach * reach, -1.0);
-    } else {
-      second_search_ = false;
-    }
-    if (!reached) {
+    if (!reaches_a_target(grid, targets, reach * reach)) {
       // none: the costs of the cells it reaches are computed only if someone asks for one (see
       // cost()); every other cell, every target among them, is unreachable now
       if (cost_.size() != static_cast<std::size_t>(n)) {
@@ -257,37 +250,121 @@ CostMap::MoveRules CostMap::move_rules(const OccupancyGrid& grid, double start_r
   return rules;
 }
 
-bool CostMap::reaches_a_target(const OccupancyGrid& grid, const std::vector<std::uint8_t>& targets,
-                               double start_reach2, double watch_reach2) {
-  const int n = grid.geometry().size();
-  // unmark the last fill's cells only (a fill reaches a small part of a big grid)
-  if (mark_.size() != static_cast<std::size_t>(n)) mark_.assign(static_cast<std::size_t>(n), 0);
-  else
-    for (const int c : fill_) mark_[static_cast<std::size_t>(c)] = 0;
-  const MoveRules rules = move_rules(grid, start_reach2, watch_reach2);
-  const std::uint8_t* const target = targets.data();
+bool CostMap::reaches_a_target(const OccupancyGrid& grid, const std::vector<std::uint8_t>& targets, double reach2) {
+  const GridGeometry& g = grid.geometry();
+  const int n = g.size(), w = g.width;
+  if (mark_.size() != static_cast<std::size_t>(n)) {
+    mark_.assign(static_cast<std::size_t>(n), 0);
+    fill_.clear();
+    extension_.clear();
+    fill_kept_ = false;
+  }
   std::uint8_t* const mark = mark_.data();
-  refused_near_start_ = false;
-  fill_.clear();
-  fill_.push_back(start_);
-  mark[start_] = 1;
+  const std::uint8_t* const target = targets.data();
+  for (const int c : extension_) mark[c] = 0;
+  extension_.clear();
+
+  // the first search's cells. From a roomy start they are its roomy region, the same for every
+  // start in it: the robots that wait for a frontier replan in the same steps, in one region
+  // mostly, so the last fill is kept and reused while grid, clearance and closed cells are the same
+  const MoveRules first = move_rules(grid, -1.0, reach2);
+  const bool roomy_start = cramped_[static_cast<std::size_t>(start_)] == 0;
+  const bool same_closed = first.closed == nullptr
+                               ? !kept_closed_applied_
+                               : kept_closed_applied_ && std::equal(kept_closed_.begin(), kept_closed_.end(), first.closed);
   bool refused = false;
-  for (std::size_t i = 0; i < fill_.size(); ++i) {
-    const int c = fill_[i];
-    if (target[c] != 0) return true;
-    // most neighbours are marked already: a marked cell is free and open, so of the rules only
-    // the refusal of a cramped cell can still apply to it, and that only from a roomy cell
-    const bool roomy = rules.cramped[c] == 0;
-    rules.for_each_move(
-        c, [&](int m) { return mark[m] != 0 && (!roomy || rules.cramped[m] == 0); },
-        [&](int m, int) {
-          if (mark[m] != 0) return;
-          mark[m] = 1;
-          fill_.push_back(m);
-        },
-        refused);
+  if (fill_kept_ && roomy_start && mark[start_] == 1 && kept_grid_ == &grid && kept_stamp_ == grid.stamp() &&
+      kept_clearance_ == clearance_ && same_closed) {
+    for (const int c : fill_)
+      if (target[c] != 0) return true;
+    // what the fill would have refused from this start: a cramped cell within the watch radius
+    // next to a cell of the region (all roomy)
+    refused = refuses_near_start(first, reach2, [mark](int c) { return mark[c] == 1; });
+  } else {
+    // unmark the last fill's cells only (a fill reaches a small part of a big grid)
+    for (const int c : fill_) mark[c] = 0;
+    fill_.clear();
+    fill_kept_ = false;
+    fill_.push_back(start_);
+    mark[start_] = 1;
+    for (std::size_t i = 0; i < fill_.size(); ++i) {
+      const int c = fill_[i];
+      if (target[c] != 0) return true;
+      // most neighbours are marked already: a marked cell is free and open, so of the rules only
+      // the refusal of a cramped cell can still apply to it, and that only from a roomy cell
+      const bool roomy = first.cramped[c] == 0;
+      first.for_each_move(
+          c, [&](int m) { return mark[m] != 0 && (!roomy || first.cramped[m] == 0); },
+          [&](int m, int) {
+            if (mark[m] != 0) return;
+            mark[m] = 1;
+            fill_.push_back(m);
+          },
+          refused);
+    }
+    fill_kept_ = roomy_start;
+    kept_grid_ = &grid;
+    kept_stamp_ = grid.stamp();
+    kept_clearance_ = clearance_;
+    kept_closed_applied_ = first.closed != nullptr;
+    if (kept_closed_applied_) kept_closed_.assign(first.closed, first.closed + n);
   }
   refused_near_start_ = refused;
+  second_search_ = clearance_ > 0.0 && refused;
+  if (!second_search_) return false;
+
+  // the second search reaches the first one's cells and what the moves it adds lead to: from a
+  // roomy cell of them into a cramped one within the reach of the start, and on from there
+  const MoveRules second = move_rules(grid, reach2, -1.0);
+  const int sx = start_ % w, sy = start_ / w;
+  const int r = static_cast<int>(std::floor(std::sqrt(reach2)));
+  for (int y = std::max(0, sy - r); y <= std::min(g.height - 1, sy + r); ++y)
+    for (int x = std::max(0, sx - r); x <= std::min(w - 1, sx + r); ++x) {
+      const int m = y * w + x;
+      if (mark[m] != 0 || second.cramped[m] == 0 || second.state[m] != kFreeCell || (second.closed && second.closed[m] != 0))
+        continue;
+      if (static_cast<double>((x - sx) * (x - sx) + (y - sy) * (y - sy)) > reach2) continue;
+      for (int k = 0; k < 8; ++k) {
+        // the move from c = m - offset[k] to m
+        const int cx = x - kMoveDx[static_cast<std::size_t>(k)], cy = y - kMoveDy[static_cast<std::size_t>(k)];
+        if (cx < 0 || cy < 0 || cx >= w || cy >= g.height) continue;
+        const int c = cy * w + cx;
+        if (mark[c] != 1 || second.cramped[c] != 0) continue;
+        if (k >= 4 && second.state[cy * w + x] != kFreeCell && second.state[y * w + cx] != kFreeCell) continue;
+        mark[m] = 2;
+        extension_.push_back(m);
+        break;
+      }
+    }
+  bool ignored = false;
+  for (std::size_t i = 0; i < extension_.size(); ++i) {
+    const int c = extension_[i];
+    if (target[c] != 0) return true;
+    second.for_each_move(
+        c, [mark](int m) { return mark[m] != 0; },
+        [&](int m, int) {
+          mark[m] = 2;
+          extension_.push_back(m);
+        },
+        ignored);
+  }
+  return false;
+}
+
+template <class InRegion>
+bool CostMap::refuses_near_start(const MoveRules& rules, double watch_reach2, InRegion&& in_region) const {
+  const int w = rules.width, h = rules.height, sx = rules.start_x, sy = rules.start_y;
+  const int r = static_cast<int>(std::floor(std::sqrt(watch_reach2)));
+  for (int y = std::max(0, sy - r); y <= std::min(h - 1, sy + r); ++y)
+    for (int x = std::max(0, sx - r); x <= std::min(w - 1, sx + r); ++x) {
+      const int m = y * w + x;
+      if (rules.cramped[m] == 0 || rules.state[m] != kFreeCell || (rules.closed && rules.closed[m] != 0)) continue;
+      if (static_cast<double>((x - sx) * (x - sx) + (y - sy) * (y - sy)) > watch_reach2) continue;
+      for (int k = 0; k < 8; ++k) {
+        const int cx = x - kMoveDx[static_cast<std::size_t>(k)], cy = y - kMoveDy[static_cast<std::size_t>(k)];
+        if (cx >= 0 && cy >= 0 && cx < w && cy < h && in_region(cy * w + cx)) return true;
+      }
+    }
   return false;
 }
 

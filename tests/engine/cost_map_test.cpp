@@ -267,7 +267,7 @@ TEST(CostMap, KeptAcrossScansItGivesTheCostsOfAFreshOne) {
 TEST(CostMap, TheReachabilityCheckChangesNoResult) {
   std::mt19937 random(7);
   int skipped = 0, searched = 0;
-  for (int trial = 0; trial < 60; ++trial) {
+  for (int trial = 0; trial < 80; ++trial) {
     OccupancyGrid grid = make_grid(48, 40, CellState::kFree);
     const GridGeometry& g = grid.geometry();
     std::uniform_int_distribution<int> x_of(0, g.width - 1), y_of(0, g.height - 1);
@@ -291,26 +291,33 @@ TEST(CostMap, TheReachabilityCheckChangesNoResult) {
     }
     std::vector<std::uint8_t> targets(static_cast<std::size_t>(g.size()), 0);
     for (int i = 0; i < 1 + trial % 4; ++i) targets[static_cast<std::size_t>(g.index(x_of(random), y_of(random)))] = 1;
-    int start = g.index(x_of(random), y_of(random));
-    while (grid.state(start) != CellState::kFree) start = g.index(x_of(random), y_of(random));
     const double clearance = trial % 5 == 0 ? 0.0 : 0.15 + 0.05 * (trial % 4);
     const int stop_after = trial % 3;
-    CostMap checked, always;
+    CostMap checked;
     checked.set_clearance(clearance);
-    always.set_clearance(clearance);
-    always.set_reachability_check(false);
-    if (trial % 2 == 0) {
-      checked.set_closed(&closed);
-      always.set_closed(&closed);
+    if (trial % 2 == 0) checked.set_closed(&closed);
+    // one cost map asked from several starts in turn (it keeps what it can of the last check),
+    // each answer against a fresh one that always searches
+    for (int turn = 0; turn < 6; ++turn) {
+      int start = g.index(x_of(random), y_of(random));
+      while (grid.state(start) != CellState::kFree) start = g.index(x_of(random), y_of(random));
+      if (turn == 3) targets[static_cast<std::size_t>(g.index(x_of(random), y_of(random)))] = 1;
+      if (turn == 4) closed[static_cast<std::size_t>(start + 1 < g.size() ? start + 1 : start)] ^= 1;
+      CostMap always;
+      always.set_clearance(clearance);
+      always.set_reachability_check(false);
+      if (trial % 2 == 0) always.set_closed(&closed);
+      checked.compute(grid, start, PathCostConfig{}, targets, stop_after);
+      always.compute(grid, start, PathCostConfig{}, targets, stop_after);
+      ASSERT_EQ(checked.settled_targets(), always.settled_targets()) << "trial " << trial << " turn " << turn;
+      (checked.settled_targets().empty() ? skipped : searched) += 1;
+      // the costs on every other turn only: a skipped search whose costs nobody read leaves nothing behind
+      if (turn % 2 == 1) {
+        for (int c = 0; c < g.size(); ++c)
+          ASSERT_EQ(checked.cost(c), always.cost(c)) << "trial " << trial << " turn " << turn << " cell " << c;
+        EXPECT_EQ(checked.path_to(g.index(1, 1)), always.path_to(g.index(1, 1))) << "trial " << trial;
+      }
     }
-    // once from elsewhere first, so that the checked map carries an earlier search's state
-    checked.compute(grid, g.index(0, 0), PathCostConfig{}, targets, stop_after);
-    checked.compute(grid, start, PathCostConfig{}, targets, stop_after);
-    always.compute(grid, start, PathCostConfig{}, targets, stop_after);
-    ASSERT_EQ(checked.settled_targets(), always.settled_targets()) << "trial " << trial;
-    (checked.settled_targets().empty() ? skipped : searched) += 1;
-    for (int c = 0; c < g.size(); ++c) ASSERT_EQ(checked.cost(c), always.cost(c)) << "trial " << trial << " cell " << c;
-    EXPECT_EQ(checked.path_to(g.index(1, 1)), always.path_to(g.index(1, 1))) << "trial " << trial;
   }
   // both kinds of search were met
   EXPECT_GT(skipped, 5);

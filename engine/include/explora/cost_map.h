@@ -74,6 +74,7 @@ class CostMap {
   void set_reachability_check(bool on) { check_reachability_ = on; }
 
  private:
+  struct MoveRules;  // the moves of a search (cost_map.cpp)
   /// Brings penalty_ and cramped_ up to the grid: only near the cells changed since they were
   /// derived, where the grid's change log says which (same results as deriving them anew).
   void refresh_derived(const OccupancyGrid& grid, const PathCostConfig& config);
@@ -84,14 +85,17 @@ class CostMap {
   /// refused_near_start_ when it turned away from one within sqrt(watch_reach2) cells.
   void search(const OccupancyGrid& grid, const PathCostConfig& config, const std::vector<std::uint8_t>& targets,
               int need, double start_reach2, double watch_reach2);
-  /// Whether a flood fill from start_ with the search's moves (same radii) meets a marked target;
-  /// where it does not, mark_ is set on exactly the cells the search would reach, and
-  /// refused_near_start_ is what the search would set.
-  bool reaches_a_target(const OccupancyGrid& grid, const std::vector<std::uint8_t>& targets, double start_reach2,
-                        double watch_reach2);
+  /// Whether a flood fill from start_ with the moves of compute()'s searches (the second one
+  /// where the first would run it, reach2 its radius squared) meets a marked target. Where it
+  /// does not, mark_ is set on exactly the cells the last search would reach, and
+  /// refused_near_start_ and second_search_ are what compute()'s searches would decide.
+  bool reaches_a_target(const OccupancyGrid& grid, const std::vector<std::uint8_t>& targets, double reach2);
+  /// Whether a move from a cell of a region (in_region(c), all roomy) into a cramped cell within
+  /// sqrt(watch_reach2) cells of the start is refused, as a search of the region would find.
+  template <class InRegion>
+  bool refuses_near_start(const MoveRules& rules, double watch_reach2, InRegion&& in_region) const;
   /// The exhaustive searches compute() skipped, run now that a reached cell's cost is wanted.
   void run_deferred();
-  struct MoveRules;
   MoveRules move_rules(const OccupancyGrid& grid, double start_reach2, double watch_reach2) const;
 
   double clearance_ = 0.0;  // m
@@ -104,12 +108,21 @@ class CostMap {
   std::vector<int> settled_targets_;
   std::vector<int> reached_;  // cells given a cost by the last search (reset by the next)
   bool refused_near_start_ = false;
-  // the reachability check: mark_ != 0 on the cells of its last fill (listed in fill_); a search
-  // that reached no target and was not run (deferred_) runs on the kept grid and terms when a
-  // reached cell's cost is wanted
+  // the reachability check: mark_ is 1 on the cells of its last first-search fill (listed in
+  // fill_) and 2 on the second search's further cells (extension_). The first fill is kept
+  // (fill_kept_) for the grid, stamp, clearance and closed cells it was made with. A search that
+  // reached no target and was not run (deferred_) runs on the kept grid and terms when a reached
+  // cell's cost is wanted.
   bool check_reachability_ = true;
   std::vector<std::uint8_t> mark_;
   std::vector<int> fill_;
+  std::vector<int> extension_;
+  bool fill_kept_ = false;
+  const OccupancyGrid* kept_grid_ = nullptr;
+  std::uint64_t kept_stamp_ = 0;
+  double kept_clearance_ = 0.0;
+  bool kept_closed_applied_ = false;
+  std::vector<std::uint8_t> kept_closed_;
   bool deferred_ = false;
   bool second_search_ = false;
   const OccupancyGrid* deferred_grid_ = nullptr;
