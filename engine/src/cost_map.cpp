@@ -209,6 +209,7 @@ void CostMap::compute(const OccupancyGrid& grid, int start, const PathCostConfig
       settled_targets_.clear();
       deferred_ = true;
       deferred_grid_ = &grid;
+      deferred_closed_ = closed_;
       deferred_stamp_ = grid.stamp();
       deferred_config_ = config;
       deferred_reach2_ = reach * reach;
@@ -226,8 +227,12 @@ void CostMap::run_deferred() {
     throw std::logic_error("CostMap: a cost was asked for after the grid of the search changed");
   // no target is reachable, so the searches run to exhaustion whatever the targets; the second
   // one (cramped cells near the start opened) where the first turned away from one
+  // with the closed cells of compute(), whatever set_closed() said since
+  const std::vector<std::uint8_t>* const closed = closed_;
+  closed_ = deferred_closed_;
   search(*deferred_grid_, deferred_config_, {}, 0, -1.0, deferred_reach2_);
   if (second_search_) search(*deferred_grid_, deferred_config_, {}, 0, deferred_reach2_, -1.0);
+  closed_ = closed;
 }
 
 CostMap::MoveRules CostMap::move_rules(const OccupancyGrid& grid, double start_reach2, double watch_reach2) const {

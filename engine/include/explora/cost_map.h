@@ -3,7 +3,9 @@
 // percent in a (2r+1)^2 window, plus an extra cost for cells within r of an occupied cell. Beyond
 // the reference, a cell cramped for the robot's passage radius (explora/clearance.h) is entered
 // only from another cramped cell: a path leaves a tight place but never goes into one. Where that
-// reaches no target, the cells within twice the radius of the start are open too.
+// reaches no target, the cells within twice the radius of the start are open too. A flood fill
+// with the same moves first checks that some target can be reached; where none can, the search
+// (which would run to exhaustion) is skipped until a cost is asked for.
 #pragma once
 
 #include <cstdint>
@@ -56,7 +58,8 @@ class CostMap {
                const std::vector<std::uint8_t>& targets = {}, int stop_after = 0);
 
   /// The cost from the start (kUnreachable where none). Where the search reached no target its
-  /// costs are computed when first asked for, from the same grid, which must not have changed.
+  /// costs are computed when first asked for, from the grid and closed cells of compute(), which
+  /// must not have changed (a changed grid throws std::logic_error).
   double cost(int index) {
     if (deferred_ && mark_[static_cast<std::size_t>(index)] != 0) run_deferred();
     return cost_[static_cast<std::size_t>(index)];
@@ -126,6 +129,7 @@ class CostMap {
   bool deferred_ = false;
   bool second_search_ = false;
   const OccupancyGrid* deferred_grid_ = nullptr;
+  const std::vector<std::uint8_t>* deferred_closed_ = nullptr;
   std::uint64_t deferred_stamp_ = 0;
   PathCostConfig deferred_config_;
   double deferred_reach2_ = 0.0;
