@@ -196,17 +196,7 @@ void CostMap::compute(const OccupancyGrid& grid, int start, const PathCostConfig
     if (!reaches_a_target(grid, targets, reach * reach)) {
       // none: the costs of the cells it reaches are computed only if someone asks for one (see
       // cost()); every other cell, every target among them, is unreachable now
-      if (cost_.size() != static_cast<std::size_t>(n)) {
-        cost_.assign(static_cast<std::size_t>(n), kUnreachable);
-        parent_.assign(static_cast<std::size_t>(n), -1);
-      } else {
-        for (const int c : reached_) {
-          cost_[static_cast<std::size_t>(c)] = kUnreachable;
-          parent_[static_cast<std::size_t>(c)] = -1;
-        }
-      }
-      reached_.clear();
-      settled_targets_.clear();
+      clear_costs(n);
       deferred_ = true;
       deferred_grid_ = &grid;
       deferred_closed_ = closed_;
@@ -221,13 +211,28 @@ void CostMap::compute(const OccupancyGrid& grid, int start, const PathCostConfig
     search(grid, config, targets, need, reach * reach, -1.0);
 }
 
+void CostMap::clear_costs(int cells) {
+  // reset only the cells the last search reached: on a big grid a search reaches a small part
+  if (cost_.size() != static_cast<std::size_t>(cells)) {
+    cost_.assign(static_cast<std::size_t>(cells), kUnreachable);
+    parent_.assign(static_cast<std::size_t>(cells), -1);
+  } else {
+    for (const int c : reached_) {
+      cost_[static_cast<std::size_t>(c)] = kUnreachable;
+      parent_[static_cast<std::size_t>(c)] = -1;
+    }
+  }
+  reached_.clear();
+  settled_targets_.clear();
+}
+
 void CostMap::run_deferred() {
   deferred_ = false;
   if (deferred_grid_->stamp() != deferred_stamp_)
     throw std::logic_error("CostMap: a cost was asked for after the grid of the search changed");
   // no target is reachable, so the searches run to exhaustion whatever the targets; the second
-  // one (cramped cells near the start opened) where the first turned away from one
-  // with the closed cells of compute(), whatever set_closed() said since
+  // one (cramped cells near the start opened) where the first turned away from one; both with
+  // the closed cells of compute(), whatever set_closed() said since
   const std::vector<std::uint8_t>* const closed = closed_;
   closed_ = deferred_closed_;
   search(*deferred_grid_, deferred_config_, {}, 0, -1.0, deferred_reach2_);
@@ -274,12 +279,13 @@ bool CostMap::reaches_a_target(const OccupancyGrid& grid, const std::vector<std:
   // mostly, so the last fill is kept and reused while grid, clearance and closed cells are the same
   const MoveRules first = move_rules(grid, -1.0, reach2);
   const bool roomy_start = cramped_[static_cast<std::size_t>(start_)] == 0;
-  const bool same_closed = first.closed == nullptr
-                               ? !kept_closed_applied_
-                               : kept_closed_applied_ && std::equal(kept_closed_.begin(), kept_closed_.end(), first.closed);
+  auto same_closed = [&] {
+    return first.closed == nullptr ? !kept_closed_applied_
+                                   : kept_closed_applied_ && std::equal(kept_closed_.begin(), kept_closed_.end(), first.closed);
+  };
   bool refused = false;
   if (fill_kept_ && roomy_start && mark[start_] == 1 && kept_grid_ == &grid && kept_stamp_ == grid.stamp() &&
-      kept_clearance_ == clearance_ && same_closed) {
+      kept_clearance_ == clearance_ && same_closed()) {
     for (const int c : fill_)
       if (target[c] != 0) return true;
     // what the fill would have refused from this start: a cramped cell within the watch radius
@@ -375,19 +381,7 @@ bool CostMap::refuses_near_start(const MoveRules& rules, double watch_reach2, In
 
 void CostMap::search(const OccupancyGrid& grid, const PathCostConfig& config, const std::vector<std::uint8_t>& targets,
                      int need, double start_reach2, double watch_reach2) {
-  const int n = grid.geometry().size();
-  // reset only the cells the last search reached: on a big grid a search reaches a small part
-  if (cost_.size() != static_cast<std::size_t>(n)) {
-    cost_.assign(static_cast<std::size_t>(n), kUnreachable);
-    parent_.assign(static_cast<std::size_t>(n), -1);
-  } else {
-    for (const int c : reached_) {
-      cost_[static_cast<std::size_t>(c)] = kUnreachable;
-      parent_[static_cast<std::size_t>(c)] = -1;
-    }
-  }
-  reached_.clear();
-  settled_targets_.clear();
+  clear_costs(grid.geometry().size());
   bool refused = false;
   // raw pointers: the arrays keep their size during the search, and the compiler need not reload
   // them after every push into a bucket

@@ -97,6 +97,8 @@ class CostMap {
   /// sqrt(watch_reach2) cells of the start is refused, as a search of the region would find.
   template <class InRegion>
   bool refuses_near_start(const MoveRules& rules, double watch_reach2, InRegion&& in_region) const;
+  /// Every cell unreachable, no target settled, for a grid of `cells` cells.
+  void clear_costs(int cells);
   /// The exhaustive searches compute() skipped, run now that a reached cell's cost is wanted.
   void run_deferred();
   MoveRules move_rules(const OccupancyGrid& grid, double start_reach2, double watch_reach2) const;
