@@ -422,7 +422,9 @@ void CostMap::search(const OccupancyGrid& grid, const PathCostConfig& config, co
     std::sort(bucket.begin(), bucket.end());
     std::size_t i = 0;
     for (; i < bucket.size(); ++i) {
-      const auto [d, c] = bucket[i];
+      // named copies, not a structured binding: the move lambda below captures them
+      const double d = bucket[i].first;
+      const int c = bucket[i].second;
       if (need > 0 && target[c] != 0) {
         settled_targets_.push_back(c);
         if (static_cast<int>(settled_targets_.size()) >= need) {
