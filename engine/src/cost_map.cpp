@@ -82,6 +82,23 @@ struct CostMap::MoveRules {
       visit(m, k);
     }
   }
+
+  // calls visit(m, c, k) for each cramped, free, open cell m within sqrt(reach2) cells of the
+  // start and each neighbour c (inside the grid) from which move k leads to m, until visit
+  // returns true for that m: the moves from a roomy region into a cramped cell near the start
+  template <class Visit> void for_each_entry_near_start(double reach2, Visit&& visit) const {
+    const int r = static_cast<int>(std::floor(std::sqrt(reach2)));
+    for (int y = std::max(0, start_y - r); y <= std::min(height - 1, start_y + r); ++y)
+      for (int x = std::max(0, start_x - r); x <= std::min(width - 1, start_x + r); ++x) {
+        const int m = y * width + x;
+        if (cramped[m] == 0 || state[m] != kFreeCell || (closed && closed[m] != 0)) continue;
+        if (static_cast<double>((x - start_x) * (x - start_x) + (y - start_y) * (y - start_y)) > reach2) continue;
+        for (int k = 0; k < 8; ++k) {
+          const int cx = x - kMoveDx[static_cast<std::size_t>(k)], cy = y - kMoveDy[static_cast<std::size_t>(k)];
+          if (cx >= 0 && cy >= 0 && cx < width && cy < height && visit(m, cy * width + cx, k)) break;
+        }
+      }
+  }
 };
 
 void PathCostConfig::validate(Validator& check) const {
@@ -236,7 +253,7 @@ void CostMap::run_deferred() {
   const std::vector<std::uint8_t>* const closed = closed_;
   closed_ = deferred_closed_;
   search(*deferred_grid_, deferred_config_, {}, 0, -1.0, deferred_reach2_);
-  if (second_search_) search(*deferred_grid_, deferred_config_, {}, 0, deferred_reach2_, -1.0);
+  if (clearance_ > 0.0 && refused_near_start_) search(*deferred_grid_, deferred_config_, {}, 0, deferred_reach2_, -1.0);
   closed_ = closed;
 }
 
@@ -290,7 +307,7 @@ bool CostMap::reaches_a_target(const OccupancyGrid& grid, const std::vector<std:
       if (target[c] != 0) return true;
     // what the fill would have refused from this start: a cramped cell within the watch radius
     // next to a cell of the region (all roomy)
-    refused = refuses_near_start(first, reach2, [mark](int c) { return mark[c] == 1; });
+    first.for_each_entry_near_start(reach2, [&](int, int c, int) { return refused = refused || mark[c] == 1; });
   } else {
     // unmark the last fill's cells only (a fill reaches a small part of a big grid)
     for (const int c : fill_) mark[c] = 0;
@@ -321,32 +338,21 @@ bool CostMap::reaches_a_target(const OccupancyGrid& grid, const std::vector<std:
     if (kept_closed_applied_) kept_closed_.assign(first.closed, first.closed + n);
   }
   refused_near_start_ = refused;
-  second_search_ = clearance_ > 0.0 && refused;
-  if (!second_search_) return false;
+  if (clearance_ <= 0.0 || !refused) return false;
 
   // the second search reaches the first one's cells and what the moves it adds lead to: from a
   // roomy cell of them into a cramped one within the reach of the start, and on from there
   const MoveRules second = move_rules(grid, reach2, -1.0);
-  const int sx = start_ % w, sy = start_ / w;
-  const int r = static_cast<int>(std::floor(std::sqrt(reach2)));
-  for (int y = std::max(0, sy - r); y <= std::min(g.height - 1, sy + r); ++y)
-    for (int x = std::max(0, sx - r); x <= std::min(w - 1, sx + r); ++x) {
-      const int m = y * w + x;
-      if (mark[m] != 0 || second.cramped[m] == 0 || second.state[m] != kFreeCell || (second.closed && second.closed[m] != 0))
-        continue;
-      if (static_cast<double>((x - sx) * (x - sx) + (y - sy) * (y - sy)) > reach2) continue;
-      for (int k = 0; k < 8; ++k) {
-        // the move from c = m - offset[k] to m
-        const int cx = x - kMoveDx[static_cast<std::size_t>(k)], cy = y - kMoveDy[static_cast<std::size_t>(k)];
-        if (cx < 0 || cy < 0 || cx >= w || cy >= g.height) continue;
-        const int c = cy * w + cx;
-        if (mark[c] != 1 || second.cramped[c] != 0) continue;
-        if (k >= 4 && second.state[cy * w + x] != kFreeCell && second.state[y * w + cx] != kFreeCell) continue;
-        mark[m] = 2;
-        extension_.push_back(m);
-        break;
-      }
-    }
+  second.for_each_entry_near_start(reach2, [&](int m, int c, int k) {
+    if (mark[m] != 0) return true;
+    if (mark[c] != 1 || second.cramped[c] != 0) return false;
+    // no corner cutting: the cells beside the diagonal move from c to m
+    const int mx = m % w, my = m / w, cx = c % w, cy = c / w;
+    if (k >= 4 && second.state[cy * w + mx] != kFreeCell && second.state[my * w + cx] != kFreeCell) return false;
+    mark[m] = 2;
+    extension_.push_back(m);
+    return true;
+  });
   bool ignored = false;
   for (std::size_t i = 0; i < extension_.size(); ++i) {
     const int c = extension_[i];
@@ -359,23 +365,6 @@ bool CostMap::reaches_a_target(const OccupancyGrid& grid, const std::vector<std:
         },
         ignored);
   }
-  return false;
-}
-
-template <class InRegion>
-bool CostMap::refuses_near_start(const MoveRules& rules, double watch_reach2, InRegion&& in_region) const {
-  const int w = rules.width, h = rules.height, sx = rules.start_x, sy = rules.start_y;
-  const int r = static_cast<int>(std::floor(std::sqrt(watch_reach2)));
-  for (int y = std::max(0, sy - r); y <= std::min(h - 1, sy + r); ++y)
-    for (int x = std::max(0, sx - r); x <= std::min(w - 1, sx + r); ++x) {
-      const int m = y * w + x;
-      if (rules.cramped[m] == 0 || rules.state[m] != kFreeCell || (rules.closed && rules.closed[m] != 0)) continue;
-      if (static_cast<double>((x - sx) * (x - sx) + (y - sy) * (y - sy)) > watch_reach2) continue;
-      for (int k = 0; k < 8; ++k) {
-        const int cx = x - kMoveDx[static_cast<std::size_t>(k)], cy = y - kMoveDy[static_cast<std::size_t>(k)];
-        if (cx >= 0 && cy >= 0 && cx < w && cy < h && in_region(cy * w + cx)) return true;
-      }
-    }
   return false;
 }
 

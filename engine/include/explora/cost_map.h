@@ -91,12 +91,8 @@ class CostMap {
   /// Whether a flood fill from start_ with the moves of compute()'s searches (the second one
   /// where the first would run it, reach2 its radius squared) meets a marked target. Where it
   /// does not, mark_ is set on exactly the cells the last search would reach, and
-  /// refused_near_start_ and second_search_ are what compute()'s searches would decide.
+  /// refused_near_start_ is what compute()'s first search would set.
   bool reaches_a_target(const OccupancyGrid& grid, const std::vector<std::uint8_t>& targets, double reach2);
-  /// Whether a move from a cell of a region (in_region(c), all roomy) into a cramped cell within
-  /// sqrt(watch_reach2) cells of the start is refused, as a search of the region would find.
-  template <class InRegion>
-  bool refuses_near_start(const MoveRules& rules, double watch_reach2, InRegion&& in_region) const;
   /// Every cell unreachable, no target settled, for a grid of `cells` cells.
   void clear_costs(int cells);
   /// The exhaustive searches compute() skipped, run now that a reached cell's cost is wanted.
@@ -129,7 +125,6 @@ class CostMap {
   bool kept_closed_applied_ = false;
   std::vector<std::uint8_t> kept_closed_;
   bool deferred_ = false;
-  bool second_search_ = false;
   const OccupancyGrid* deferred_grid_ = nullptr;
   const std::vector<std::uint8_t>* deferred_closed_ = nullptr;
   std::uint64_t deferred_stamp_ = 0;
