@@ -71,7 +71,7 @@ TEST_P(TrialGolden, RecordsTheSameBitsInEveryBuild) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Small, TrialGolden,
-                         ::testing::Values(Golden{"none", "4575bec9aafb2c3a"}, Golden{"ekf", "c38069eb41518e13"}),
+                         ::testing::Values(Golden{"none", "37b9cd5a3ce6dd3f"}, Golden{"ekf", "b97f65ce8ab68ddf"}),
                          [](const auto& info) { return std::string(info.param.slam); });
 
 }  // namespace

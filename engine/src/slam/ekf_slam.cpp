@@ -17,7 +17,11 @@ void EkfConfig::validate(Validator& check) const {
   check.ge("confirm_after", confirm_after, 1);
   check.ge("max_landmarks", max_landmarks, 1);
   check.one_of("measurement_space", measurement_space, {"pixel", "point"});
+  check.in_range("update_iterations", update_iterations, 1, 50);
   check.ge("new_landmark_max_depth", new_landmark_max_depth, 0.0);
+  // the OC-EKF's motion and augmentation Jacobians are the first estimates'
+  check.require(!observability_constrained || first_estimate_jacobians, "observability_constrained", "true",
+                "needs first_estimate_jacobians=true");
 }
 
 JointEkfOptions ekf_options(const EkfConfig& config) {
@@ -34,6 +38,8 @@ JointEkfOptions ekf_options(const EkfConfig& config) {
   o.max_landmarks = config.max_landmarks;
   o.joseph = config.joseph;
   o.first_estimate_jacobians = config.first_estimate_jacobians;
+  o.observability_constrained = config.observability_constrained;
+  o.update_iterations = config.update_iterations;
   if (config.new_landmark_max_depth > 0.0) o.max_new_depth = config.new_landmark_max_depth;
   return o;
 }

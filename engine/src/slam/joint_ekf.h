@@ -40,6 +40,15 @@ struct JointEkfOptions {
   // its first estimate and each robot's at its propagated pose, so that the filter gains no
   // information along the unobservable directions (global position and heading)
   bool first_estimate_jacobians = false;
+  // observability-constrained measurement Jacobians (Huang, Mourikis and Roumeliotis 2010): those
+  // of the current estimate, moved to the nearest (Frobenius) that annihilates the unobservable
+  // directions of the first estimates; the motion and augmentation Jacobians stay the first
+  // estimates' (needs first_estimate_jacobians)
+  bool observability_constrained = false;
+  // Gauss-Newton iterations of each batch update (the iterated EKF, Bell and Cathey 1993): h and
+  // the projection's Jacobian re-evaluated at the posterior, so that a wide prior (a loop closure)
+  // is not linearised at a mean far from the truth; 1 = the plain EKF
+  int update_iterations = 1;
   double descriptor_threshold = 0.5;      // appearance: descriptor distance below which a landmark may match
   NearestBy nearest_by = NearestBy::kDescriptor;  // appearance: among the candidates, the nearest by this
   // observations measured deeper than this start no landmark: a single far stereo point is too
@@ -150,16 +159,34 @@ template <class Model> class JointEkf {
   // the prediction of landmark j from the robot's current pose, with Jacobians at the
   // linearisation point the options choose
   typename Model::Prediction predict_landmark(int robot, const Eigen::Vector3d& xr, int j) const {
+    return predict_landmark_at(robot, xr, landmark(j), j);
+  }
+  // the same with landmark j at m (an iterate of the update)
+  typename Model::Prediction predict_landmark_at(int robot, const Eigen::Vector3d& xr, const LandmarkVector& m,
+                                                 int j) const {
+    if (options_.observability_constrained)
+      return observability_constrained(model_.predict(xr, m), propagated_[robot], landmarks_[j].first);
     if (options_.first_estimate_jacobians)
-      return model_.predict_linearised(xr, landmark(j), propagated_[robot], landmarks_[j].first);
-    return model_.predict(xr, landmark(j));
+      return model_.predict_linearised(xr, m, propagated_[robot], landmarks_[j].first);
+    return model_.predict(xr, m);
   }
   // squared Mahalanobis distance of observation i against landmark j, or +inf when it cannot pass
   // `bound` (a cheap trace bound skips most far landmarks)
   void individual_distances(int robot, const std::vector<Observation>& obs, double bound, Eigen::MatrixXd& d2) const;
   double joint_distance(int robot, const std::vector<Observation>& obs, const std::vector<int>& hypothesis) const;
   void joint_innovation(int robot, const std::vector<Observation>& obs, const std::vector<Pairing>& pairs,
-                        Eigen::VectorXd& nu, Eigen::MatrixXd& s, Eigen::MatrixXd* b) const;
+                        Eigen::VectorXd& nu, Eigen::MatrixXd& s, Eigen::MatrixXd* b,
+                        std::vector<typename Model::Prediction>* preds_out = nullptr) const;
+  // B = P H^T (from the robot and the landmark columns only) and S = H B + R of the pairs' predictions
+  void innovation_covariance(int robot, const std::vector<Observation>& obs, const std::vector<Pairing>& pairs,
+                             const std::vector<typename Model::Prediction>& preds, Eigen::MatrixXd& s,
+                             Eigen::MatrixXd& b) const;
+  // the iterated update's relinearisation: from the gain and innovation of the last linearisation,
+  // the next iterate of the robot and the paired landmarks, and at it the predictions, the
+  // innovation z - h(x_i) - H_i (x_0 - x_i), S and B; false when it has converged or cannot go on
+  bool relinearise(int robot, const std::vector<Observation>& obs, const std::vector<Pairing>& pairs,
+                   const Eigen::Vector3d& xr0, const std::vector<LandmarkVector>& m0, Eigen::Vector3d& xr,
+                   std::vector<LandmarkVector>& m, Eigen::VectorXd& nu, Eigen::MatrixXd& s);
   EkfUpdateStats batch_update(int robot, const std::vector<Observation>& obs, const std::vector<Pairing>& pairs);
   void add_landmark(int robot, const Observation& obs);
   // reads of the symmetric P from its lower triangle: a small block anywhere, and whole columns
@@ -289,33 +316,25 @@ void JointEkf<Model>::individual_distances(int robot, const std::vector<Observat
 
 template <class Model>
 void JointEkf<Model>::joint_innovation(int robot, const std::vector<Observation>& obs, const std::vector<Pairing>& pairs,
-                                       Eigen::VectorXd& nu, Eigen::MatrixXd& s, Eigen::MatrixXd* b) const {
+                                       Eigen::VectorXd& nu, Eigen::MatrixXd& s, Eigen::MatrixXd* b,
+                                       std::vector<typename Model::Prediction>* preds_out) const {
   const int q = static_cast<int>(pairs.size()), r = 3 * robot;
   const Eigen::Vector3d xr = pose_vector(robot);
   nu.resize(kK * q);
-  s.resize(kK * q, kK * q);
-  std::vector<typename Model::Prediction> preds;
+  std::vector<typename Model::Prediction> own;
+  std::vector<typename Model::Prediction>& preds = preds_out ? *preds_out : own;
+  preds.clear();
   preds.reserve(q);
   for (int a = 0; a < q; ++a) {
     preds.push_back(predict_landmark(robot, xr, pairs[a].landmark));
     nu.template segment<kK>(kK * a) = model_.innovation(model_.measurement(obs[pairs[a].observation]), preds[a].h);
   }
   if (b) {
-    // B = P H^T from the robot and the landmark columns only
-    b->resize(n_, kK * q);
-    const Eigen::MatrixXd robot_columns = symmetric_columns(r, 3);
-    for (int a = 0; a < q; ++a) {
-      const int l = landmark_row(pairs[a].landmark);
-      b->middleCols(kK * a, kK).noalias() = robot_columns * preds[a].h_r.transpose();
-      b->middleCols(kK * a, kK).noalias() += symmetric_columns(l, kD) * preds[a].h_m.transpose();
-    }
-    for (int a = 0; a < q; ++a) {
-      const int l = landmark_row(pairs[a].landmark);
-      for (int c = 0; c < q; ++c)
-        s.template block<kK, kK>(kK * a, kK * c) = preds[a].h_r * b->template block<3, kK>(r, kK * c) +
-                                                   preds[a].h_m * b->template block<kD, kK>(l, kK * c);
-    }
-  } else {
+    innovation_covariance(robot, obs, pairs, preds, s, *b);
+    return;
+  }
+  s.resize(kK * q, kK * q);
+  {
     // only the blocks of P between this robot and the paired landmarks (for JCBB)
     for (int a = 0; a < q; ++a) {
       const int la = landmark_row(pairs[a].landmark);
@@ -332,6 +351,68 @@ void JointEkf<Model>::joint_innovation(int robot, const std::vector<Observation>
     }
   }
   for (int a = 0; a < q; ++a) s.template block<kK, kK>(kK * a, kK * a) += model_.covariance(obs[pairs[a].observation]);
+}
+
+template <class Model>
+void JointEkf<Model>::innovation_covariance(int robot, const std::vector<Observation>& obs,
+                                            const std::vector<Pairing>& pairs,
+                                            const std::vector<typename Model::Prediction>& preds, Eigen::MatrixXd& s,
+                                            Eigen::MatrixXd& b) const {
+  const int q = static_cast<int>(pairs.size()), r = 3 * robot;
+  s.resize(kK * q, kK * q);
+  b.resize(n_, kK * q);
+  const Eigen::MatrixXd robot_columns = symmetric_columns(r, 3);
+  for (int a = 0; a < q; ++a) {
+    const int l = landmark_row(pairs[a].landmark);
+    b.middleCols(kK * a, kK).noalias() = robot_columns * preds[a].h_r.transpose();
+    b.middleCols(kK * a, kK).noalias() += symmetric_columns(l, kD) * preds[a].h_m.transpose();
+  }
+  for (int a = 0; a < q; ++a) {
+    const int l = landmark_row(pairs[a].landmark);
+    for (int c = 0; c < q; ++c)
+      s.template block<kK, kK>(kK * a, kK * c) = preds[a].h_r * b.template block<3, kK>(r, kK * c) +
+                                                 preds[a].h_m * b.template block<kD, kK>(l, kK * c);
+  }
+  for (int a = 0; a < q; ++a) s.template block<kK, kK>(kK * a, kK * a) += model_.covariance(obs[pairs[a].observation]);
+}
+
+template <class Model>
+bool JointEkf<Model>::relinearise(int robot, const std::vector<Observation>& obs, const std::vector<Pairing>& pairs,
+                                  const Eigen::Vector3d& xr0, const std::vector<LandmarkVector>& m0,
+                                  Eigen::Vector3d& xr, std::vector<LandmarkVector>& m, Eigen::VectorXd& nu,
+                                  Eigen::MatrixXd& s) {
+  const int q = static_cast<int>(pairs.size()), r = 3 * robot;
+  // x_(i+1) = x_0 + K_i nu_i on the rows the linearisation reads
+  Eigen::Vector3d xr_next = xr0 + k_.template middleRows<3>(r) * nu;
+  xr_next.z() = wrap_angle(xr_next.z());
+  std::vector<LandmarkVector> m_next(q);
+  double change = std::abs(wrap_angle(xr_next.z() - xr.z())) + (xr_next.template head<2>() - xr.template head<2>()).norm();
+  for (int a = 0; a < q; ++a) {
+    m_next[a] = m0[a] + k_.template middleRows<kD>(landmark_row(pairs[a].landmark)) * nu;
+    change = std::max(change, (m_next[a] - m[a]).norm());
+  }
+  // converged: a millimetre (or a milliradian) changes no Jacobian that matters
+  if (change < 1e-3) return false;
+  std::vector<typename Model::Prediction> preds;
+  preds.reserve(q);
+  Eigen::VectorXd nu_next(kK * q);
+  Eigen::Vector3d dr = xr0 - xr_next;
+  dr.z() = wrap_angle(dr.z());
+  for (int a = 0; a < q; ++a) {
+    preds.push_back(predict_landmark_at(robot, xr_next, m_next[a], pairs[a].landmark));
+    if (!preds.back().valid) return false;
+    nu_next.template segment<kK>(kK * a) =
+        model_.innovation(model_.measurement(obs[pairs[a].observation]), preds[a].h) -
+        (preds[a].h_r * dr + preds[a].h_m * (m0[a] - m_next[a]));
+  }
+  innovation_covariance(robot, obs, pairs, preds, s, b_);
+  const Eigen::LLT<Eigen::MatrixXd> llt(s);
+  if (llt.info() != Eigen::Success) return false;
+  k_ = llt.solve(b_.transpose()).transpose();
+  xr = xr_next;
+  m.swap(m_next);
+  nu.swap(nu_next);
+  return true;
 }
 
 template <class Model>
@@ -456,12 +537,26 @@ EkfUpdateStats JointEkf<Model>::batch_update(int robot, const std::vector<Observ
   Eigen::VectorXd nu;
   Eigen::MatrixXd s;
   joint_innovation(robot, obs, pairs, nu, s, &b_);
-  const Eigen::LLT<Eigen::MatrixXd> llt(s);
+  Eigen::LLT<Eigen::MatrixXd> llt(s);
   // K = B S^-1
   k_ = llt.solve(b_.transpose()).transpose();
   stats.matched = static_cast<int>(pairs.size());
-  stats.nis = nu.dot(llt.solve(nu));
+  stats.nis = nu.dot(llt.solve(nu));  // of the prior's linearisation, as the gates see it
   stats.nis_dof = static_cast<int>(nu.size());
+  if (options_.update_iterations > 1) {
+    const Eigen::Vector3d xr0 = pose_vector(robot);
+    std::vector<LandmarkVector> m0;
+    for (const auto& p : pairs) m0.push_back(landmark(p.landmark));
+    Eigen::Vector3d xr = xr0;
+    std::vector<LandmarkVector> m = m0;
+    bool relinearised = false;
+    for (int i = 1; i < options_.update_iterations; ++i) {
+      if (!relinearise(robot, obs, pairs, xr0, m0, xr, m, nu, s)) break;
+      relinearised = true;
+    }
+    // the covariance update below needs the factor of the last S
+    if (relinearised) llt.compute(s);
+  }
   x_.head(n_).noalias() += k_ * nu;
   for (int r = 0; r < robots_; ++r) x_[3 * r + 2] = wrap_angle(x_[3 * r + 2]);
   // Joseph form expanded with S = H P H^T + R, valid for any gain:

@@ -6,6 +6,7 @@
 // is a template over the model, so both models share every line of the filter code.
 #pragma once
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <string>
 
@@ -134,5 +135,25 @@ struct RangeBearingModel {
     return out;
   }
 };
+
+/// The observability-constrained Jacobians (Huang, Mourikis and Roumeliotis 2010) of a robot-landmark
+/// prediction of either model: [H_r H_m] moved to the nearest matrix (Frobenius norm) that
+/// annihilates the unobservable directions of planar SLAM at the linearisation point (pose_lin,
+/// m_lin): the two global translations and the rotation about the vertical,
+/// H* = H - H N (N^T N)^-1 N^T. h is left alone.
+template <class Prediction, class LandmarkVector>
+Prediction observability_constrained(Prediction pred, const Eigen::Vector3d& pose_lin, const LandmarkVector& m_lin) {
+  constexpr int k = decltype(pred.h_m)::RowsAtCompileTime, d = decltype(pred.h_m)::ColsAtCompileTime;
+  Eigen::Matrix<double, 3 + d, 3> n = Eigen::Matrix<double, 3 + d, 3>::Zero();
+  n.template block<3, 3>(0, 0) << 1.0, 0.0, -pose_lin.y(), 0.0, 1.0, pose_lin.x(), 0.0, 0.0, 1.0;
+  n.template block<2, 3>(3, 0) << 1.0, 0.0, -m_lin.y(), 0.0, 1.0, m_lin.x();
+  Eigen::Matrix<double, k, 3 + d> h;
+  h << pred.h_r, pred.h_m;
+  const Eigen::Matrix3d gram = n.transpose() * n;
+  h -= (h * n) * gram.ldlt().solve(n.transpose());
+  pred.h_r = h.template leftCols<3>();
+  pred.h_m = h.template rightCols<d>();
+  return pred;
+}
 
 }  // namespace explora

@@ -181,6 +181,56 @@ TEST(EkfSlam, AveragePoseNeesInsideChiSquareBounds) {
   EXPECT_LT(nees_mid, hi);
 }
 
+// The iterated update is Gauss-Newton on the MAP cost of one update,
+//   J(x) = (x - x0)^T P0^-1 (x - x0) + (z - h(x))^T R^-1 (z - h(x)),
+// so with the plain Jacobians its mean is where J's gradient vanishes; the plain EKF's one step is
+// not, when the prior is wide and the stereo projection bends over it (a loop closure).
+TEST(EkfSlam, IteratedUpdateReachesTheMapEstimateOfAWidePrior) {
+  OdometryConfig noise;
+  noise.alpha1 = 0.0;
+  noise.alpha2 = 0.05;
+  noise.alpha3 = 0.4;
+  noise.alpha4 = 0.0;
+  const CameraConfig camera;
+  const StereoModel model(StereoModel::Space::kPixel, camera);
+  const Eigen::Vector3d landmark(3.0, 0.4, 1.0);
+  const auto observation = [&](const Eigen::Vector3d& from, const Eigen::Vector3d& offset_px) {
+    StereoObservation o;
+    o.landmark_id = 7;
+    o.pixel = model.predict(from, landmark).h + offset_px;
+    o.point = stereo_back_project(o.pixel, camera) + Eigen::Vector3d(camera.offset_x, camera.offset_y, camera.offset_z);
+    return o;
+  };
+  const auto map_gradient_norm = [&](int iterations) {
+    JointEkfOptions options{Association::kKnown, 0.99, 0.9999, 1, 10, true};
+    options.update_iterations = iterations;
+    JointEkf<StereoModel> ekf(options, model);
+    ekf.initialize({Pose2{0, 0, 0}});
+    ekf.predict(0, OdometryIncrement{0.0, 0.5, 0.0}, noise);
+    ekf.update(0, {observation(Eigen::Vector3d(0.5, 0, 0), Eigen::Vector3d(0.5, -0.3, 0.4))});
+    // a long drive: the pose's prior is wide (0.6 m along the heading), then the landmark again,
+    // measured from a true pose 0.5 m short of the estimate
+    ekf.predict(0, OdometryIncrement{0.0, 1.5, 0.0}, noise);
+    const Eigen::VectorXd x0 = ekf.mean();
+    const Eigen::MatrixXd p0 = ekf.covariance();
+    const StereoObservation z = observation(Eigen::Vector3d(1.5, 0.05, 0.02), Eigen::Vector3d(0.3, 0.2, -0.2));
+    const EkfUpdateStats stats = ekf.update(0, {z});
+    EXPECT_EQ(stats.matched, 1);
+    const Eigen::VectorXd x = ekf.mean();
+    const auto pred = model.predict(x.head<3>(), x.tail<3>());
+    Eigen::Matrix<double, 3, 6> h;
+    h << pred.h_r, pred.h_m;
+    Eigen::VectorXd dx = x - x0;
+    dx[2] = wrap_angle(dx[2]);
+    const Eigen::VectorXd gradient =
+        p0.ldlt().solve(dx) - h.transpose() * model.pixel_covariance.ldlt().solve(z.pixel - pred.h);
+    return gradient.norm();
+  };
+  const double plain = map_gradient_norm(1), iterated = map_gradient_norm(20);
+  EXPECT_GT(plain, 1.0);
+  EXPECT_LT(iterated, 0.02 * plain) << "plain EKF " << plain;
+}
+
 TEST(EkfSlam, CovarianceStaysSymmetricPositiveSemidefinite) {
   const LoopSim sim;
   // two robots on the same circle, half a turn apart, with nearest-neighbour association

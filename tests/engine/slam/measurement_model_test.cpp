@@ -120,6 +120,38 @@ TEST(StereoModel, LinearisedPredictionKeepsTheProjectionAtTheEstimate) {
   EXPECT_LT((c.h_r - lin.h_r).norm() + (c.h_m - lin.h_m).norm(), 1e-12);
 }
 
+TEST(ObservabilityConstrained, NearestJacobiansThatAnnihilateTheFirstEstimatesUnobservableDirections) {
+  const Eigen::Vector3d m(3.1, 1.4, 0.9), first(3.3, 1.2, 0.9), lin_pose(1.1, -0.6, 0.85);
+  // the unobservable directions at the linearisation point: x and y translations, rotation about z
+  Eigen::Matrix<double, 6, 3> n;
+  n << 1, 0, -lin_pose.y(), 0, 1, lin_pose.x(), 0, 0, 1, 1, 0, -first.y(), 0, 1, first.x(), 0, 0, 0;
+  const auto plain = kPixel.predict(kPose, m);
+  const auto oc = observability_constrained(plain, lin_pose, first);
+  Eigen::Matrix<double, 3, 6> h, h_oc, h_fej;
+  h << plain.h_r, plain.h_m;
+  h_oc << oc.h_r, oc.h_m;
+  EXPECT_LT((h_oc * n).norm(), 1e-9);
+  EXPECT_GT((h * n).norm(), 1.0);  // the plain Jacobians do not: the estimate moved off the first
+  EXPECT_LT((oc.h - plain.h).norm(), 1e-12);
+  // nearer the plain Jacobians than the first-estimate ones, which annihilate the same directions
+  const auto fej = kPixel.predict_linearised(kPose, m, lin_pose, first);
+  h_fej << fej.h_r, fej.h_m;
+  EXPECT_LT((h_fej * n).norm(), 1e-9);
+  EXPECT_LT((h_oc - h).norm(), (h_fej - h).norm());
+  // at its own linearisation point the plain prediction is already constrained
+  const auto same = observability_constrained(plain, kPose, m);
+  EXPECT_LT((same.h_r - plain.h_r).norm() + (same.h_m - plain.h_m).norm(), 1e-9);
+
+  // the 2D range-bearing model the same way
+  const Eigen::Vector2d m2(3.1, 1.4), first2(3.3, 1.2);
+  const auto rb = observability_constrained(RangeBearingModel::predict(kPose, m2), lin_pose, first2);
+  Eigen::Matrix<double, 5, 3> n2;
+  n2 << 1, 0, -lin_pose.y(), 0, 1, lin_pose.x(), 0, 0, 1, 1, 0, -first2.y(), 0, 1, first2.x();
+  Eigen::Matrix<double, 2, 5> h2;
+  h2 << rb.h_r, rb.h_m;
+  EXPECT_LT((h2 * n2).norm(), 1e-9);
+}
+
 TEST(RangeBearingModel, JacobiansMatchNumericalDifferentiation) {
   const Eigen::Vector2d m(3.1, 1.4);
   const auto p = RangeBearingModel::predict(kPose, m);

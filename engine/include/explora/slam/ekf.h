@@ -22,6 +22,8 @@ struct EkfConfig {
   bool joseph = true;                    // Joseph-form covariance update; typically true
   std::string measurement_space = "pixel";  // pixel (column, row, disparity) | point (back-projected 3D point); typically pixel
   bool first_estimate_jacobians = true;  // Jacobians at each landmark's first estimate (FEJ-EKF); typically true
+  bool observability_constrained = false; // measurement Jacobians at the estimate, constrained to FEJ's nullspace (OC-EKF); typically false
+  int update_iterations = 1;             // count, Gauss-Newton iterations of each update (iterated EKF; 1 = plain); typically 1
   double new_landmark_max_depth = 3.0;   // m, observations measured deeper start no landmark (0 = no limit); typically 3
 
   template <class V> void visit(V& v) {
@@ -39,6 +41,11 @@ struct EkfConfig {
             "filter the stereo pixels (pixel) or the back-projected 3D point (point, the original tool's)");
     v.field("first_estimate_jacobians", first_estimate_jacobians, "",
             "Jacobians at each landmark's first estimate and each robot's propagated pose (FEJ-EKF)");
+    v.field("observability_constrained", observability_constrained, "",
+            "measurement Jacobians at the current estimate, projected to annihilate the unobservable directions "
+            "of the first estimates (OC-EKF; needs first_estimate_jacobians)");
+    v.field("update_iterations", update_iterations, "count",
+            "Gauss-Newton iterations of each update, h and the projection relinearised at the posterior (1 = the plain EKF)");
     v.field("new_landmark_max_depth", new_landmark_max_depth, "m",
             "observations measured deeper than this start no landmark (0 = no limit)");
   }
