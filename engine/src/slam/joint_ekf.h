@@ -175,8 +175,7 @@ template <class Model> class JointEkf {
   void individual_distances(int robot, const std::vector<Observation>& obs, double bound, Eigen::MatrixXd& d2) const;
   double joint_distance(int robot, const std::vector<Observation>& obs, const std::vector<int>& hypothesis) const;
   void joint_innovation(int robot, const std::vector<Observation>& obs, const std::vector<Pairing>& pairs,
-                        Eigen::VectorXd& nu, Eigen::MatrixXd& s, Eigen::MatrixXd* b,
-                        std::vector<typename Model::Prediction>* preds_out = nullptr) const;
+                        Eigen::VectorXd& nu, Eigen::MatrixXd& s, Eigen::MatrixXd* b) const;
   // B = P H^T (from the robot and the landmark columns only) and S = H B + R of the pairs' predictions
   void innovation_covariance(int robot, const std::vector<Observation>& obs, const std::vector<Pairing>& pairs,
                              const std::vector<typename Model::Prediction>& preds, Eigen::MatrixXd& s,
@@ -316,14 +315,11 @@ void JointEkf<Model>::individual_distances(int robot, const std::vector<Observat
 
 template <class Model>
 void JointEkf<Model>::joint_innovation(int robot, const std::vector<Observation>& obs, const std::vector<Pairing>& pairs,
-                                       Eigen::VectorXd& nu, Eigen::MatrixXd& s, Eigen::MatrixXd* b,
-                                       std::vector<typename Model::Prediction>* preds_out) const {
+                                       Eigen::VectorXd& nu, Eigen::MatrixXd& s, Eigen::MatrixXd* b) const {
   const int q = static_cast<int>(pairs.size()), r = 3 * robot;
   const Eigen::Vector3d xr = pose_vector(robot);
   nu.resize(kK * q);
-  std::vector<typename Model::Prediction> own;
-  std::vector<typename Model::Prediction>& preds = preds_out ? *preds_out : own;
-  preds.clear();
+  std::vector<typename Model::Prediction> preds;
   preds.reserve(q);
   for (int a = 0; a < q; ++a) {
     preds.push_back(predict_landmark(robot, xr, pairs[a].landmark));
@@ -333,21 +329,19 @@ void JointEkf<Model>::joint_innovation(int robot, const std::vector<Observation>
     innovation_covariance(robot, obs, pairs, preds, s, *b);
     return;
   }
+  // only the blocks of P between this robot and the paired landmarks (for JCBB)
   s.resize(kK * q, kK * q);
-  {
-    // only the blocks of P between this robot and the paired landmarks (for JCBB)
-    for (int a = 0; a < q; ++a) {
-      const int la = landmark_row(pairs[a].landmark);
-      for (int c = 0; c < q; ++c) {
-        const int lc = landmark_row(pairs[c].landmark);
-        const auto& pa = preds[a];
-        const auto& pc = preds[c];
-        s.template block<kK, kK>(kK * a, kK * c) =
-            pa.h_r * symmetric_block<3, 3>(r, r) * pc.h_r.transpose() +
-            pa.h_r * symmetric_block<3, kD>(r, lc) * pc.h_m.transpose() +
-            pa.h_m * symmetric_block<kD, 3>(la, r) * pc.h_r.transpose() +
-            pa.h_m * symmetric_block<kD, kD>(la, lc) * pc.h_m.transpose();
-      }
+  for (int a = 0; a < q; ++a) {
+    const int la = landmark_row(pairs[a].landmark);
+    for (int c = 0; c < q; ++c) {
+      const int lc = landmark_row(pairs[c].landmark);
+      const auto& pa = preds[a];
+      const auto& pc = preds[c];
+      s.template block<kK, kK>(kK * a, kK * c) =
+          pa.h_r * symmetric_block<3, 3>(r, r) * pc.h_r.transpose() +
+          pa.h_r * symmetric_block<3, kD>(r, lc) * pc.h_m.transpose() +
+          pa.h_m * symmetric_block<kD, 3>(la, r) * pc.h_r.transpose() +
+          pa.h_m * symmetric_block<kD, kD>(la, lc) * pc.h_m.transpose();
     }
   }
   for (int a = 0; a < q; ++a) s.template block<kK, kK>(kK * a, kK * a) += model_.covariance(obs[pairs[a].observation]);
@@ -405,10 +399,14 @@ bool JointEkf<Model>::relinearise(int robot, const std::vector<Observation>& obs
         model_.innovation(model_.measurement(obs[pairs[a].observation]), preds[a].h) -
         (preds[a].h_r * dr + preds[a].h_m * (m0[a] - m_next[a]));
   }
-  innovation_covariance(robot, obs, pairs, preds, s, b_);
-  const Eigen::LLT<Eigen::MatrixXd> llt(s);
+  // nothing of the last linearisation changes unless this one can be used
+  Eigen::MatrixXd s_next, b_next;
+  innovation_covariance(robot, obs, pairs, preds, s_next, b_next);
+  const Eigen::LLT<Eigen::MatrixXd> llt(s_next);
   if (llt.info() != Eigen::Success) return false;
-  k_ = llt.solve(b_.transpose()).transpose();
+  k_ = llt.solve(b_next.transpose()).transpose();
+  b_.swap(b_next);
+  s.swap(s_next);
   xr = xr_next;
   m.swap(m_next);
   nu.swap(nu_next);
