@@ -64,12 +64,18 @@ TEST(EkfSlam, PredictionPropagatesWithTheMotionJacobians) {
   EXPECT_LT((ekf.pose_covariance(0) - (fv * p2 * fv.transpose() + gv * m * gv.transpose())).norm(), 1e-9);
 }
 
-TEST(EkfSlam, OneLandmarkUpdateMatchesHandComputation) {
+// odometry noise with the four alphas of reference 1.3 (std-linear)
+OdometryConfig odometry_noise(double alpha1, double alpha2, double alpha3, double alpha4) {
   OdometryConfig noise;
-  noise.alpha1 = 0.0;
-  noise.alpha2 = 0.1;
-  noise.alpha3 = 0.2;
-  noise.alpha4 = 0.0;
+  noise.alpha1 = alpha1;
+  noise.alpha2 = alpha2;
+  noise.alpha3 = alpha3;
+  noise.alpha4 = alpha4;
+  return noise;
+}
+
+TEST(EkfSlam, OneLandmarkUpdateMatchesHandComputation) {
+  const OdometryConfig noise = odometry_noise(0.0, 0.1, 0.2, 0.0);
   JointEkf<StereoModel> ekf(JointEkfOptions{Association::kKnown, 0.99, 0.9999, 1, 10, true});
   ekf.initialize({Pose2{0, 0, 0}});
   // 1 m straight ahead: sd = (0.1, 0.2, 0.1), G = [0 1 0; 1 0 0; 1 0 1], so P_rr = G Q G^T
@@ -186,11 +192,7 @@ TEST(EkfSlam, AveragePoseNeesInsideChiSquareBounds) {
 // so with the plain Jacobians its mean is where J's gradient vanishes; the plain EKF's one step is
 // not, when the prior is wide and the stereo projection bends over it (a loop closure).
 TEST(EkfSlam, IteratedUpdateReachesTheMapEstimateOfAWidePrior) {
-  OdometryConfig noise;
-  noise.alpha1 = 0.0;
-  noise.alpha2 = 0.05;
-  noise.alpha3 = 0.4;
-  noise.alpha4 = 0.0;
+  const OdometryConfig noise = odometry_noise(0.0, 0.05, 0.4, 0.0);
   const CameraConfig camera;
   const StereoModel model(StereoModel::Space::kPixel, camera);
   const Eigen::Vector3d landmark(3.0, 0.4, 1.0);
