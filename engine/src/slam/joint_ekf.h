@@ -182,10 +182,12 @@ template <class Model> class JointEkf {
                              Eigen::MatrixXd& b) const;
   // the iterated update's relinearisation: from the gain and innovation of the last linearisation,
   // the next iterate of the robot and the paired landmarks, and at it the predictions, the
-  // innovation z - h(x_i) - H_i (x_0 - x_i), S and B; false when it has converged or cannot go on
+  // innovation z - h(x_i) - H_i (x_0 - x_i), S, its factor and B; false (nothing changed) when it
+  // has converged or cannot go on
   bool relinearise(int robot, const std::vector<Observation>& obs, const std::vector<Pairing>& pairs,
                    const Eigen::Vector3d& xr0, const std::vector<LandmarkVector>& m0, Eigen::Vector3d& xr,
-                   std::vector<LandmarkVector>& m, Eigen::VectorXd& nu, Eigen::MatrixXd& s);
+                   std::vector<LandmarkVector>& m, Eigen::VectorXd& nu, Eigen::MatrixXd& s,
+                   Eigen::LLT<Eigen::MatrixXd>& llt);
   EkfUpdateStats batch_update(int robot, const std::vector<Observation>& obs, const std::vector<Pairing>& pairs);
   void add_landmark(int robot, const Observation& obs);
   // reads of the symmetric P from its lower triangle: a small block anywhere, and whole columns
@@ -374,7 +376,7 @@ template <class Model>
 bool JointEkf<Model>::relinearise(int robot, const std::vector<Observation>& obs, const std::vector<Pairing>& pairs,
                                   const Eigen::Vector3d& xr0, const std::vector<LandmarkVector>& m0,
                                   Eigen::Vector3d& xr, std::vector<LandmarkVector>& m, Eigen::VectorXd& nu,
-                                  Eigen::MatrixXd& s) {
+                                  Eigen::MatrixXd& s, Eigen::LLT<Eigen::MatrixXd>& llt) {
   const int q = static_cast<int>(pairs.size()), r = 3 * robot;
   // x_(i+1) = x_0 + K_i nu_i on the rows the linearisation reads
   Eigen::Vector3d xr_next = xr0 + k_.template middleRows<3>(r) * nu;
@@ -402,9 +404,10 @@ bool JointEkf<Model>::relinearise(int robot, const std::vector<Observation>& obs
   // nothing of the last linearisation changes unless this one can be used
   Eigen::MatrixXd s_next, b_next;
   innovation_covariance(robot, obs, pairs, preds, s_next, b_next);
-  const Eigen::LLT<Eigen::MatrixXd> llt(s_next);
-  if (llt.info() != Eigen::Success) return false;
-  k_ = llt.solve(b_next.transpose()).transpose();
+  Eigen::LLT<Eigen::MatrixXd> llt_next(s_next);
+  if (llt_next.info() != Eigen::Success) return false;
+  k_ = llt_next.solve(b_next.transpose()).transpose();
+  llt = std::move(llt_next);
   b_.swap(b_next);
   s.swap(s_next);
   xr = xr_next;
@@ -547,13 +550,8 @@ EkfUpdateStats JointEkf<Model>::batch_update(int robot, const std::vector<Observ
     for (const auto& p : pairs) m0.push_back(landmark(p.landmark));
     Eigen::Vector3d xr = xr0;
     std::vector<LandmarkVector> m = m0;
-    bool relinearised = false;
-    for (int i = 1; i < options_.update_iterations; ++i) {
-      if (!relinearise(robot, obs, pairs, xr0, m0, xr, m, nu, s)) break;
-      relinearised = true;
-    }
-    // the covariance update below needs the factor of the last S
-    if (relinearised) llt.compute(s);
+    for (int i = 1; i < options_.update_iterations; ++i)
+      if (!relinearise(robot, obs, pairs, xr0, m0, xr, m, nu, s, llt)) break;
   }
   x_.head(n_).noalias() += k_ * nu;
   for (int r = 0; r < robots_; ++r) x_[3 * r + 2] = wrap_angle(x_[3 * r + 2]);
