@@ -347,8 +347,9 @@ bool Trial::step(TrialRecorder* recorder) {
   // 8. termination
   std::string termination, reason;
   if (s.planner->finished()) {
-    termination = "done";
-    reason = "no reachable frontier left";
+    reason = s.planner->stuck_reason();
+    termination = reason.empty() ? "done" : "stuck";
+    if (reason.empty()) reason = "no reachable frontier left";
   } else if (all_stuck) {
     termination = "stuck";
     reason = "no robot moved " + Validator::str(c.simulation.stuck_distance) + " m in " +

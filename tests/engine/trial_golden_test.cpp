@@ -71,7 +71,7 @@ TEST_P(TrialGolden, RecordsTheSameBitsInEveryBuild) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Small, TrialGolden,
-                         ::testing::Values(Golden{"none", "37b9cd5a3ce6dd3f"}, Golden{"ekf", "b97f65ce8ab68ddf"}),
+                         ::testing::Values(Golden{"none", "1781163ffb089a41"}, Golden{"ekf", "d3ccd9a1e5433f19"}),
                          [](const auto& info) { return std::string(info.param.slam); });
 
 }  // namespace

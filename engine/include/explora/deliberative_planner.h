@@ -9,12 +9,18 @@
 // just ahead of the stalled robot is closed to every path of the team for the same back-off, and
 // for good after the same number of failures there (planner.close_stalled_passages): a door the
 // grid shows wide enough but the footprint does not pass otherwise sends the robots at every
-// frontier behind it in turn (a 0.55 m door: 33 goals failed over 1,300 s). A strategy only says
+// frontier behind it in turn (a 0.55 m door: 33 goals failed over 1,300 s). A place closed for
+// good that leaves a robot which finds no target no path back to its start (it came that way) is
+// reopened once, and a team that ends with a robot so shut in is `stuck`, not done
+// (stuck_reason()): `done` means no frontier reachable in the team's map, less the passages it
+// failed at and needs for no way back (planners/start_reachability.h). A strategy only says
 // which goal a robot takes; strategies written outside the library can derive from this too.
 #pragma once
 
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "explora/config.h"
@@ -25,13 +31,17 @@
 
 namespace explora {
 
+class StartReachability;  // planners/start_reachability.h
+
 class DeliberativePlanner : public Planner {
  public:
   explicit DeliberativePlanner(const TrialConfig& config);
+  ~DeliberativePlanner() override;
 
   void plan(const TeamView& view, Comms& comms, std::vector<RobotDirective>& directives,
             std::vector<Event>& events) final;
   bool finished() const final { return finished_; }
+  std::string stuck_reason() const final { return stuck_reason_; }
 
  protected:
   /// A goal chosen for one robot, with the terms of its score (recorded with the plan event).
@@ -101,10 +111,12 @@ class DeliberativePlanner : public Planner {
 
   TrialConfig config_;
   bool finished_ = false;
+  std::string stuck_reason_;  // set at the END where a robot was shut in
   std::vector<RobotPlan> robots_;
   FrontierBlacklist blacklist_;  // around goals already reached, or abandoned after their last try
   std::vector<GivenUp> given_up_;
   StalledPassages stalls_;
+  std::unique_ptr<StartReachability> starts_;  // whether a passage closed for good shuts a robot in
   const std::vector<std::uint8_t>* closed_ = nullptr;  // stalls_'s closed cells this step
   std::vector<std::uint8_t> mask_;
   CostMap cost_map_;

@@ -63,6 +63,9 @@ class Planner {
                     std::vector<Event>& events) = 0;
   /// True once the team's exploration has ended (an END was issued).
   virtual bool finished() const = 0;
+  /// Once finished(): why the team ended with a frontier it could still reach (a robot shut in
+  /// by passages the team closed; the trial ends `stuck` with this reason), or empty for `done`.
+  virtual std::string stuck_reason() const { return {}; }
 };
 
 using PlannerFactory = std::function<std::unique_ptr<Planner>(const TrialConfig& config)>;

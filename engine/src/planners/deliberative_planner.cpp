@@ -2,6 +2,7 @@
 
 #include "explora/clearance.h"
 #include "planners/planning_radii.h"
+#include "planners/start_reachability.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,9 +13,13 @@ namespace explora {
 DeliberativePlanner::DeliberativePlanner(const TrialConfig& config)
     : config_(config),
       robots_(static_cast<std::size_t>(config.robots)),
-      stalls_(config.robot.passage_radius(), config.planner.no_progress_backoff, config.planner.no_progress_tries) {
+      stalls_(config.robot.passage_radius(), config.planner.no_progress_backoff, config.planner.no_progress_tries),
+      starts_(std::make_unique<StartReachability>(config.robot.passage_radius(), planning_clearance(config),
+                                                  config.planner.path_cost)) {
   cost_map_.set_clearance(planning_clearance(config));
 }
+
+DeliberativePlanner::~DeliberativePlanner() = default;
 
 const std::vector<std::uint8_t>& DeliberativePlanner::representative_mask(const std::vector<FrontierCluster>& clusters,
                                                                           int cells) {
@@ -46,6 +51,7 @@ void DeliberativePlanner::plan(const TeamView& view, Comms& comms, std::vector<R
     for (auto& d : directives) d = RobotDirective{};
     return;
   }
+  starts_->remember_starts(view);
 
   // a goal that was reached but is still a frontier would be chosen forever: blacklist it
   const GridGeometry& geo = view.grid->geometry();
@@ -99,6 +105,8 @@ void DeliberativePlanner::plan(const TeamView& view, Comms& comms, std::vector<R
     RobotPlan& p = robots_[r];
     p.waiting_until = -1.0;
     if (!choice) {
+      // shut in by a passage closed for good on its way back: it reopens after a back-off (waited for below)
+      if (!clusters.empty()) starts_->reopen_what_shuts_in(stalls_, view, r, events);
       // a closed passage is worth waiting for only while some frontier is left (behind it, maybe)
       if (const double retry = next_retry(view.time, !clusters.empty()); retry >= 0.0) {
         // only goals given up are left (or none reachable now): wait for the next retry, or at
@@ -157,7 +165,11 @@ void DeliberativePlanner::plan(const TeamView& view, Comms& comms, std::vector<R
   // no reachable target for any robot: the first of them ends the team's exploration (reference 2.0)
   const int r = stranded.front();
   comms.send({r, -1, "END", {}, view.step});
-  events.push_back(make_event(view.step, r, "END", {{"reason", "no reachable frontier"}, {"passages_closed", stalls_.closed_for_good()}}));
+  stuck_reason_ = starts_->shut_in_reason(stalls_, view);
+  events.push_back(make_event(view.step, r, "END",
+                              {{"reason", stuck_reason_.empty() ? "no reachable frontier" : stuck_reason_},
+                               {"passages_closed", stalls_.closed_for_good()},
+                               {"passages_reopened", stalls_.reopened()}}));
   finished_ = true;
   for (auto& d : directives) d = RobotDirective{};
 }

@@ -23,6 +23,7 @@
 #include "planners/builtin.h"
 #include "planners/hysteresis.h"
 #include "planners/planning_radii.h"
+#include "planners/start_reachability.h"
 
 namespace explora {
 
@@ -67,7 +68,8 @@ class ReactivePlanner final : public Planner {
  public:
   explicit ReactivePlanner(const TrialConfig& config)
       : config_(config),
-        stalls_(config.robot.passage_radius(), config.planner.no_progress_backoff, config.planner.no_progress_tries) {
+        stalls_(config.robot.passage_radius(), config.planner.no_progress_backoff, config.planner.no_progress_tries),
+        starts_(config.robot.passage_radius(), planning_clearance(config), config.planner.path_cost) {
     const ReactiveConfig& rc = config_.planner.settings<ReactiveConfig>();
     for (int r = 0; r < config.robots; ++r)
       robots_.push_back({Mode::kExploring, {}, -1, 0.0, {rc.threshold_low, rc.threshold_high}, {}, {}, -1.0, false});
@@ -75,6 +77,7 @@ class ReactivePlanner final : public Planner {
   }
 
   bool finished() const override { return finished_; }
+  std::string stuck_reason() const override { return stuck_reason_; }
 
   void plan(const TeamView& view, Comms& comms, std::vector<RobotDirective>& directives,
             std::vector<Event>& events) override {
@@ -86,6 +89,7 @@ class ReactivePlanner final : public Planner {
       for (auto& d : directives) d = RobotDirective{};
       return;
     }
+    starts_.remember_starts(view);
     const ReactiveConfig& rc = config_.planner.settings<ReactiveConfig>();
     const OccupancyGrid& grid = *view.grid;
     const GridGeometry& g = grid.geometry();
@@ -299,6 +303,8 @@ class ReactivePlanner final : public Planner {
       cost_map_.compute(grid, cell, config_.planner.path_cost, mask_, 1);
       return cost_map_.settled_targets().empty() ? -1 : cost_map_.settled_targets().front();
     }();
+    // shut in by a passage closed for good on its way back: it reopens after a back-off (waited for below)
+    if (goal < 0 && targets > 0) starts_.reopen_what_shuts_in(stalls_, view, r, events);
     if (goal < 0) {
       s.stranded = true;
       s.path.clear();
@@ -317,7 +323,11 @@ class ReactivePlanner final : public Planner {
         return Escape::kWaiting;
       }
       comms.send({r, -1, "END", {}, view.step});
-      events.push_back(make_event(view.step, r, "END", {{"reason", "no reachable frontier"}, {"passages_closed", stalls_.closed_for_good()}}));
+      stuck_reason_ = starts_.shut_in_reason(stalls_, view);
+      events.push_back(make_event(view.step, r, "END",
+                                  {{"reason", stuck_reason_.empty() ? "no reachable frontier" : stuck_reason_},
+                                   {"passages_closed", stalls_.closed_for_good()},
+                                   {"passages_reopened", stalls_.reopened()}}));
       finished_ = true;
       return Escape::kTeamEnds;
     }
@@ -343,6 +353,8 @@ class ReactivePlanner final : public Planner {
 
   TrialConfig config_;
   StalledPassages stalls_;
+  StartReachability starts_;  // whether a passage closed for good shuts a robot in
+  std::string stuck_reason_;  // set at the END where a robot was shut in
   bool finished_ = false;
   std::vector<RobotState> robots_;
   std::vector<int> frontier_cells_;

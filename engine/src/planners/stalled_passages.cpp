@@ -33,13 +33,71 @@ void StalledPassages::record(const GridGeometry& geo, const std::vector<int>& pa
   if (std::isinf(same->until)) return;  // closed for good already
   same->cell = cell;
   ++same->tries;
-  same->until = same->tries >= tries_ ? std::numeric_limits<double>::infinity()
-                                      : time + backoff_ * std::pow(2.0, same->tries - 1);
+  const bool for_good = same->tries >= (same->reopened ? 2 * tries_ : tries_);
+  same->until = for_good ? std::numeric_limits<double>::infinity() : time + backoff_ * std::pow(2.0, same->tries - 1);
+  generation_ += for_good;
   const Eigen::Vector2d c = geo.cell_center(cell);
   data["stall"] = {c.x(), c.y()};
   data["stall_tries"] = same->tries;
   if (std::isinf(same->until)) data["passage_closed"] = true;
   else data["passage_closed_until_s"] = same->until;
+  if (same->reopened) data["reopened_before"] = true;
+}
+
+int StalledPassages::reopen_cutting_off(const GridGeometry& geo, double time, const CutsOff& cuts_off,
+                                        nlohmann::json& reopened) {
+  std::vector<Stall*> eligible;
+  std::vector<const Stall*> reopened_before;
+  for (Stall& q : stalls_) {
+    if (!std::isinf(q.until)) continue;
+    if (q.reopened) reopened_before.push_back(&q);
+    else eligible.push_back(&q);
+  }
+  if (eligible.empty()) return 0;
+  std::vector<std::uint8_t> mask = closed_for_good_cells(geo);
+  if (!cuts_off(mask)) return 0;
+  std::vector<int> set;
+  const auto only = [&](const auto& places) {
+    std::fill(mask.begin(), mask.end(), 0);
+    for (const auto* q : places) close_disc(geo, q->cell, mask, set);
+    return cuts_off(mask);
+  };
+  if (!reopened_before.empty() && only(reopened_before)) return 0;  // reopening the others would not help
+  std::vector<Stall*> culprits;
+  if (eligible.size() + reopened_before.size() > 1)
+    for (Stall* q : eligible)
+      if (only(std::vector<const Stall*>{q})) culprits.push_back(q);
+  if (culprits.empty()) culprits = eligible;  // only together do they cut it off
+  for (Stall* q : culprits) {
+    q->until = time + backoff_ * std::pow(2.0, q->tries - 1);
+    q->reopened = true;
+    ++reopened_;
+    const Eigen::Vector2d c = geo.cell_center(q->cell);
+    reopened.push_back({{"at", {c.x(), c.y()}}, {"until_s", q->until}});
+  }
+  ++generation_;
+  return static_cast<int>(culprits.size());
+}
+
+std::vector<std::uint8_t> StalledPassages::closed_for_good_cells(const GridGeometry& geo) const {
+  std::vector<std::uint8_t> mask(static_cast<std::size_t>(geo.size()), 0);
+  std::vector<int> set;
+  for (const Stall& q : stalls_)
+    if (std::isinf(q.until)) close_disc(geo, q.cell, mask, set);
+  return mask;
+}
+
+void StalledPassages::close_disc(const GridGeometry& geo, int cell, std::vector<std::uint8_t>& mask,
+                                 std::vector<int>& set) const {
+  const int r = static_cast<int>(std::floor(radius_ / geo.resolution + 1e-9));
+  const int cx = geo.cell_x(cell), cy = geo.cell_y(cell);
+  for (int y = std::max(0, cy - r); y <= std::min(geo.height - 1, cy + r); ++y)
+    for (int x = std::max(0, cx - r); x <= std::min(geo.width - 1, cx + r); ++x) {
+      if ((x - cx) * (x - cx) + (y - cy) * (y - cy) > r * r) continue;
+      auto& m = mask[static_cast<std::size_t>(geo.index(x, y))];
+      if (m == 0) set.push_back(geo.index(x, y));
+      m = 1;
+    }
 }
 
 const std::vector<std::uint8_t>* StalledPassages::closed(const GridGeometry& geo, double time) {
@@ -47,18 +105,8 @@ const std::vector<std::uint8_t>* StalledPassages::closed(const GridGeometry& geo
   closed_list_.clear();
   if (stalls_.empty()) return nullptr;
   if (closed_.size() != static_cast<std::size_t>(geo.size())) closed_.assign(static_cast<std::size_t>(geo.size()), 0);
-  const int r = static_cast<int>(std::floor(radius_ / geo.resolution + 1e-9));
-  for (const Stall& q : stalls_) {
-    if (q.until <= time) continue;
-    const int cx = geo.cell_x(q.cell), cy = geo.cell_y(q.cell);
-    for (int y = std::max(0, cy - r); y <= std::min(geo.height - 1, cy + r); ++y)
-      for (int x = std::max(0, cx - r); x <= std::min(geo.width - 1, cx + r); ++x) {
-        if ((x - cx) * (x - cx) + (y - cy) * (y - cy) > r * r) continue;
-        auto& m = closed_[static_cast<std::size_t>(geo.index(x, y))];
-        if (m == 0) closed_list_.push_back(geo.index(x, y));
-        m = 1;
-      }
-  }
+  for (const Stall& q : stalls_)
+    if (q.until > time) close_disc(geo, q.cell, closed_, closed_list_);
   return closed_list_.empty() ? nullptr : &closed_;
 }
 

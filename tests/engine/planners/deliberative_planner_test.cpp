@@ -2,11 +2,15 @@
 // goal that a robot makes no progress toward is given up, retried after a back-off that doubles,
 // and abandoned for good only after its last try; a robot whose only targets are goals waiting
 // for their retry waits instead of ending the team's exploration. A robot that can reach no
-// frontier while a teammate explores: teammates_test.cpp, for every strategy.
+// frontier while a teammate explores: teammates_test.cpp, for every strategy. A passage closed
+// after stalls is closed for good only where no robot needs it to get back to its start.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "crafted_world.h"
@@ -130,6 +134,60 @@ TEST(NoProgress, OneTryIsTheRuleOfBefore) {
   ASSERT_FALSE(seen.empty());
   EXPECT_EQ(seen.back().type, "END");
   EXPECT_LT(seen.back().time, 61.0 + 1e-9);
+}
+
+// The crafted corridor with the gap above (frontier C, x 14..16 m), its east end walled (no
+// frontier B) and a wall across it at x = 20 m with a door 0.8 m wide: frontiers A and C lie west
+// of the door. One robot that never moves of itself stands 0.5 m east of the door; it started at
+// `start`. Once the door is closed for good the robot is put 2.5 m further east (as a robot backs
+// off; standing at the door, its searches still enter the door's cramped edge cells, as a search
+// may near its start). Returns the events of the stalls and reopenings up to the END.
+std::vector<std::pair<std::string, nlohmann::json>> stalls_at_a_door(const Pose2& start) {
+  TrialConfig c;
+  c.planner.name = "nearest-frontier";
+  OccupancyGrid grid = testing::crafted_corridor(true);
+  const GridGeometry& g = grid.geometry();
+  for (int y = 49; y <= 71; ++y) {
+    grid.set_state(g.index(261, y), CellState::kOccupied);
+    if (y < 56 || y > 63) grid.set_state(g.index(200, y), CellState::kOccupied);
+  }
+  CraftedTeam team(c, std::move(grid), {start});
+  team.step();  // the start is the estimate of the first plan
+  team.poses[0] = team.estimate.poses[0] = Pose2{20.55, 6.05, M_PI};
+  std::vector<std::pair<std::string, nlohmann::json>> seen;
+  while (team.step_number * c.simulation.dt <= 4000.0 && !team.planner->finished())
+    for (const Event& e : team.step()) {
+      if (e.type != "NO_PROGRESS" && e.type != "PASSAGES_REOPENED" && e.type != "END") continue;
+      seen.emplace_back(e.type, nlohmann::json::parse(e.data_json));
+      if (seen.back().second.value("passage_closed", false)) team.poses[0] = team.estimate.poses[0] = Pose2{23.05, 6.05, M_PI};
+    }
+  EXPECT_TRUE(team.planner->finished());
+  return seen;
+}
+
+TEST(StalledPassages, ADoorClosedForGoodOnARobotsOnlyWayBackToItsStartIsReopened) {
+  // started in the west, the robot came through the door: shut in by its closure, it reopens it
+  std::vector<std::pair<std::string, nlohmann::json>> seen = stalls_at_a_door(Pose2{5.0, 6.0, 0.0});
+  const auto closed = std::find_if(seen.begin(), seen.end(), [](const auto& e) { return e.second.value("passage_closed", false); });
+  ASSERT_NE(closed, seen.end());
+  EXPECT_NEAR(closed->second["stall"][0].get<double>(), 20.15, 0.11) << closed->second.dump();
+  EXPECT_EQ(closed->second["stall_tries"].get<int>(), 3);
+  ASSERT_NE(closed + 1, seen.end());
+  EXPECT_EQ(closed[1].first, "PASSAGES_REOPENED");
+  ASSERT_EQ(closed[1].second["places"].size(), 1u);
+  EXPECT_EQ(closed[1].second["places"][0]["at"], closed->second["stall"]);
+  EXPECT_EQ(seen.back().first, "END");
+  EXPECT_EQ(seen.back().second["reason"], "no reachable frontier");
+  EXPECT_EQ(seen.back().second["passages_closed"].get<int>(), 0);
+  EXPECT_EQ(seen.back().second["passages_reopened"].get<int>(), 1);
+  // from a start east of the door, the door is no way back: it stays closed, and the team ends
+  seen = stalls_at_a_door(Pose2{25.0, 6.0, M_PI});
+  for (const auto& e : seen) EXPECT_NE(e.first, "PASSAGES_REOPENED") << e.second.dump();
+  ASSERT_FALSE(seen.empty());
+  EXPECT_EQ(seen.back().first, "END");
+  EXPECT_EQ(seen.back().second["reason"], "no reachable frontier");
+  EXPECT_EQ(seen.back().second["passages_closed"].get<int>(), 1);
+  EXPECT_EQ(seen.back().second["passages_reopened"].get<int>(), 0);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <vector>
 
 #include "explora/cost_map.h"
@@ -66,6 +67,86 @@ TEST(StalledPassages, ClosesThePlaceAheadOfTheRobotForTheBackOffThenForGood) {
   data = nlohmann::json::object();
   stalls.record(g, {}, robot, 500.0, data);
   EXPECT_TRUE(data.empty());
+}
+
+// closes the place 4 cells along row y from x0 for good (three failures)
+void close_for_good(StalledPassages& stalls, const GridGeometry& g, int y, int x0, double time) {
+  const std::vector<int> path = row_path(g, y, x0, x0 + 30 < g.width ? x0 + 30 : g.width - 1);
+  nlohmann::json data = nlohmann::json::object();
+  for (int k = 0; k < 3; ++k) stalls.record(g, path, g.cell_center(x0, y), time + 1000.0 * k, data);
+  ASSERT_TRUE(data.value("passage_closed", false));
+}
+
+TEST(StalledPassages, APlaceClosedForGoodThatCutsARobotOffReopensOnceWithAsManyTriesAgain) {
+  const GridGeometry g = testing::hand_made_grid(100, 20, CellState::kFree).geometry();
+  StalledPassages stalls(0.3, 60.0, 3);
+  close_for_good(stalls, g, 10, 10, 0.0);  // centred on (14, 10)
+  close_for_good(stalls, g, 10, 60, 0.0);  // centred on (64, 10)
+  ASSERT_EQ(stalls.closed_for_good(), 2);
+  const int generation = stalls.generation();
+  // the test says the robot is cut off wherever (14, 10) is closed
+  int asked = 0;
+  const StalledPassages::CutsOff cuts_off = [&](const std::vector<std::uint8_t>& closed) {
+    ++asked;
+    return closed[static_cast<std::size_t>(g.index(14, 10))] != 0;
+  };
+  nlohmann::json reopened = nlohmann::json::array();
+  EXPECT_EQ(stalls.reopen_cutting_off(g, 5000.0, cuts_off, reopened), 1);
+  EXPECT_EQ(asked, 3);  // both places, then each alone
+  ASSERT_EQ(reopened.size(), 1u);
+  EXPECT_NEAR(reopened[0]["at"][0].get<double>(), g.cell_center(14, 10).x(), 1e-9);
+  EXPECT_DOUBLE_EQ(reopened[0]["until_s"].get<double>(), 5000.0 + 60.0 * 4);  // its last try's back-off
+  EXPECT_EQ(stalls.closed_for_good(), 1);
+  EXPECT_EQ(stalls.reopened(), 1);
+  EXPECT_NE(stalls.generation(), generation);
+  EXPECT_DOUBLE_EQ(stalls.next_reopening(5000.0), 5240.0);
+  const std::vector<std::uint8_t>* closed = stalls.closed(g, 5240.0);
+  ASSERT_NE(closed, nullptr);
+  EXPECT_FALSE((*closed)[static_cast<std::size_t>(g.index(14, 10))]);  // open again
+  EXPECT_TRUE((*closed)[static_cast<std::size_t>(g.index(64, 10))]);
+  // nothing left that cuts it off: nothing reopens, and only the one search is asked
+  asked = 0;
+  EXPECT_EQ(stalls.reopen_cutting_off(g, 5300.0, cuts_off, reopened), 0);
+  EXPECT_EQ(asked, 1);
+  // three more tries there, with the back-off doubling on; the third closes it for good again
+  const std::vector<int> path = row_path(g, 10, 10, 40);
+  for (int k = 0; k < 3; ++k) {
+    nlohmann::json data = nlohmann::json::object();
+    stalls.record(g, path, g.cell_center(10, 10), 6000.0 + 2000.0 * k, data);
+    EXPECT_EQ(data["stall_tries"].get<int>(), 4 + k);
+    EXPECT_TRUE(data.value("reopened_before", false));
+    if (k < 2) {
+      EXPECT_FALSE(data.contains("passage_closed"));
+      EXPECT_DOUBLE_EQ(data["passage_closed_until_s"].get<double>(), 6000.0 + 2000.0 * k + 60.0 * std::pow(2.0, 3 + k));
+    } else {
+      EXPECT_TRUE(data.value("passage_closed", false));
+    }
+  }
+  EXPECT_EQ(stalls.closed_for_good(), 2);
+  // reopened once already, it does not reopen again: the robot is shut in for its team to report
+  asked = 0;
+  EXPECT_EQ(stalls.reopen_cutting_off(g, 20000.0, cuts_off, reopened), 0);
+  EXPECT_EQ(asked, 2);  // both places, then the one reopened before alone
+  EXPECT_EQ(stalls.reopened(), 1);
+}
+
+TEST(StalledPassages, PlacesThatCutARobotOffOnlyTogetherAllReopen) {
+  const GridGeometry g = testing::hand_made_grid(100, 20, CellState::kFree).geometry();
+  StalledPassages stalls(0.3, 60.0, 3);
+  close_for_good(stalls, g, 10, 10, 0.0);
+  close_for_good(stalls, g, 10, 60, 0.0);
+  // two ways home, one through each place: cut off only with both closed
+  const StalledPassages::CutsOff cuts_off = [&](const std::vector<std::uint8_t>& closed) {
+    return closed[static_cast<std::size_t>(g.index(14, 10))] != 0 && closed[static_cast<std::size_t>(g.index(64, 10))] != 0;
+  };
+  nlohmann::json reopened = nlohmann::json::array();
+  EXPECT_EQ(stalls.reopen_cutting_off(g, 5000.0, cuts_off, reopened), 2);
+  EXPECT_EQ(reopened.size(), 2u);
+  EXPECT_EQ(stalls.closed_for_good(), 0);
+  EXPECT_NE(stalls.closed(g, 5000.0), nullptr);  // for their last tries' back-off
+  EXPECT_EQ(stalls.closed(g, 5240.0), nullptr);
+  // none closed for good: nothing to ask about
+  EXPECT_EQ(stalls.reopen_cutting_off(g, 5001.0, [](const auto&) -> bool { throw std::logic_error("asked"); }, reopened), 0);
 }
 
 TEST(CostMap, NoPathEntersAClosedCellUnlessItStartsInOne) {
