@@ -5,7 +5,7 @@
 // failure there, and for good after the last try. A place closed for good that leaves a robot no
 // path back to its start (it came that way, so the stall there was the robot's: clutter drawn at
 // a drifted pose, a teammate in the way) reopens after the back-off its last try had, once, with
-// as many tries again: shut in, the robot would end the team's exploration `done` with the
+// as many tries again, each closing it for that same back-off: shut in, the robot would end the team's exploration `done` with the
 // frontiers beyond the place unseen (2026-12-23: integrated, 3 robots, the whole Willow floor
 // with the EKF, `done` at 46 % explored). Closed for good again, it is the team's to report as
 // `stuck` (planners/start_reachability.h).

@@ -165,7 +165,7 @@ void DeliberativePlanner::plan(const TeamView& view, Comms& comms, std::vector<R
   // no reachable target for any robot: the first of them ends the team's exploration (reference 2.0)
   const int r = stranded.front();
   comms.send({r, -1, "END", {}, view.step});
-  stuck_reason_ = starts_->shut_in_reason(stalls_, view);
+  stuck_reason_ = clusters.empty() ? std::string() : starts_->shut_in_reason(stalls_, view, representative_mask(clusters, geo.size()));
   events.push_back(make_event(view.step, r, "END",
                               {{"reason", stuck_reason_.empty() ? "no reachable frontier" : stuck_reason_},
                                {"passages_closed", stalls_.closed_for_good()},

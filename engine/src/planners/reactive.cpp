@@ -323,7 +323,7 @@ class ReactivePlanner final : public Planner {
         return Escape::kWaiting;
       }
       comms.send({r, -1, "END", {}, view.step});
-      stuck_reason_ = starts_.shut_in_reason(stalls_, view);
+      stuck_reason_ = targets > 0 ? starts_.shut_in_reason(stalls_, view, mask_) : std::string();
       events.push_back(make_event(view.step, r, "END",
                                   {{"reason", stuck_reason_.empty() ? "no reachable frontier" : stuck_reason_},
                                    {"passages_closed", stalls_.closed_for_good()},

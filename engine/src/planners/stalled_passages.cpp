@@ -34,7 +34,10 @@ void StalledPassages::record(const GridGeometry& geo, const std::vector<int>& pa
   same->cell = cell;
   ++same->tries;
   const bool for_good = same->tries >= (same->reopened ? 2 * tries_ : tries_);
-  same->until = for_good ? std::numeric_limits<double>::infinity() : time + backoff_ * std::pow(2.0, same->tries - 1);
+  // a reopened place's second round waits no longer than the first round's last try did: a team
+  // whose robots all wait longer than simulation.stuck_time (300 s) would be ended `stuck`
+  const int doublings = std::min(same->tries, tries_) - 1;
+  same->until = for_good ? std::numeric_limits<double>::infinity() : time + backoff_ * std::pow(2.0, doublings);
   generation_ += for_good;
   const Eigen::Vector2d c = geo.cell_center(cell);
   data["stall"] = {c.x(), c.y()};

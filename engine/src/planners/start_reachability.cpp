@@ -42,38 +42,42 @@ bool StartReachability::reopen_what_shuts_in(StalledPassages& stalls, const Team
   return true;
 }
 
-std::string StartReachability::shut_in_reason(const StalledPassages& stalls, const TeamView& view) {
-  if (stalls.closed_for_good() == 0) return {};
+std::string StartReachability::shut_in_reason(const StalledPassages& stalls, const TeamView& view,
+                                              const std::vector<std::uint8_t>& frontier) {
+  if (stalls.closed_for_good() == 0 || frontier.empty()) return {};
   const std::vector<std::uint8_t> closed = stalls.closed_for_good_cells(view.grid->geometry());
   for (int r = 0; r < static_cast<int>(starts_.size()); ++r)
-    if (cuts_off(view, r, closed))
+    if (cuts_off(view, r, closed) && reaches(view, r, frontier, nullptr))
       return "robot " + std::to_string(r) + " is shut in: the " + std::to_string(stalls.closed_for_good()) +
-             " passages closed for good after stalls leave it no path back to its start";
+             " passages closed for good after stalls leave it no path back to its start, nor to the frontier it reaches without them";
   return {};
 }
 
 bool StartReachability::reaches_start(const TeamView& view, int robot, const std::vector<std::uint8_t>* closed) {
   const OccupancyGrid& grid = *view.grid;
   const GridGeometry& g = grid.geometry();
-  const auto cell_at = [&](const Eigen::Vector2d& p) {
-    return g.index(std::clamp(g.world_to_cell_x(p.x()), 0, g.width - 1), std::clamp(g.world_to_cell_y(p.y()), 0, g.height - 1));
-  };
-  const int from = cell_at(view.estimate->poses[robot].position());
   const Eigen::Vector2d start = starts_[static_cast<std::size_t>(robot)];
   targets_.assign(static_cast<std::size_t>(g.size()), 0);
   const int reach = static_cast<int>(std::ceil(radius_ / g.resolution));
-  const int sx = g.cell_x(cell_at(start)), sy = g.cell_y(cell_at(start));
-  int marked = 0;
+  const int sx = std::clamp(g.world_to_cell_x(start.x()), 0, g.width - 1), sy = std::clamp(g.world_to_cell_y(start.y()), 0, g.height - 1);
+  bool marked = false;
   for (int y = std::max(0, sy - reach); y <= std::min(g.height - 1, sy + reach); ++y)
     for (int x = std::max(0, sx - reach); x <= std::min(g.width - 1, sx + reach); ++x) {
       const int c = g.index(x, y);
       if ((g.cell_center(c) - start).norm() > radius_ + 1e-9 || grid.state(c) == CellState::kOccupied) continue;
       targets_[static_cast<std::size_t>(c)] = 1;
-      ++marked;
+      marked = true;
     }
-  if (marked == 0) return false;
+  return marked && reaches(view, robot, targets_, closed);
+}
+
+bool StartReachability::reaches(const TeamView& view, int robot, const std::vector<std::uint8_t>& targets,
+                                const std::vector<std::uint8_t>* closed) {
+  const GridGeometry& g = view.grid->geometry();
+  const Eigen::Vector2d at = view.estimate->poses[static_cast<std::size_t>(robot)].position();
+  const int from = g.index(std::clamp(g.world_to_cell_x(at.x()), 0, g.width - 1), std::clamp(g.world_to_cell_y(at.y()), 0, g.height - 1));
   map_.set_closed(closed);
-  map_.compute(grid, from, path_cost_, targets_, 1);
+  map_.compute(*view.grid, from, path_cost_, targets, 1);
   map_.set_closed(nullptr);
   return !map_.settled_targets().empty();
 }

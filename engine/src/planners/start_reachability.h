@@ -37,11 +37,14 @@ class StartReachability {
   /// Returns whether any place reopened: the robot waits for it.
   bool reopen_what_shuts_in(StalledPassages& stalls, const TeamView& view, int robot, std::vector<Event>& events);
   /// When the team ends: why it is `stuck` rather than done (a robot the places of `stalls`
-  /// closed for good cut off from its start), or empty when none is.
-  std::string shut_in_reason(const StalledPassages& stalls, const TeamView& view);
+  /// closed for good cut off from its start, which without them would reach a cell marked in
+  /// `frontier`, one byte per cell), or empty when none is.
+  std::string shut_in_reason(const StalledPassages& stalls, const TeamView& view, const std::vector<std::uint8_t>& frontier);
 
  private:
   bool reaches_start(const TeamView& view, int robot, const std::vector<std::uint8_t>* closed);
+  /// Whether the search from `robot`'s cell settles a cell marked in `targets`.
+  bool reaches(const TeamView& view, int robot, const std::vector<std::uint8_t>& targets, const std::vector<std::uint8_t>* closed);
 
   double radius_;
   PathCostConfig path_cost_;

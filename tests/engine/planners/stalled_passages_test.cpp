@@ -108,7 +108,8 @@ TEST(StalledPassages, APlaceClosedForGoodThatCutsARobotOffReopensOnceWithAsManyT
   asked = 0;
   EXPECT_EQ(stalls.reopen_cutting_off(g, 5300.0, cuts_off, reopened), 0);
   EXPECT_EQ(asked, 1);
-  // three more tries there, with the back-off doubling on; the third closes it for good again
+  // three more tries there, each closing it for the last back-off of the first round (the team
+  // must not wait past simulation.stuck_time); the third closes it for good again
   const std::vector<int> path = row_path(g, 10, 10, 40);
   for (int k = 0; k < 3; ++k) {
     nlohmann::json data = nlohmann::json::object();
@@ -117,7 +118,7 @@ TEST(StalledPassages, APlaceClosedForGoodThatCutsARobotOffReopensOnceWithAsManyT
     EXPECT_TRUE(data.value("reopened_before", false));
     if (k < 2) {
       EXPECT_FALSE(data.contains("passage_closed"));
-      EXPECT_DOUBLE_EQ(data["passage_closed_until_s"].get<double>(), 6000.0 + 2000.0 * k + 60.0 * std::pow(2.0, 3 + k));
+      EXPECT_DOUBLE_EQ(data["passage_closed_until_s"].get<double>(), 6000.0 + 2000.0 * k + 60.0 * 4);
     } else {
       EXPECT_TRUE(data.value("passage_closed", false));
     }

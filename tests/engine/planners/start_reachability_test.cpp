@@ -104,16 +104,30 @@ TEST(StartReachability, ATeamThatEndsWithARobotShutInByPassagesClosedForGoodSays
   nlohmann::json data = nlohmann::json::object();
   for (double t : {0.0, 100.0, 400.0}) stalls.record(g, west, g.cell_center(27, 10), t, data);
   ASSERT_TRUE(data.value("passage_closed", false));
-  EXPECT_EQ(starts.shut_in_reason(stalls, team.view()), "");  // both robots at home
+  // a frontier cell in the west room, which the corridor's closure hides from the east
+  std::vector<std::uint8_t> frontier(static_cast<std::size_t>(g.size()), 0);
+  frontier[static_cast<std::size_t>(g.index(2, 18))] = 1;
+  EXPECT_EQ(starts.shut_in_reason(stalls, team.view(), frontier), "");  // both robots at home
   team.place(1, 40, 10);  // robot 1 in the east room
-  EXPECT_EQ(starts.shut_in_reason(stalls, team.view()),
-            "robot 1 is shut in: the 1 passages closed for good after stalls leave it no path back to its start");
+  EXPECT_EQ(starts.shut_in_reason(stalls, team.view(), frontier),
+            "robot 1 is shut in: the 1 passages closed for good after stalls leave it no path back to its start, nor to "
+            "the frontier it reaches without them");
+  // shut in with no frontier it could reach anyway (none left; or one walled off), the team is done
+  EXPECT_EQ(starts.shut_in_reason(stalls, team.view(), {}), "");
+  std::vector<std::uint8_t> walled(static_cast<std::size_t>(g.size()), 0);
+  walled[static_cast<std::size_t>(g.index(2, 18))] = 1;
+  team.grid.set_state(g.index(2, 18), CellState::kOccupied);
+  for (int x = 1; x <= 3; ++x)
+    for (int y = 17; y <= 19; ++y)
+      if (x != 2 || y != 18) team.grid.set_state(g.index(x, y), CellState::kOccupied);
+  team.grid.set_state(g.index(2, 18), CellState::kFree);
+  EXPECT_EQ(starts.shut_in_reason(stalls, team.view(), walled), "");
   // reopened, the corridor shuts no one in
   nlohmann::json reopened = nlohmann::json::array();
   EXPECT_EQ(stalls.reopen_cutting_off(g, 500.0, [&](const auto& closed) { return starts.cuts_off(team.view(), 1, closed); },
                                       reopened),
             1);
-  EXPECT_EQ(starts.shut_in_reason(stalls, team.view()), "");
+  EXPECT_EQ(starts.shut_in_reason(stalls, team.view(), frontier), "");
 }
 
 }  // namespace
