@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "explora/slam.h"
@@ -34,6 +35,19 @@ std::vector<std::uint8_t> disc(const GridGeometry& g, int cx, int cy) {
 }
 
 struct Team {
+  /// Robots at the cells of `starts`, in the two rooms.
+  explicit Team(const std::vector<std::pair<int, int>>& starts) {
+    estimate.poses.resize(starts.size());
+    for (std::size_t r = 0; r < starts.size(); ++r) place(static_cast<int>(r), starts[r].first, starts[r].second);
+  }
+  /// The test of these starts, with no obstacle inflation and no clearance.
+  StartReachability starts() const {
+    PathCostConfig cost;
+    cost.inflate_cells = 0;
+    StartReachability s(0.15, 0.0, cost);
+    s.remember_starts(view());
+    return s;
+  }
   OccupancyGrid grid = two_rooms();
   TeamEstimate estimate;
   TeamView view() const {
@@ -48,14 +62,8 @@ struct Team {
 };
 
 TEST(StartReachability, AClosureOnTheOnlyWayBackCutsTheRobotOffAndOneElsewhereDoesNot) {
-  Team team;
-  team.estimate.poses.resize(2);
-  team.place(0, 5, 10);  // both start in the west room
-  team.place(1, 8, 5);
-  PathCostConfig cost;
-  cost.inflate_cells = 0;
-  StartReachability starts(0.15, 0.0, cost);
-  starts.remember_starts(team.view());
+  Team team({{5, 10}, {8, 5}});  // both start in the west room
+  StartReachability starts = team.starts();
   const GridGeometry& g = team.grid.geometry();
   // robot 0 has gone through the corridor into the east room; robot 1 stayed home
   team.place(0, 40, 10);
@@ -73,13 +81,8 @@ TEST(StartReachability, AClosureOnTheOnlyWayBackCutsTheRobotOffAndOneElsewhereDo
 }
 
 TEST(StartReachability, ARobotThatReachesNoStartEvenWithNothingClosedIsNotCutOffByAClosure) {
-  Team team;
-  team.estimate.poses.resize(1);
-  team.place(0, 5, 10);
-  PathCostConfig cost;
-  cost.inflate_cells = 0;
-  StartReachability starts(0.15, 0.0, cost);
-  starts.remember_starts(team.view());
+  Team team({{5, 10}});
+  StartReachability starts = team.starts();
   const GridGeometry& g = team.grid.geometry();
   team.place(0, 40, 10);
   // the grid closes the corridor itself (a wall drawn at a drifted pose, say): no closure is to blame
@@ -88,14 +91,8 @@ TEST(StartReachability, ARobotThatReachesNoStartEvenWithNothingClosedIsNotCutOff
 }
 
 TEST(StartReachability, ATeamThatEndsWithARobotShutInByPassagesClosedForGoodSaysWhy) {
-  Team team;
-  team.estimate.poses.resize(2);
-  team.place(0, 5, 10);
-  team.place(1, 8, 5);
-  PathCostConfig cost;
-  cost.inflate_cells = 0;
-  StartReachability starts(0.15, 0.0, cost);
-  starts.remember_starts(team.view());
+  Team team({{5, 10}, {8, 5}});  // both start in the west room
+  StartReachability starts = team.starts();
   const GridGeometry& g = team.grid.geometry();
   // three failures in the corridor, westward from x = 27, close its middle for good
   StalledPassages stalls(0.3, 60.0, 3);
