@@ -308,6 +308,9 @@ bool Trial::step(TrialRecorder* recorder) {
     s.nis_dof_sum += rec.team.slam.nis_dof;
   }
   bool all_stuck = true;
+  // a wait for a retry whose time the planner has set is no sign of a stuck team: the window
+  // starts again after it (otherwise a reopened passage's 240 s back-off ended teams `stuck`)
+  const bool awaiting_retry = s.planner->awaits_retry(s.time);
   for (int r = 0; r < n; ++r) {
     RobotStepRecord& rr = rec.robots[r];
     rr.true_pose = s.true_poses[r];
@@ -339,6 +342,8 @@ bool Trial::step(TrialRecorder* recorder) {
     const Pose2& a = s.anchor_pose[r];
     if (std::hypot(s.true_poses[r].x - a.x, s.true_poses[r].y - a.y) > c.simulation.stuck_distance) {
       s.anchor_pose[r] = s.true_poses[r];
+      s.anchor_time[r] = s.time;
+    } else if (awaiting_retry) {
       s.anchor_time[r] = s.time;
     }
     all_stuck = all_stuck && s.time - s.anchor_time[r] >= c.simulation.stuck_time;

@@ -4,7 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <memory>
+#include <vector>
 
+#include "explora/planner.h"
 #include "explora/store.h"
 #include "support/files.h"
 
@@ -101,6 +104,38 @@ TEST(Trial, StepCapEndsATrialThatNeverFinishes) {
   EXPECT_EQ(r.termination, "step_cap");
   EXPECT_EQ(r.metrics.steps, 25);
   EXPECT_LT(r.metrics.explored_fraction, 0.95);
+}
+
+// stands still; says it waits for a retry until `until` s (Planner::awaits_retry)
+class WaitingPlanner : public Planner {
+ public:
+  explicit WaitingPlanner(double until) : until_(until) {}
+  void plan(const TeamView&, Comms&, std::vector<RobotDirective>& directives, std::vector<Event>&) override {
+    for (RobotDirective& d : directives) d = RobotDirective{};
+  }
+  bool finished() const override { return false; }
+  bool awaits_retry(double time) const override { return time < until_; }
+
+ private:
+  double until_;
+};
+
+// the stuck detector ends a team that stands still for simulation.stuck_time, but not while the
+// planner waits for a retry it has set a time for: its window starts again after the wait
+TEST(Trial, TheStuckDetectorDoesNotCountAWaitForARetry) {
+  const Scenario scenario = load_scenario("small");
+  auto end_time = [&](double wait_until) {
+    register_planner({"test-waiting", "stands still, waiting for a retry (test)",
+                      [wait_until](const TrialConfig&) { return std::make_unique<WaitingPlanner>(wait_until); }});
+    TrialConfig c = small_config(2, 1);
+    c.planner.name = "test-waiting";
+    c.simulation.stuck_time = 100.0;
+    const TrialResult r = run_trial(scenario, c);
+    EXPECT_EQ(r.termination, "stuck") << r.reason;
+    return r.metrics.exploration_time_s;
+  };
+  EXPECT_NEAR(end_time(0.0), 100.0, 0.51);
+  EXPECT_NEAR(end_time(250.0), 350.0, 0.51);
 }
 
 TEST(Trial, BadConfigurationIsRefusedBeforeAnyStep) {

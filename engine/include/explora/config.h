@@ -36,7 +36,7 @@ struct SimulationConfig {
     v.field("max_steps", max_steps, "steps", "step cap (0 = from the reachable area)");
     v.field("step_cap_s_per_m2", step_cap_s_per_m2, "s/m^2",
             "automatic cap: simulated time per m^2 of reachable free space (at least 20 000 steps)");
-    v.field("stuck_time", stuck_time, "s", "window of the stuck detector");
+    v.field("stuck_time", stuck_time, "s", "window of the stuck detector (waits for a retry the planner has timed do not count)");
     v.field("stuck_distance", stuck_distance, "m", "least motion in that window");
   }
   void validate(Validator& check) const;

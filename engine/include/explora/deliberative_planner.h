@@ -42,6 +42,7 @@ class DeliberativePlanner : public Planner {
             std::vector<Event>& events) final;
   bool finished() const final { return finished_; }
   std::string stuck_reason() const final { return stuck_reason_; }
+  bool awaits_retry(double time) const final;
 
  protected:
   /// A goal chosen for one robot, with the terms of its score (recorded with the plan event).
@@ -89,7 +90,8 @@ class DeliberativePlanner : public Planner {
     std::vector<int> path;
     Eigen::Vector2d progress_anchor = Eigen::Vector2d::Zero();  // estimated position when last progressing
     double progress_since = 0.0;                                // s
-    double waiting_until = -1.0;  // s; while later, the robot waits for a goal given up to be retried
+    double waiting_until = -1.0;  // s; while later, the robot waits (for a retry, or for what teammates reveal)
+    bool waiting_for_retry = false;  // its wait ends at a retry of a goal given up or a passage's reopening
   };
   /// A goal given up for want of progress: no target until retry_at, abandoned for good after
   /// planner.no_progress_tries tries.

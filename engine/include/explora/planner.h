@@ -66,6 +66,11 @@ class Planner {
   /// Once finished(): why the team ended with a frontier it could still reach (a robot shut in
   /// by passages the team closed; the trial ends `stuck` with this reason), or empty for `done`.
   virtual std::string stuck_reason() const { return {}; }
+  /// Whether a robot stands waiting, at `time` (s), for a retry the planner has set a time for (a
+  /// goal given up, a passage closed after stalls): the trial's stuck detector
+  /// (simulation.stuck_time) does not count such waits. Each place and goal has a bounded number of
+  /// tries (planner.no_progress_tries), so a team cannot wait so for ever.
+  virtual bool awaits_retry(double /*time*/) const { return false; }
 };
 
 using PlannerFactory = std::function<std::unique_ptr<Planner>(const TrialConfig& config)>;

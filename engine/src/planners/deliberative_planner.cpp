@@ -104,6 +104,7 @@ void DeliberativePlanner::plan(const TeamView& view, Comms& comms, std::vector<R
     const std::optional<Choice> choice = choose_goal(ctx);
     RobotPlan& p = robots_[r];
     p.waiting_until = -1.0;
+    p.waiting_for_retry = false;
     if (!choice) {
       // shut in by a passage closed for good on its way back: it reopens after a back-off (waited for below)
       if (!clusters.empty()) starts_->reopen_what_shuts_in(stalls_, view, r, events);
@@ -113,6 +114,7 @@ void DeliberativePlanner::plan(const TeamView& view, Comms& comms, std::vector<R
         // most a replanning period, for what the others may reveal meanwhile
         p.has_plan = false;
         p.waiting_until = std::min(retry, view.time + config_.planner.replanning_period);
+        p.waiting_for_retry = true;
         directives[r] = RobotDirective{};
         events.push_back(make_event(view.step, r, "WAITING",
                                     {{"until_s", p.waiting_until}, {"given_up", given_up_.size()}}));
@@ -224,6 +226,12 @@ void DeliberativePlanner::remove_given_up(const GridGeometry& geo, double time, 
       if (static_cast<double>((x - gx) * (x - gx) + (y - gy) * (y - gy)) <= r2) return true;
     return false;
   });
+}
+
+bool DeliberativePlanner::awaits_retry(double time) const {
+  return !finished_ && std::any_of(robots_.begin(), robots_.end(), [time](const RobotPlan& p) {
+           return p.waiting_for_retry && p.waiting_until > time;
+         });
 }
 
 double DeliberativePlanner::next_retry(double time, bool with_stalls) const {

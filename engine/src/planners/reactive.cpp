@@ -78,6 +78,11 @@ class ReactivePlanner final : public Planner {
 
   bool finished() const override { return finished_; }
   std::string stuck_reason() const override { return stuck_reason_; }
+  bool awaits_retry(double time) const override {
+    return !finished_ && std::any_of(robots_.begin(), robots_.end(), [time](const RobotState& s) {
+             return s.waiting_for_reopening && s.waiting_until > time;
+           });
+  }
 
   void plan(const TeamView& view, Comms& comms, std::vector<RobotDirective>& directives,
             std::vector<Event>& events) override {
@@ -205,6 +210,7 @@ class ReactivePlanner final : public Planner {
     StallWatch stall;
     double waiting_until;  // s: stands until then (no frontier reached, a teammate exploring)
     bool stranded;         // its last escape found no frontier
+    bool waiting_for_reopening = false;  // its wait ends when a passage closed after stalls reopens
   };
   enum class Escape { kPlanned, kWaiting, kTeamEnds };
 
@@ -315,6 +321,7 @@ class ReactivePlanner final : public Planner {
         s.planned_at = view.time;
         s.waiting_until = view.time + config_.planner.replanning_period;
         if (reopening >= 0.0) s.waiting_until = std::min(s.waiting_until, reopening);
+        s.waiting_for_reopening = reopening >= 0.0;
         s.stall.reset();
         events.push_back(make_event(view.step, r, "WAITING",
                                     {{"until_s", s.waiting_until},

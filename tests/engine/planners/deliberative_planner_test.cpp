@@ -26,6 +26,7 @@ struct Seen {
   double goal_x;  // NO_PROGRESS and PLAN
   int tries;      // NO_PROGRESS
   bool abandoned;
+  bool awaits_retry;  // Planner::awaits_retry after the step
 };
 
 // one robot that never moves, in the corridor between frontiers A (x = 2 m) and B (x = 26 m)
@@ -38,9 +39,11 @@ std::vector<Seen> run_until_end(int tries, double limit_s) {
   const double dt = c.simulation.dt;
   while (team.step_number * dt <= limit_s && !team.planner->finished()) {
     const double t = team.step_number * dt;
-    for (const Event& e : team.step()) {
+    const std::vector<Event> events = team.step();
+    const bool awaits = team.planner->awaits_retry(t);
+    for (const Event& e : events) {
       if (e.type != "NO_PROGRESS" && e.type != "PLAN" && e.type != "WAITING" && e.type != "END") continue;
-      Seen s{t, e.type, 0.0, 0, false};
+      Seen s{t, e.type, 0.0, 0, false, awaits};
       const nlohmann::json data = nlohmann::json::parse(e.data_json);
       if (data.contains("goal")) s.goal_x = data["goal"][0].get<double>();
       if (data.contains("tries")) s.tries = data["tries"].get<int>();
@@ -79,10 +82,17 @@ TEST(NoProgress, AGoalGivenUpIsRetriedAfterABackOffAndAbandonedAfterItsLastTry) 
   EXPECT_EQ(a_tries, 3);
   // with both goals given up, the robot waited instead of ending the exploration...
   bool waited = false;
-  for (const Seen& s : seen) waited = waited || s.type == "WAITING";
+  for (const Seen& s : seen) {
+    waited = waited || s.type == "WAITING";
+    // a wait for a retry, which the trial's stuck detector does not count; planning is not one
+    if (s.type == "WAITING" || s.type == "PLAN") {
+      EXPECT_EQ(s.awaits_retry, s.type == "WAITING") << s.type << " at " << s.time << " s";
+    }
+  }
   EXPECT_TRUE(waited);
   // ...and it ends only after the last try of the last goal
   EXPECT_EQ(seen.back().type, "END");
+  EXPECT_FALSE(seen.back().awaits_retry);
   EXPECT_GE(seen.back().time, failures.back().time);
 }
 
