@@ -2,6 +2,7 @@
 // resolution, same size, so cell indices compare directly.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -30,6 +31,11 @@ struct GridGeometry {
   int index_at(double x, double y) const {
     const int ix = world_to_cell_x(x), iy = world_to_cell_y(y);
     return in_bounds(ix, iy) ? index(ix, iy) : -1;
+  }
+  /// Index of the cell holding (x, y), or of the raster's cell nearest it outside (an estimated
+  /// pose may stray past the edge).
+  int clamped_index_at(double x, double y) const {
+    return index(std::clamp(world_to_cell_x(x), 0, width - 1), std::clamp(world_to_cell_y(y), 0, height - 1));
   }
   Eigen::Vector2d cell_center(int ix, int iy) const {
     return {origin_x + (ix + 0.5) * resolution, origin_y + (iy + 0.5) * resolution};

@@ -135,9 +135,7 @@ class CoordinatedPlanner final : public DeliberativePlanner {
     std::vector<std::vector<double>> cost(static_cast<std::size_t>(n_), std::vector<double>(m, kInf));
     for (int i = 0; i < n_; ++i) {
       const Pose2& p = ctx.view.estimate->poses[static_cast<std::size_t>(i)];
-      int cell = geo.index_at(p.x, p.y);
-      if (cell < 0) cell = geo.index(std::clamp(geo.world_to_cell_x(p.x), 0, geo.width - 1),
-                                     std::clamp(geo.world_to_cell_y(p.y), 0, geo.height - 1));
+      const int cell = geo.clamped_index_at(p.x, p.y);
       ctx.cost_map.compute(*ctx.view.grid, cell, config().planner.path_cost, mask, 0);
       const double max_cost = ctx.cost_map.max_target_cost();
       for (std::size_t t = 0; t < m; ++t) {

@@ -97,9 +97,7 @@ void DeliberativePlanner::plan(const TeamView& view, Comms& comms, std::vector<R
   std::vector<int> stranded;  // robots that found no target and no retry to wait for
   for (int r : replanning) {
     const Pose2& pose = view.estimate->poses[r];
-    int cell = geo.index_at(pose.x, pose.y);
-    if (cell < 0) cell = geo.index(std::clamp(geo.world_to_cell_x(pose.x), 0, geo.width - 1),
-                                   std::clamp(geo.world_to_cell_y(pose.y), 0, geo.height - 1));
+    const int cell = geo.clamped_index_at(pose.x, pose.y);
     PlanContext ctx{view, r, cell, clusters, cost_map_, comms, events};
     const std::optional<Choice> choice = choose_goal(ctx);
     RobotPlan& p = robots_[r];

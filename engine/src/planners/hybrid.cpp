@@ -236,8 +236,7 @@ class HybridPlanner final : public Planner {
   }
 
   static int robot_cell(const GridGeometry& g, const Pose2& pose) {
-    return g.index(std::clamp(g.world_to_cell_x(pose.x), 0, g.width - 1),
-                   std::clamp(g.world_to_cell_y(pose.y), 0, g.height - 1));
+    return g.clamped_index_at(pose.x, pose.y);
   }
 
   void set_state(const TeamView& view, int r, State to, const char* reason, std::vector<Event>& events) {

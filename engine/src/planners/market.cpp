@@ -49,10 +49,7 @@ MarketPlanner::MarketPlanner(const TrialConfig& config)
 int MarketPlanner::robot_cell(const TeamView& view, int robot) const {
   const GridGeometry& geo = view.grid->geometry();
   const Pose2& p = view.estimate->poses[static_cast<std::size_t>(robot)];
-  const int cell = geo.index_at(p.x, p.y);
-  if (cell >= 0) return cell;
-  return geo.index(std::clamp(geo.world_to_cell_x(p.x), 0, geo.width - 1),
-                   std::clamp(geo.world_to_cell_y(p.y), 0, geo.height - 1));
+  return geo.clamped_index_at(p.x, p.y);
 }
 
 bool MarketPlanner::same_frontier(const GridGeometry& geo, int a, int b) const {

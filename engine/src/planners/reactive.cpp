@@ -215,8 +215,7 @@ class ReactivePlanner final : public Planner {
   enum class Escape { kPlanned, kWaiting, kTeamEnds };
 
   static int robot_cell(const GridGeometry& g, const Pose2& pose) {
-    return g.index(std::clamp(g.world_to_cell_x(pose.x), 0, g.width - 1),
-                   std::clamp(g.world_to_cell_y(pose.y), 0, g.height - 1));
+    return g.clamped_index_at(pose.x, pose.y);
   }
 
   static bool obstructed(const OccupancyGrid& grid, const std::vector<int>& path) {

@@ -7,14 +7,6 @@
 #include "explora/slam.h"
 
 namespace explora {
-namespace {
-
-// the cell of a position, clamped into the grid (an estimate may stray past its edge)
-int clamped_cell(const GridGeometry& g, const Eigen::Vector2d& p) {
-  return g.index(std::clamp(g.world_to_cell_x(p.x()), 0, g.width - 1), std::clamp(g.world_to_cell_y(p.y()), 0, g.height - 1));
-}
-
-}  // namespace
 
 StartReachability::StartReachability(double radius, double clearance, const PathCostConfig& path_cost)
     : radius_(radius), path_cost_(path_cost) {
@@ -36,7 +28,8 @@ bool StartReachability::reopen_what_shuts_in(StalledPassages& stalls, const Team
   if (stalls.closed_for_good() == 0 || robot < 0 || robot >= static_cast<int>(starts_.size())) return false;
   asked_.resize(starts_.size());
   const GridGeometry& g = view.grid->geometry();
-  const int cell = clamped_cell(g, view.estimate->poses[static_cast<std::size_t>(robot)].position());
+  const Pose2& pose = view.estimate->poses[static_cast<std::size_t>(robot)];
+  const int cell = g.clamped_index_at(pose.x, pose.y);
   Asked& last = asked_[static_cast<std::size_t>(robot)];
   if (last.cell == cell && last.generation == stalls.generation()) return false;
   nlohmann::json reopened = nlohmann::json::array();
@@ -66,7 +59,7 @@ bool StartReachability::reaches_start(const TeamView& view, int robot, const std
   const Eigen::Vector2d start = starts_[static_cast<std::size_t>(robot)];
   targets_.assign(static_cast<std::size_t>(g.size()), 0);
   const int reach = static_cast<int>(std::ceil(radius_ / g.resolution));
-  const int start_cell = clamped_cell(g, start);
+  const int start_cell = g.clamped_index_at(start.x(), start.y());
   const int sx = g.cell_x(start_cell), sy = g.cell_y(start_cell);
   bool marked = false;
   for (int y = std::max(0, sy - reach); y <= std::min(g.height - 1, sy + reach); ++y)
@@ -82,7 +75,8 @@ bool StartReachability::reaches_start(const TeamView& view, int robot, const std
 bool StartReachability::reaches(const TeamView& view, int robot, const std::vector<std::uint8_t>& targets,
                                 const std::vector<std::uint8_t>* closed) {
   const GridGeometry& g = view.grid->geometry();
-  const int from = clamped_cell(g, view.estimate->poses[static_cast<std::size_t>(robot)].position());
+  const Pose2& pose = view.estimate->poses[static_cast<std::size_t>(robot)];
+  const int from = g.clamped_index_at(pose.x, pose.y);
   map_.set_closed(closed);
   map_.compute(*view.grid, from, path_cost_, targets, 1);
   map_.set_closed(nullptr);
