@@ -32,8 +32,16 @@ void simulate_laser(const World& world, const Pose2& robot_pose, const LaserConf
   scan.sensor_pose = {origin.x(), origin.y(), robot_pose.theta};
   scan.ranges.resize(config.beams);
   scan.hit.resize(config.beams);
+  scan.directions.resize(static_cast<std::size_t>(config.beams));
+  scan.directions_heading = robot_pose.theta;
+  scan.directions_angle_min_deg = config.angle_min_deg;
+  scan.directions_angle_max_deg = config.angle_max_deg;
+  const bool linear = config.noise_form == "linear";
   for (int i = 0; i < config.beams; ++i) {
-    const double d = world.cast_ray(origin, robot_pose.theta + config.angle(i), config.range_max);
+    const double a = robot_pose.theta + config.angle(i);
+    const Eigen::Vector2d dir(std::cos(a), std::sin(a));
+    scan.directions[static_cast<std::size_t>(i)] = dir;
+    const double d = world.cast_ray_along(origin, dir, config.range_max);
     if (d >= config.range_max) {
       scan.ranges[i] = static_cast<float>(config.range_max);
       scan.hit[i] = false;
@@ -43,7 +51,7 @@ void simulate_laser(const World& world, const Pose2& robot_pose, const LaserConf
       scan.hit[i] = false;
     } else {
       const double relative = config.sigma * d / 3.0;
-      const double stddev = config.noise_form == "linear" ? relative : relative * relative;
+      const double stddev = linear ? relative : relative * relative;
       const double noisy = d + rng.normal() * stddev;
       scan.ranges[i] = static_cast<float>(std::clamp(noisy, config.range_min, config.range_max));
       scan.hit[i] = true;

@@ -162,14 +162,23 @@ void OccupancyGrid::integrate(const LaserScan& scan, const LaserConfig& laser) {
   const int beams = std::min(static_cast<int>(scan.ranges.size()), laser.beams);
   const double hit_range_limit = laser.range_max * (1.0 - laser.sigma);
   std::uint8_t* touched = touched_.data();
+  // the beams' directions as the simulated scan computed them, where it was taken at this heading
+  const Eigen::Vector2d* directions =
+      scan.has_directions(laser, scan.sensor_pose.theta) ? scan.directions.data() : nullptr;
 
   for (int i = 0; i < beams; ++i) {
     const double range = std::min(static_cast<double>(scan.ranges[static_cast<std::size_t>(i)]), laser.range_max);
     if (!(range >= laser.range_min)) continue;  // also drops NaN
     const bool echo = static_cast<std::size_t>(i) < scan.hit.size() && scan.hit[static_cast<std::size_t>(i)];
-    const double a = scan.sensor_pose.theta + laser.angle(i);
-    const int x1 = g.world_to_cell_x(sx + range * std::cos(a));
-    const int y1 = g.world_to_cell_y(sy + range * std::sin(a));
+    Eigen::Vector2d dir;
+    if (directions != nullptr) {
+      dir = directions[i];
+    } else {
+      const double a = scan.sensor_pose.theta + laser.angle(i);
+      dir = {std::cos(a), std::sin(a)};
+    }
+    const int x1 = g.world_to_cell_x(sx + range * dir.x());
+    const int y1 = g.world_to_cell_y(sy + range * dir.y());
 
     // integer Bresenham over n cells from (x0, y0) to (x1, y1) inclusive
     const int dx = std::abs(x1 - x0), dy = -std::abs(y1 - y0);

@@ -203,7 +203,11 @@ void World::walk_buckets(const Eigen::Vector2d& a, const Eigen::Vector2d& b, F&&
   const Eigen::Vector2d d = b - a;
   double s0 = 0.0, s1 = 1.0;
   const double gx1 = bucket_x0_ + buckets_x_ * bucket_size_, gy1 = bucket_y0_ + buckets_y_ * bucket_size_;
-  if (!clip_to_box(a, d, bucket_x0_, bucket_y0_, gx1, gy1, s0, s1)) return;
+  // a line inside the box clips to [0, 1] (what clip_to_box gives it too): most rays are inside
+  const auto inside = [&](const Eigen::Vector2d& p) {
+    return p.x() >= bucket_x0_ && p.x() <= gx1 && p.y() >= bucket_y0_ && p.y() <= gy1;
+  };
+  if (!(inside(a) && inside(b)) && !clip_to_box(a, d, bucket_x0_, bucket_y0_, gx1, gy1, s0, s1)) return;
   const Eigen::Vector2d p = a + s0 * d;
   int ix = std::clamp(static_cast<int>(std::floor((p.x() - bucket_x0_) / bucket_size_)), 0, buckets_x_ - 1);
   int iy = std::clamp(static_cast<int>(std::floor((p.y() - bucket_y0_) / bucket_size_)), 0, buckets_y_ - 1);
@@ -244,7 +248,10 @@ inline double World::ray_wall_distance(const Eigen::Vector2d& origin, const Eige
 }
 
 double World::cast_ray(const Eigen::Vector2d& origin, double angle, double max_range) const {
-  const Eigen::Vector2d dir(std::cos(angle), std::sin(angle));
+  return cast_ray_along(origin, Eigen::Vector2d(std::cos(angle), std::sin(angle)), max_range);
+}
+
+double World::cast_ray_along(const Eigen::Vector2d& origin, const Eigen::Vector2d& dir, double max_range) const {
   double best = std::numeric_limits<double>::infinity();
   walk_buckets(origin, origin + max_range * dir, [&](int bucket, double s_exit) {
     for (int k = bucket_start_[bucket]; k < bucket_start_[bucket + 1]; ++k) {

@@ -1,8 +1,11 @@
 // The laser range finder that feeds the occupancy grid.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "explora/geometry.h"
 #include "explora/rng.h"
@@ -46,6 +49,18 @@ struct LaserScan {
   Pose2 sensor_pose;  // where the scan was taken (world frame, true or estimated)
   std::vector<float> ranges;
   std::vector<bool> hit;
+  // the beams' unit vectors (cos, sin of heading + beam angle) at the heading they were computed
+  // for (rad; NaN = none): the scan is integrated at the estimated pose, which with the true pose
+  // has the same heading, and the sines and cosines of 300 beams are a tenth of a trial's time
+  std::vector<Eigen::Vector2d> directions;
+  double directions_heading = std::numeric_limits<double>::quiet_NaN();
+  double directions_angle_min_deg = 0.0, directions_angle_max_deg = 0.0;  // of the config they were computed with
+
+  /// Whether `directions` hold the beams of `config` at `heading` (rad).
+  bool has_directions(const LaserConfig& config, double heading) const {
+    return heading == directions_heading && directions.size() == static_cast<std::size_t>(config.beams) &&
+           config.angle_min_deg == directions_angle_min_deg && config.angle_max_deg == directions_angle_max_deg;
+  }
 };
 
 /// Simulates one scan from the robot's true pose: ray casting plus Gaussian range noise.

@@ -35,6 +35,8 @@ class World {
   /// Distance from origin along heading `angle` (rad, world frame) to the first wall, or
   /// max_range when nothing is hit within it.
   double cast_ray(const Eigen::Vector2d& origin, double angle, double max_range) const;
+  /// The same along the unit vector (cos angle, sin angle), for callers that keep it.
+  double cast_ray_along(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction, double max_range) const;
   /// True when the straight line a->b crosses no wall, ignoring hits within `end_margin` of b.
   bool line_of_sight(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double end_margin) const;
   /// True when the footprint (robot-frame polygon) at pose touches a wall or leaves the bounds.
