@@ -396,22 +396,63 @@ void CostMap::search(const OccupancyGrid& grid, const PathCostConfig& config, co
   cost[start_] = 0.0;
   reached_.push_back(start_);
   buckets_[0].emplace_back(0.0, start_);
+  if (settled_in_.size() != cost_.size()) settled_in_.assign(cost_.size(), 0);
+  // read only for cells settled by this search, which wrote it
+  std::size_t* const settled_in = settled_in_.data();
   std::size_t pending = 1;  // entries in the ring
   bool stopped = false;
   std::size_t current = 0;  // absolute bucket number
+  // settles cell c at cost d: its moves, each to a cell of a later bucket. Where two cells of one
+  // bucket give a neighbour the same cost, its parent is the one a heap would have settled first,
+  // the smaller (cost, index), whatever order the bucket is settled in
+  const auto settle = [&](double d, int c) __attribute__((always_inline)) {
+    settled_in[c] = current;
+    rules.for_each_move(c, [](int) { return false; }, [&](int m, int k) {
+      const double nd = d + step[static_cast<std::size_t>(k)] + penalty[m];
+      if (nd < cost[m]) {
+        if (cost[m] == kUnreachable) reached_.push_back(m);
+        cost[m] = nd;
+        parent[m] = c;
+        // at least the next bucket, whatever the rounding of the division
+        const auto b = std::max(static_cast<std::size_t>(nd * inv_width), current + 1);
+        buckets_[b % ring].emplace_back(nd, m);
+        ++pending;
+      } else if (nd == cost[m]) {
+        const int p = parent[m];
+        if (p >= 0 && settled_in[p] == current && (d < cost[p] || (d == cost[p] && c < p))) parent[m] = c;
+      }
+    }, refused);
+  };
+  std::vector<std::pair<double, int>>& bucket_targets = bucket_targets_;
   for (; pending > 0 && !stopped; ++current) {
     auto& bucket = buckets_[current % ring];
     if (bucket.empty()) continue;
-    // stale entries (a cheaper one came later) stay stale: drop them before sorting
+    // stale entries (a cheaper one came later) stay stale: drop them first
     const std::size_t before = bucket.size();
     bucket.erase(std::remove_if(bucket.begin(), bucket.end(),
                                 [cost](const std::pair<double, int>& e) { return e.first != cost[e.second]; }),
                  bucket.end());
     pending -= before - bucket.size();
+    // no cell of the bucket can improve another one of it (a bucket spans the cheapest step), so
+    // the costs do not depend on the order it is settled in; the targets do, where one of them
+    // stops the search: only then is the bucket sorted, to settle cells in exact (cost, index)
+    // order as a binary heap would
+    bucket_targets.clear();
+    if (need > 0)
+      for (const auto& e : bucket)
+        if (target[e.second] != 0) bucket_targets.push_back(e);
+    const bool may_stop = need > 0 && settled_targets_.size() + bucket_targets.size() >= static_cast<std::size_t>(need);
+    if (!may_stop && !sort_buckets_) {
+      for (const auto& e : bucket) settle(e.first, e.second);
+      std::sort(bucket_targets.begin(), bucket_targets.end());
+      for (const auto& e : bucket_targets) settled_targets_.push_back(e.second);
+      pending -= bucket.size();
+      bucket.clear();
+      continue;
+    }
     std::sort(bucket.begin(), bucket.end());
     std::size_t i = 0;
     for (; i < bucket.size(); ++i) {
-      // named copies, not a structured binding: the move lambda below captures them
       const double d = bucket[i].first;
       const int c = bucket[i].second;
       if (need > 0 && target[c] != 0) {
@@ -421,18 +462,7 @@ void CostMap::search(const OccupancyGrid& grid, const PathCostConfig& config, co
           break;
         }
       }
-      rules.for_each_move(c, [](int) { return false; }, [&](int m, int k) {
-        const double nd = d + step[static_cast<std::size_t>(k)] + penalty[m];
-        if (nd < cost[m]) {
-          if (cost[m] == kUnreachable) reached_.push_back(m);
-          cost[m] = nd;
-          parent[m] = c;
-          // at least the next bucket, whatever the rounding of the division
-          const auto b = std::max(static_cast<std::size_t>(nd * inv_width), current + 1);
-          buckets_[b % ring].emplace_back(nd, m);
-          ++pending;
-        }
-      }, refused);
+      settle(d, c);
     }
     if (stopped) {
       // tentative costs of unsettled cells are not final: report them unreachable

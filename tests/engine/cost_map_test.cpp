@@ -324,6 +324,55 @@ TEST(CostMap, TheReachabilityCheckChangesNoResult) {
   EXPECT_GT(searched, 5);
 }
 
+// A bucket of the search's queue is sorted only where a target may stop the search in it; every
+// other bucket is settled in the order its cells came. Costs, parents (so paths) and the targets
+// settled must be those of settling every bucket in sorted order, as a binary heap would: on a
+// grid without penalties every octile cost ties with many others, so parents tie too.
+TEST(CostMap, SettlingABucketUnsortedGivesTheCostsAndPathsOfASortedOne) {
+  std::mt19937 random(11);
+  int ties = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    OccupancyGrid grid = make_grid(40, 32, CellState::kFree);
+    const GridGeometry& g = grid.geometry();
+    std::uniform_int_distribution<int> x_of(0, g.width - 1), y_of(0, g.height - 1);
+    for (int blob = 0; blob < 12 + trial % 30; ++blob)
+      grid.set_state(g.index(x_of(random), y_of(random)), random() % 4 == 0 ? CellState::kUnknown : CellState::kOccupied);
+    std::vector<std::uint8_t> targets(static_cast<std::size_t>(g.size()), 0);
+    for (int i = 0; i < trial % 7; ++i) targets[static_cast<std::size_t>(g.index(x_of(random), y_of(random)))] = 1;
+    const PathCostConfig config = trial % 2 == 0 ? plain() : PathCostConfig{};
+    const double clearance = trial % 3 == 0 ? 0.0 : 0.2;
+    const int stop_after = trial % 3;
+    CostMap unsorted, sorted;
+    sorted.set_bucket_sorting(true);
+    for (CostMap* map : {&unsorted, &sorted}) map->set_clearance(clearance);
+    for (int turn = 0; turn < 4; ++turn) {
+      int start = g.index(x_of(random), y_of(random));
+      while (grid.state(start) != CellState::kFree) start = g.index(x_of(random), y_of(random));
+      unsorted.compute(grid, start, config, targets, stop_after);
+      sorted.compute(grid, start, config, targets, stop_after);
+      ASSERT_EQ(unsorted.settled_targets(), sorted.settled_targets()) << "trial " << trial << " turn " << turn;
+      for (int c = 0; c < g.size(); ++c) {
+        ASSERT_EQ(unsorted.cost(c), sorted.cost(c)) << "trial " << trial << " turn " << turn << " cell " << c;
+        ASSERT_EQ(unsorted.path_to(c), sorted.path_to(c)) << "trial " << trial << " turn " << turn << " cell " << c;
+        // a cell two neighbours reach at its cost (no penalties there): where the order of
+        // settling could have shown in its parent
+        if (trial % 2 == 0 && c != start && unsorted.reachable(c)) {
+          int cheapest = 0;
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+              const int x = g.cell_x(c) + dx, y = g.cell_y(c) + dy;
+              if ((dx == 0 && dy == 0) || !g.in_bounds(x, y) || !unsorted.reachable(g.index(x, y))) continue;
+              const double step = dx != 0 && dy != 0 ? config.diagonal_cost : config.straight_cost;
+              cheapest += unsorted.cost(g.index(x, y)) + step == unsorted.cost(c);
+            }
+          ties += cheapest > 1;
+        }
+      }
+    }
+  }
+  EXPECT_GT(ties, 100);  // the tie-break was exercised
+}
+
 // The costs a skipped search did not compute come from the grid it was asked about: asking after
 // that grid changed is a mistake, and says so.
 TEST(CostMap, ACostOfASkippedSearchAfterTheGridChangedIsRefused) {

@@ -75,6 +75,10 @@ class CostMap {
   /// the search, and skips the search when none can; the results are the same either way. On by
   /// default; off only to compare.
   void set_reachability_check(bool on) { check_reachability_ = on; }
+  /// Whether the search sorts every bucket of its queue before settling it (as it did before
+  /// 2026-12-24) instead of only a bucket where a target may stop it; the results are the same
+  /// either way. Off by default; on only to compare.
+  void set_bucket_sorting(bool on) { sort_buckets_ = on; }
 
  private:
   struct MoveRules;  // the moves of a search (cost_map.cpp)
@@ -137,11 +141,14 @@ class CostMap {
   double derived_proximity_weight_ = 0.0, derived_inflated_cost_ = 0.0, derived_clearance_ = 0.0;
   std::vector<CellRect> changes_;
   // scratch reused between calls: summed-area tables ((W+1) x (H+1)) and the Dijkstra queue, a
-  // ring of cost buckets as wide as the cheapest step (each bucket is sorted when reached, so
-  // cells settle in exact (cost, index) order)
+  // ring of cost buckets as wide as the cheapest step (the costs and parents come out as a heap
+  // settling cells in exact (cost, index) order would give them, see search())
   std::vector<std::int32_t> percent_sum_;
   std::vector<std::int32_t> occupied_sum_;
   std::vector<std::vector<std::pair<double, int>>> buckets_;
+  std::vector<std::pair<double, int>> bucket_targets_;  // the targets of the bucket being settled
+  std::vector<std::size_t> settled_in_;  // per cell, the bucket it was settled in by the last search
+  bool sort_buckets_ = false;
 };
 
 }  // namespace explora
