@@ -404,7 +404,8 @@ void CostMap::search(const OccupancyGrid& grid, const PathCostConfig& config, co
   std::size_t current = 0;  // absolute bucket number
   // settles cell c at cost d: its moves, each to a cell of a later bucket. Where two cells of one
   // bucket give a neighbour the same cost, its parent is the one a heap would have settled first,
-  // the smaller (cost, index), whatever order the bucket is settled in
+  // the smaller (cost, index), whatever order the bucket is settled in. Inlined into both loops
+  // below: called, it cost as much as the sort it spares
   const auto settle = [&](double d, int c) __attribute__((always_inline)) {
     settled_in[c] = current;
     rules.for_each_move(c, [](int) { return false; }, [&](int m, int k) {
