@@ -38,8 +38,7 @@ void simulate_laser(const World& world, const Pose2& robot_pose, const LaserConf
   scan.directions_angle_max_deg = config.angle_max_deg;
   const bool linear = config.noise_form == "linear";
   for (int i = 0; i < config.beams; ++i) {
-    const double a = robot_pose.theta + config.angle(i);
-    const Eigen::Vector2d dir(std::cos(a), std::sin(a));
+    const Eigen::Vector2d dir = config.direction(i, robot_pose.theta);
     scan.directions[static_cast<std::size_t>(i)] = dir;
     const double d = world.cast_ray_along(origin, dir, config.range_max);
     if (d >= config.range_max) {

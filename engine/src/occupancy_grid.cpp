@@ -170,13 +170,7 @@ void OccupancyGrid::integrate(const LaserScan& scan, const LaserConfig& laser) {
     const double range = std::min(static_cast<double>(scan.ranges[static_cast<std::size_t>(i)]), laser.range_max);
     if (!(range >= laser.range_min)) continue;  // also drops NaN
     const bool echo = static_cast<std::size_t>(i) < scan.hit.size() && scan.hit[static_cast<std::size_t>(i)];
-    Eigen::Vector2d dir;
-    if (directions != nullptr) {
-      dir = directions[i];
-    } else {
-      const double a = scan.sensor_pose.theta + laser.angle(i);
-      dir = {std::cos(a), std::sin(a)};
-    }
+    const Eigen::Vector2d dir = directions != nullptr ? directions[i] : laser.direction(i, scan.sensor_pose.theta);
     const int x1 = g.world_to_cell_x(sx + range * dir.x());
     const int y1 = g.world_to_cell_y(sy + range * dir.y());
 

@@ -1,6 +1,7 @@
 // The laser range finder that feeds the occupancy grid.
 #pragma once
 
+#include <cmath>
 #include <limits>
 #include <string>
 #include <vector>
@@ -41,6 +42,11 @@ struct LaserConfig {
   }
   void validate(Validator& check) const;
   double angle(int beam) const;  ///< rad, beam angle relative to the robot heading
+  /// Unit vector of `beam` in the world frame for a sensor heading of `heading` (rad).
+  Eigen::Vector2d direction(int beam, double heading) const {
+    const double a = heading + angle(beam);
+    return {std::cos(a), std::sin(a)};
+  }
 };
 
 /// One scan. ranges[i] is the measured range of beam i; a beam without echo holds range_max and
