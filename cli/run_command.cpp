@@ -1,5 +1,5 @@
 // explora run SCENARIO [--planner NAME] [--robots N] [--slam NAME] [--seed S] [--config FILE]
-//             [--set key=value]... [--db FILE] [--json]
+//             [--set key=value]... [--db FILE] [--threads N] [--json]
 #include <fmt/format.h>
 
 #include <cmath>
@@ -20,7 +20,7 @@ struct RunOptions {
   TrialOptions trial;
   std::string db = "explora.db";
   bool json = false;
-  ResourceLimits limits;
+  ResourceLimits limits{.threads = 0};  // a single run may use every core
 };
 
 std::string number(double v, const char* format = "{:.3f}") { return std::isfinite(v) ? fmt::format(fmt::runtime(format), v) : "-"; }
@@ -70,6 +70,10 @@ Action add_run_command(CLI::App& app) {
   cmd->add_option("--db", o->db, "SQLite database to record into")->capture_default_str();
   cmd->add_option("--memory-budget", o->limits.memory_budget_mb, "MiB the trial may use; a larger one is refused before it starts")
       ->capture_default_str();
+  cmd->add_option("--threads", o->limits.threads,
+                  "threads for the robots' laser scans, 0 = one per core (the same results with any count)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--json", o->json, "print one JSON object instead of the summary");
   return [o] { return run(*o); };
 }

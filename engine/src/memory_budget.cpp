@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <string>
+#include <thread>
 
 #include "explora/config.h"
 #include "explora/error.h"
@@ -26,6 +28,12 @@ void ResourceLimits::validate() const {
   if (!std::isfinite(memory_budget_mb) || memory_budget_mb <= 0)
     throw InputError({"limits", 0, 0}, "memory_budget_mb", fmt::format("{}", memory_budget_mb),
                      "must be a positive number of MiB");
+  if (threads < 0)
+    throw InputError({"limits", 0, 0}, "threads", std::to_string(threads), "must be 0 (one per core) or more");
+}
+
+int ResourceLimits::thread_count() const {
+  return threads > 0 ? threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 }
 
 std::string MemoryEstimate::describe(double resolution) const {
@@ -34,14 +42,14 @@ std::string MemoryEstimate::describe(double resolution) const {
                      slam_bytes / kMiB);
 }
 
-MemoryEstimate estimate_trial_memory(const Scenario& scenario, const TrialConfig& config) {
+MemoryEstimate estimate_trial_memory(const Scenario& scenario, const TrialConfig& config, int threads) {
   MemoryEstimate e;
   const double res = config.grid.resolution, margin = config.grid.margin;
   // as GridGeometry::covering, in doubles
   e.grid_width = std::max(1.0, std::ceil((scenario.bounds.width() + 2 * margin) / res));
   e.grid_height = std::max(1.0, std::ceil((scenario.bounds.height() + 2 * margin) / res));
   e.grid_cells = e.grid_width * e.grid_height;
-  e.grid_bytes = e.grid_cells * kBytesPerCell;
+  e.grid_bytes = e.grid_cells * (kBytesPerCell + std::max(0, threads - 1));  // one scan mark a thread
 
   // the ray-casting buckets span the bounds, every wall and every landmark
   const Bounds extent = scenario.extent();
@@ -58,7 +66,7 @@ MemoryEstimate estimate_trial_memory(const Scenario& scenario, const TrialConfig
 
 void check_memory_budget(const Scenario& scenario, const TrialConfig& config, const ResourceLimits& limits) {
   limits.validate();
-  const MemoryEstimate e = estimate_trial_memory(scenario, config);
+  const MemoryEstimate e = estimate_trial_memory(scenario, config, limits.thread_count());
   if (!(e.total_bytes() <= limits.memory_budget_mb * kMiB))  // also refuses a NaN estimate
     throw InputError({scenario.source_path, 0, 0}, "memory_budget_mb", fmt::format("{}", limits.memory_budget_mb),
                      fmt::format("the trial would need about {:.0f} MiB ({}), more than this budget of MiB; "

@@ -62,9 +62,7 @@ OccupancyGrid::OccupancyGrid(const GridGeometry& geometry, const GridConfig& con
   }
   state_.assign(n, static_cast<std::uint8_t>(CellState::kUnknown));
   percent_.assign(n, 50);
-  touched_.assign(n, kNone);
   changed_mark_.assign(n, 0);
-  touched_list_.reserve(1 << 14);
   changed_.reserve(1 << 14);
   stamp_ = log_base_ = next_stamp();
 }
@@ -151,9 +149,12 @@ inline void OccupancyGrid::update_cell(int index, bool hit) {
   }
 }
 
-void OccupancyGrid::integrate(const LaserScan& scan, const LaserConfig& laser) {
-  const bool counting = !occ_count_.empty();
-  const GridGeometry& g = geometry_;
+void ScanTracer::trace(const OccupancyGrid& grid, const LaserScan& scan, const LaserConfig& laser,
+                       std::vector<ScanCell>& out) {
+  out.clear();
+  const bool counting = grid.config().model == "counting";
+  const GridGeometry& g = grid.geometry();
+  if (touched_.size() != static_cast<std::size_t>(g.size())) touched_.assign(static_cast<std::size_t>(g.size()), kNone);
   const double sx = scan.sensor_pose.x, sy = scan.sensor_pose.y;
   // a diverged estimate must not turn into wild cell coordinates
   if (!std::isfinite(sx) || !std::isfinite(sy) || !std::isfinite(scan.sensor_pose.theta)) return;
@@ -225,14 +226,25 @@ void OccupancyGrid::integrate(const LaserScan& scan, const LaserConfig& laser) {
     }
   }
 
-  pending_ = CellRect{};
+  out.reserve(touched_list_.size());
   for (const int c : touched_list_) {
-    update_cell(c, touched[c] == kHit);
+    out.push_back({c, touched[c] == kHit});
     touched[c] = kNone;
   }
   touched_list_.clear();
+}
+
+void OccupancyGrid::integrate(const LaserScan& scan, const LaserConfig& laser) {
+  tracer_.trace(*this, scan, laser, scan_cells_);
+  apply(scan_cells_);
+}
+
+void OccupancyGrid::apply(const std::vector<ScanCell>& cells) {
+  pending_ = CellRect{};
+  for (const ScanCell& c : cells) update_cell(c.index, c.hit);
   record_change(pending_);
 }
+
 
 void OccupancyGrid::set_state(int index, CellState state) {
   assert(index >= 0 && index < geometry_.size() && "set_state outside the grid");

@@ -17,7 +17,9 @@
 #include "explora/stereo_camera.h"
 #include "explora/version.h"
 #include "association_metrics.h"
+#include "async_recorder.h"
 #include "bumper.h"
+#include "fork_join_pool.h"
 #include "slam/covariance_check.h"
 #include "slam/data_association.h"
 
@@ -65,7 +67,12 @@ struct Trial::State {
   double carrot_clearance = 0.0;  // m, the path follower's (robot.passage_radius())
   std::vector<std::optional<Eigen::Vector2d>> contact;  // per robot: this step's bumper contact, robot frame
   std::vector<Bumper> bumpers;
-  LaserScan scan;
+  // the robots' scans of a step: simulated and traced on the pool, applied to the grid in robot
+  // order (so the grid is the same whatever the thread count)
+  ForkJoinPool pool;  // ResourceLimits::thread_count() threads
+  std::vector<ScanTracer> tracers;                // per thread
+  std::vector<LaserScan> scans;                   // per robot
+  std::vector<std::vector<ScanCell>> scan_cells;  // per robot
   SlamStepInput slam_input;
   StepRecord record;
 
@@ -92,7 +99,7 @@ struct Trial::State {
   bool done = false;
   TrialResult result;
 
-  State(const Scenario& s, const TrialConfig& c)
+  State(const Scenario& s, const TrialConfig& c, int threads)
       : scenario(&s),
         config(c),
         world(s, c.grid.resolution, c.grid.margin),
@@ -100,13 +107,17 @@ struct Trial::State {
         grid(world.geometry(), c.grid),
         slam(make_slam_backend(c)),
         planner(make_planner(c)),
-        comms(c.comms, c.robots, Rng::stream(c.seed, StreamKind::kComms, 0)) {}
+        comms(c.comms, c.robots, Rng::stream(c.seed, StreamKind::kComms, 0)),
+        pool(threads),
+        tracers(static_cast<std::size_t>(pool.threads())),
+        scans(static_cast<std::size_t>(c.robots)),
+        scan_cells(static_cast<std::size_t>(c.robots)) {}
 };
 
 Trial::Trial(const Scenario& scenario, const TrialConfig& config, const ResourceLimits& limits) {
   validate_config(config);
   check_memory_budget(scenario, config, limits);
-  state_ = std::make_unique<State>(scenario, config);
+  state_ = std::make_unique<State>(scenario, config, limits.thread_count());
   State& s = *state_;
   const int n = config.robots;
 
@@ -217,14 +228,19 @@ bool Trial::step(TrialRecorder* recorder) {
       throw TrialFailure(s.step, s.slam->name() + ": pose covariance of robot " + std::to_string(r) + " " + problem);
   }
 
-  // 4. laser scans from the true poses, integrated at the estimated poses
+  // 4. laser scans from the true poses, integrated at the estimated poses: each robot's scan
+  // and its cells with its own noise stream on any thread, then the cells applied in robot order
+  s.pool.run(n, [&](int r, int thread) {
+    LaserScan& scan = s.scans[static_cast<std::size_t>(r)];
+    simulate_laser(s.world, s.true_poses[r], c.laser, s.laser_rng[r], scan);
+    scan.sensor_pose = mounted(est.poses[r], c.laser.offset_x, c.laser.offset_y);
+    s.tracers[static_cast<std::size_t>(thread)].trace(s.grid, scan, c.laser, s.scan_cells[static_cast<std::size_t>(r)]);
+  });
   for (int r = 0; r < n; ++r) {
-    simulate_laser(s.world, s.true_poses[r], c.laser, s.laser_rng[r], s.scan);
     int hits = 0;
-    for (bool h : s.scan.hit) hits += h;
+    for (bool h : s.scans[static_cast<std::size_t>(r)].hit) hits += h;
     rec.robots[r].laser_hits = hits;
-    s.scan.sensor_pose = mounted(est.poses[r], c.laser.offset_x, c.laser.offset_y);
-    s.grid.integrate(s.scan, c.laser);
+    s.grid.apply(s.scan_cells[static_cast<std::size_t>(r)]);
   }
   // bumper contacts, placed by the estimated pose like the scans; just past the touched surface,
   // so that the cell is the wall's and not the free one in front of it
@@ -410,6 +426,9 @@ bool Trial::step(TrialRecorder* recorder) {
 
 TrialResult Trial::run(TrialRecorder* recorder, const std::atomic<bool>* stop) {
   State& s = *state_;
+  // with a thread to spare, the store writes while the trial steps on
+  std::optional<AsyncRecorder> async;
+  if (recorder && s.pool.threads() > 1) recorder = &async.emplace(*recorder, s.pool);
   if (recorder) recorder->begin(s.info);
   try {
     while (!(stop && stop->load(std::memory_order_relaxed)) && step(recorder)) {

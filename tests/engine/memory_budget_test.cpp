@@ -100,5 +100,29 @@ TEST(MemoryBudget, TheBudgetItselfMustBePositive) {
   }
 }
 
+TEST(MemoryBudget, ThreadsAreZeroForOnePerCoreOrACount) {
+  ResourceLimits limits;
+  limits.threads = -1;
+  try {
+    limits.validate();
+    FAIL() << "a negative thread count passed";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("threads"), std::string::npos) << e.what();
+  }
+  limits.threads = 0;
+  EXPECT_NO_THROW(limits.validate());
+  EXPECT_GE(limits.thread_count(), 1);
+  limits.threads = 3;
+  EXPECT_EQ(limits.thread_count(), 3);
+}
+
+TEST(MemoryBudget, EachThreadCountsItsScanScratch) {
+  const Scenario scenario = load_scenario("blocks");
+  TrialConfig config;
+  const MemoryEstimate one = estimate_trial_memory(scenario, config, 1);
+  const MemoryEstimate four = estimate_trial_memory(scenario, config, 4);
+  EXPECT_DOUBLE_EQ(four.grid_bytes - one.grid_bytes, 3 * one.grid_cells);  // a byte a cell a thread
+}
+
 }  // namespace
 }  // namespace explora

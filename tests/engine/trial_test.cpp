@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "explora/planner.h"
@@ -81,6 +82,36 @@ TEST(Trial, SameSeedSameDatabaseContentOtherSeedDiffers) {
   EXPECT_EQ(a.second, b.second);
   EXPECT_NE(a.first, c.first);
   EXPECT_NE(a.second, c.second);
+}
+
+// ResourceLimits::threads: the robots' scans on several threads and the records written beside
+// the steps must not change a bit of what is recorded (nor the trial id: it is not configuration)
+TEST(Trial, TheThreadCountDoesNotChangeWhatIsRecorded) {
+  const Scenario scenario = load_scenario("blocks");
+  for (const std::string slam : {"none", "ekf"}) {
+    TrialConfig config = small_config(5, 3);
+    apply_scenario_defaults(config, scenario);
+    config.slam.backend = slam;
+    config.simulation.max_steps = slam == "ekf" ? 300 : 1200;
+    std::vector<std::string> digests;
+    std::string trial_id;
+    for (int threads : {1, 2, 3, 8}) {
+      const fs::path db = temp_db("threads_" + slam + "_" + std::to_string(threads) + ".db");
+      auto store = Store::open(db.string(), OpenMode::kReadWrite);
+      auto recorder = store->make_recorder();
+      ResourceLimits limits;
+      limits.threads = threads;
+      Trial trial(scenario, config, limits);
+      const TrialResult r = trial.run(recorder.get());
+      ASSERT_EQ(r.status, "finished") << r.reason;
+      if (trial_id.empty()) trial_id = trial.info().trial_id;
+      EXPECT_EQ(trial.info().trial_id, trial_id);
+      EXPECT_EQ(store->robot_steps(trial_id).size(), static_cast<std::size_t>(5 * r.metrics.steps));
+      digests.push_back(store->content_digest(trial_id));
+    }
+    for (std::size_t i = 1; i < digests.size(); ++i)
+      EXPECT_EQ(digests[i], digests[0]) << slam << ": the run with thread count index " << i << " recorded other bits";
+  }
 }
 
 TEST(Trial, TrialIdDependsOnScenarioContentAndConfiguration) {

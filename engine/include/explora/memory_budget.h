@@ -11,12 +11,18 @@ struct Scenario;
 struct TrialConfig;
 
 /// Limits of the machine a trial runs on. Not part of the trial's configuration: a limit decides
-/// whether a trial runs, never what it computes, so it is not in the trial id.
+/// whether a trial runs and how fast, never what it computes, so it is not in the trial id.
 struct ResourceLimits {
   double memory_budget_mb = 4096.0;  // MiB one trial may use; typically 4096 (campaign jobs x this < RAM)
+  // threads one trial may use for its robots' scans (the same bits with any count); typically 1
+  // in a campaign, whose jobs use the cores, and the core count for a single run; 0 = one per core
+  int threads = 1;
 
-  /// Throws InputError (key "memory_budget_mb") unless the budget is finite and positive.
+  /// Throws InputError (key "memory_budget_mb" or "threads") unless the budget is finite and
+  /// positive and threads is 0 or more.
   void validate() const;
+  /// threads, with 0 read as one per core (at least 1).
+  int thread_count() const;
 };
 
 struct MemoryEstimate {
@@ -33,7 +39,8 @@ struct MemoryEstimate {
   std::string describe(double resolution) const;
 };
 
-MemoryEstimate estimate_trial_memory(const Scenario& scenario, const TrialConfig& config);
+/// threads: those the trial runs on (each traces scans in its own grid-sized scratch).
+MemoryEstimate estimate_trial_memory(const Scenario& scenario, const TrialConfig& config, int threads = 1);
 
 /// Throws InputError naming the scenario file, "memory_budget_mb", the budget and the estimate
 /// with its parts when the trial would need more than limits.memory_budget_mb.

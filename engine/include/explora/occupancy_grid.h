@@ -59,14 +59,40 @@ inline constexpr std::uint8_t kUnknownCell = static_cast<std::uint8_t>(CellState
 inline constexpr std::uint8_t kFreeCell = static_cast<std::uint8_t>(CellState::kFree);
 inline constexpr std::uint8_t kOccupiedCell = static_cast<std::uint8_t>(CellState::kOccupied);
 
+/// A cell one scan updates: crossed by a beam (a miss) or at the end of a beam with an echo (a
+/// hit, which wins over the misses of the same scan).
+struct ScanCell {
+  int index = 0;
+  bool hit = false;
+};
+
+class OccupancyGrid;
+
+/// Finds the cells a scan updates, apart from the grid's contents: the expensive half of
+/// OccupancyGrid::integrate, so that the robots' scans of a step can be traced at once, on several
+/// threads (one tracer each), and applied in robot order with the same result as one by one.
+class ScanTracer {
+ public:
+  /// The cells of `scan` (at scan.sensor_pose) on `grid`, each once, in the order the beams first
+  /// reach them (replaces `out`). Reads only the grid's geometry and model, never its cells.
+  void trace(const OccupancyGrid& grid, const LaserScan& scan, const LaserConfig& laser, std::vector<ScanCell>& out);
+
+ private:
+  std::vector<std::uint8_t> touched_;  // per grid cell, while tracing: not, missed, hit (all "not" between traces)
+  std::vector<int> touched_list_;
+};
+
 class OccupancyGrid {
  public:
   OccupancyGrid(const GridGeometry& geometry, const GridConfig& config);
 
   const GridGeometry& geometry() const { return geometry_; }
+  const GridConfig& config() const { return config_; }
   /// Integrates one scan taken at scan.sensor_pose: cells along each beam become freer, the end
-  /// cell of a beam that hit becomes more occupied.
+  /// cell of a beam that hit becomes more occupied. The same as apply(the tracer's cells).
   void integrate(const LaserScan& scan, const LaserConfig& laser);
+  /// Integrates the cells of one scan that a ScanTracer found on a grid of this geometry and model.
+  void apply(const std::vector<ScanCell>& cells);
 
   CellState state(int index) const { return static_cast<CellState>(state_[index]); }
   const std::vector<std::uint8_t>& states() const { return state_; }  ///< CellState per cell
@@ -109,8 +135,8 @@ class OccupancyGrid {
   std::vector<std::uint8_t> state_;
   std::vector<std::uint8_t> contact_;    // cells a bumper touched (empty until the first contact)
   std::vector<std::uint8_t> percent_;
-  std::vector<std::uint8_t> touched_;    // per scan: cell already updated by this scan
-  std::vector<int> touched_list_;
+  ScanTracer tracer_;                    // integrate()'s
+  std::vector<ScanCell> scan_cells_;     // integrate()'s
   std::vector<int> changed_;
   std::vector<std::uint8_t> changed_mark_;  // cell already listed in changed_
   // log-odds model: percent at both edges of each bin of width 1/kLutScale over [min, max]; a

@@ -16,7 +16,7 @@ namespace explora {
 namespace {
 
 // two rooms of 20 x 20 cells joined by a corridor 4 cells wide along rows 8-11, x 20 to 29
-OccupancyGrid two_rooms() {
+OccupancyGrid rooms_joined_by_a_corridor() {
   OccupancyGrid grid = testing::hand_made_grid(50, 20, CellState::kFree);
   const GridGeometry& g = grid.geometry();
   for (int x = 20; x < 30; ++x)
@@ -48,7 +48,7 @@ struct Team {
     s.remember_starts(view());
     return s;
   }
-  OccupancyGrid grid = two_rooms();
+  OccupancyGrid grid = rooms_joined_by_a_corridor();
   TeamEstimate estimate;
   TeamView view() const {
     TeamView v;
