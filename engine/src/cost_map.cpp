@@ -139,7 +139,19 @@ void CostMap::update_penalties(const OccupancyGrid& grid, const PathCostConfig& 
   }
 }
 
+bool CostMap::derived_for(const OccupancyGrid& grid, const PathCostConfig& config) const {
+  return derived_stamp_ == grid.stamp() && derived_geometry_ == grid.geometry() &&
+         derived_inflate_cells_ == config.inflate_cells && derived_proximity_weight_ == config.proximity_weight &&
+         derived_inflated_cost_ == config.inflated_cost && derived_clearance_ == clearance_;
+}
+
 void CostMap::refresh_derived(const OccupancyGrid& grid, const PathCostConfig& config) {
+  if (derived_source_ != nullptr) {
+    if (derived_source_->clearance_ != clearance_ || !derived_source_->derived_for(grid, config))
+      throw std::logic_error("CostMap: the cost map whose derived cells it shares was not prepared for this grid and terms");
+    return;
+  }
+  if (derived_for(grid, config)) return;  // nothing changed since
   const GridGeometry& g = grid.geometry();
   const CellRect whole{0, 0, g.width - 1, g.height - 1};
   const bool same_terms = derived_stamp_ != 0 && derived_geometry_ == g && derived_inflate_cells_ == config.inflate_cells &&
@@ -264,7 +276,7 @@ CostMap::MoveRules CostMap::move_rules(const OccupancyGrid& grid, double start_r
                   closed_ && static_cast<int>(closed_->size()) == n && (*closed_)[static_cast<std::size_t>(start_)] == 0
                       ? closed_->data()
                       : nullptr,
-                  cramped_.data(),
+                  cramped().data(),
                   w,
                   g.height,
                   start_ % w,
@@ -295,7 +307,7 @@ bool CostMap::reaches_a_target(const OccupancyGrid& grid, const std::vector<std:
   // start in it: the robots that wait for a frontier replan in the same steps, in one region
   // mostly, so the last fill is kept and reused while grid, clearance and closed cells are the same
   const MoveRules first = move_rules(grid, -1.0, reach2);
-  const bool roomy_start = cramped_[static_cast<std::size_t>(start_)] == 0;
+  const bool roomy_start = cramped()[static_cast<std::size_t>(start_)] == 0;
   auto same_closed = [&] {
     return first.closed == nullptr ? !kept_closed_applied_
                                    : kept_closed_applied_ && std::equal(kept_closed_.begin(), kept_closed_.end(), first.closed);
@@ -376,7 +388,7 @@ void CostMap::search(const OccupancyGrid& grid, const PathCostConfig& config, co
   // them after every push into a bucket
   double* const cost = cost_.data();
   int* const parent = parent_.data();
-  const float* const penalty = penalty_.data();
+  const float* const penalty = penalties().data();
   const std::uint8_t* const target = targets.empty() ? nullptr : targets.data();
   const MoveRules rules = move_rules(grid, start_reach2, watch_reach2);
 

@@ -271,6 +271,9 @@ bool Trial::step(TrialRecorder* recorder) {
   view.grid = &s.grid;
   view.estimate = &est;
   view.last_control = &s.control;
+  const ParallelRun parallel = [&s](int count, const std::function<void(int, int)>& task) { s.pool.run(count, task); };
+  view.parallel = &parallel;
+  view.threads = s.pool.threads();
   s.planner->plan(view, s.comms, s.directives, rec.events);
   for (const Message& m : s.comms.take_sent())
     rec.events.push_back(make_event(s.step, m.from, "MESSAGE",

@@ -373,6 +373,41 @@ TEST(CostMap, SettlingABucketUnsortedGivesTheCostsAndPathsOfASortedOne) {
   EXPECT_GT(ties, 100);  // the tie-break was exercised
 }
 
+// Cost maps that search at once on several threads share the first one's penalties and cramped
+// cells (CostMap::share_derived_cells_of): the same costs and paths as deriving their own, as the
+// grid changes between searches; a source not prepared for the grid is refused.
+TEST(CostMap, ASearchOnSharedDerivedCellsGivesTheCostsAndPathsOfItsOwn) {
+  std::mt19937 random(5);
+  OccupancyGrid grid = make_grid(40, 32, CellState::kFree);
+  const GridGeometry& g = grid.geometry();
+  std::uniform_int_distribution<int> x_of(0, g.width - 1), y_of(0, g.height - 1);
+  const PathCostConfig config;
+  CostMap source, sharing, own;
+  for (CostMap* map : {&source, &sharing, &own}) map->set_clearance(0.2);
+  sharing.share_derived_cells_of(&source);
+  std::vector<std::uint8_t> targets(static_cast<std::size_t>(g.size()), 0);
+  for (int i = 0; i < 3; ++i) targets[static_cast<std::size_t>(g.index(x_of(random), y_of(random)))] = 1;
+  for (int turn = 0; turn < 12; ++turn) {
+    for (int blob = 0; blob < 6; ++blob) grid.set_state(g.index(x_of(random), y_of(random)), CellState::kOccupied);
+    int start = g.index(x_of(random), y_of(random));
+    while (grid.state(start) != CellState::kFree) start = g.index(x_of(random), y_of(random));
+    if (turn == 0) {
+      EXPECT_THROW(sharing.compute(grid, start, config, targets, 1), std::logic_error);
+    }
+    source.prepare(grid, config);
+    sharing.compute(grid, start, config, targets, turn % 3);
+    own.compute(grid, start, config, targets, turn % 3);
+    ASSERT_EQ(sharing.settled_targets(), own.settled_targets()) << "turn " << turn;
+    for (int c = 0; c < g.size(); ++c) {
+      ASSERT_EQ(sharing.cost(c), own.cost(c)) << "turn " << turn << " cell " << c;
+      ASSERT_EQ(sharing.path_to(c), own.path_to(c)) << "turn " << turn << " cell " << c;
+    }
+  }
+  source.set_clearance(0.3);  // another clearance derives other cramped cells
+  source.prepare(grid, config);
+  EXPECT_THROW(sharing.compute(grid, g.index(1, 1), config, targets, 1), std::logic_error);
+}
+
 // The costs a skipped search did not compute come from the grid it was asked about: asking after
 // that grid changed is a mistake, and says so.
 TEST(CostMap, ACostOfASkippedSearchAfterTheGridChangedIsRefused) {

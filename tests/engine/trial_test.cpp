@@ -84,33 +84,46 @@ TEST(Trial, SameSeedSameDatabaseContentOtherSeedDiffers) {
   EXPECT_NE(a.second, c.second);
 }
 
-// ResourceLimits::threads: the robots' scans on several threads and the records written beside
-// the steps must not change a bit of what is recorded (nor the trial id: it is not configuration)
+// ResourceLimits::threads: the robots' scans on several threads, nearest frontier's robots
+// choosing at once and the records written beside the steps must not change a bit of what is
+// recorded (nor the trial id: it is not configuration). Every strategy with the true pose, and
+// nearest frontier with the EKF on more threads than robots too.
 TEST(Trial, TheThreadCountDoesNotChangeWhatIsRecorded) {
   const Scenario scenario = load_scenario("blocks");
-  for (const std::string slam : {"none", "ekf"}) {
+  struct Case {
+    std::string planner, slam;
+    std::vector<int> threads;
+    int max_steps;
+  };
+  std::vector<Case> cases{{"nearest-frontier", "ekf", {1, 2, 3, 8}, 300}};
+  for (const std::string planner : {"nearest-frontier", "cost-utility", "reactive", "coordinated", "market",
+                                    "integrated", "hybrid"})
+    cases.push_back({planner, "none", {1, 2}, 800});
+  for (const Case& k : cases) {
     TrialConfig config = small_config(5, 3);
     apply_scenario_defaults(config, scenario);
-    config.slam.backend = slam;
-    config.simulation.max_steps = slam == "ekf" ? 300 : 1200;
+    config.planner.name = k.planner;
+    config.slam.backend = k.slam;
+    config.simulation.max_steps = k.max_steps;
     std::vector<std::string> digests;
     std::string trial_id;
-    for (int threads : {1, 2, 3, 8}) {
-      const fs::path db = temp_db("threads_" + slam + "_" + std::to_string(threads) + ".db");
+    for (int threads : k.threads) {
+      const fs::path db = temp_db("threads_" + k.planner + "_" + k.slam + "_" + std::to_string(threads) + ".db");
       auto store = Store::open(db.string(), OpenMode::kReadWrite);
       auto recorder = store->make_recorder();
       ResourceLimits limits;
       limits.threads = threads;
       Trial trial(scenario, config, limits);
       const TrialResult r = trial.run(recorder.get());
-      ASSERT_EQ(r.status, "finished") << r.reason;
+      ASSERT_EQ(r.status, "finished") << k.planner << " " << r.reason;
       if (trial_id.empty()) trial_id = trial.info().trial_id;
       EXPECT_EQ(trial.info().trial_id, trial_id);
       EXPECT_EQ(store->robot_steps(trial_id).size(), static_cast<std::size_t>(5 * r.metrics.steps));
       digests.push_back(store->content_digest(trial_id));
     }
     for (std::size_t i = 1; i < digests.size(); ++i)
-      EXPECT_EQ(digests[i], digests[0]) << slam << ": the run with thread count index " << i << " recorded other bits";
+      EXPECT_EQ(digests[i], digests[0]) << k.planner << " with " << k.slam << " on " << k.threads[i]
+                                        << " threads recorded other bits than on " << k.threads[0];
   }
 }
 

@@ -57,6 +57,15 @@ class CostMap {
   void compute(const OccupancyGrid& grid, int start, const PathCostConfig& config,
                const std::vector<std::uint8_t>& targets = {}, int stop_after = 0);
 
+  /// Brings the penalties and cramped cells derived from the grid up to it now, as the next
+  /// compute() with the same grid and config would first do: a planner may run it beside other work.
+  void prepare(const OccupancyGrid& grid, const PathCostConfig& config) { refresh_derived(grid, config); }
+  /// Searches with the penalties and cramped cells of `source` (nullptr: its own) instead of
+  /// deriving its own: cost maps that search the same grid at once on several threads share one
+  /// derivation. source must be prepare()d for the grid and config of each compute(), with the
+  /// same clearance (else compute() throws std::logic_error), and outlive this use.
+  void share_derived_cells_of(const CostMap* source) { derived_source_ = source; }
+
   /// The cost from the start (kUnreachable where none). Where the search reached no target its
   /// costs are computed when first asked for, from the grid and closed cells of compute(), which
   /// must not have changed (a changed grid throws std::logic_error).
@@ -102,6 +111,10 @@ class CostMap {
   /// The exhaustive searches compute() skipped, run now that a reached cell's cost is wanted.
   void run_deferred();
   MoveRules move_rules(const OccupancyGrid& grid, double start_reach2, double watch_reach2) const;
+  const std::vector<float>& penalties() const { return derived_source_ ? derived_source_->penalty_ : penalty_; }
+  const std::vector<std::uint8_t>& cramped() const { return derived_source_ ? derived_source_->cramped_ : cramped_; }
+  /// Whether penalty_ and cramped_ hold what grid and config derive (clearance_ included).
+  bool derived_for(const OccupancyGrid& grid, const PathCostConfig& config) const;
 
   double clearance_ = 0.0;  // m
   const std::vector<std::uint8_t>* closed_ = nullptr;
@@ -140,6 +153,7 @@ class CostMap {
   int derived_inflate_cells_ = -1;
   double derived_proximity_weight_ = 0.0, derived_inflated_cost_ = 0.0, derived_clearance_ = 0.0;
   std::vector<CellRect> changes_;
+  const CostMap* derived_source_ = nullptr;  // share_derived_cells_of
   // scratch reused between calls: summed-area tables ((W+1) x (H+1)) and the Dijkstra queue, a
   // ring of cost buckets as wide as the cheapest step (the costs and parents come out as a heap
   // settling cells in exact (cost, index) order would give them, see search())

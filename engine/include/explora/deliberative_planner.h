@@ -75,11 +75,18 @@ class DeliberativePlanner : public Planner {
   virtual void before_planning(const TeamView& /*view*/, Comms& /*comms*/, std::vector<int>& /*replanning*/,
                                std::vector<Event>& /*events*/) {}
 
+  /// Whether choose_goal() for one robot reads nothing that another robot's choice in the same
+  /// step writes, and neither sends messages nor records events: then the robots that replan in
+  /// one step choose at once where the trial has threads (each on a cost map of its thread, which
+  /// shares the derived cells of the first), with the same result as one after another.
+  virtual bool chooses_independently() const { return false; }
+
   const TrialConfig& config() const { return config_; }
   /// Cells closed to paths (CostMap::set_closed) where robots stalled, this step, or nullptr when
   /// none; a strategy with cost maps of its own closes them there too.
   const std::vector<std::uint8_t>* closed_cells() const { return closed_; }
-  /// A mask (one byte per cell) with the representatives of `clusters` set; reused scratch.
+  /// A mask (one byte per cell) with the representatives of `clusters` set; reused scratch (built
+  /// once a step for the clusters the robots plan with).
   const std::vector<std::uint8_t>& representative_mask(const std::vector<FrontierCluster>& clusters, int cells);
 
  private:
@@ -121,7 +128,10 @@ class DeliberativePlanner : public Planner {
   std::unique_ptr<StartReachability> starts_;  // whether a passage closed for good shuts a robot in
   const std::vector<std::uint8_t>* closed_ = nullptr;  // stalls_'s closed cells this step
   std::vector<std::uint8_t> mask_;
+  const std::vector<FrontierCluster>* step_clusters_ = nullptr;  // plan()'s clusters, while it plans
+  bool mask_of_step_clusters_ = false;                           // mask_ holds their representatives
   CostMap cost_map_;
+  std::vector<std::unique_ptr<CostMap>> thread_cost_maps_;  // threads 1, 2, ... of chooses_independently()
 };
 
 }  // namespace explora

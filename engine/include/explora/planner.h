@@ -46,6 +46,11 @@ struct RobotDirective {
 };
 
 /// What a planner sees each step.
+/// Runs task(item, thread) for every item in [0, count), at once where the trial has threads for
+/// it (ResourceLimits::threads; thread numbers a per-thread scratch). Items must not touch each
+/// other's data, so that the result does not depend on the thread count.
+using ParallelRun = std::function<void(int count, const std::function<void(int item, int thread)>& task)>;
+
 struct TeamView {
   int step = 0;
   double time = 0.0;  // s of simulated time
@@ -53,6 +58,15 @@ struct TeamView {
   const OccupancyGrid* grid = nullptr;
   const TeamEstimate* estimate = nullptr;
   const std::vector<ControlOutput>* last_control = nullptr;  // per robot, from the previous step
+  const ParallelRun* parallel = nullptr;                     // null: one after another
+  int threads = 1;                                           // parallel's thread numbers are below this
+
+  /// Runs task for items [0, count) through `parallel`, or in order where there is none.
+  void run_parallel(int count, const std::function<void(int item, int thread)>& task) const {
+    if (parallel != nullptr) (*parallel)(count, task);
+    else
+      for (int i = 0; i < count; ++i) task(i, 0);
+  }
 };
 
 class Planner {

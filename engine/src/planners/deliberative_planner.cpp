@@ -23,8 +23,11 @@ DeliberativePlanner::~DeliberativePlanner() = default;
 
 const std::vector<std::uint8_t>& DeliberativePlanner::representative_mask(const std::vector<FrontierCluster>& clusters,
                                                                           int cells) {
+  const bool step_clusters = &clusters == step_clusters_;
+  if (step_clusters && mask_of_step_clusters_ && mask_.size() == static_cast<std::size_t>(cells)) return mask_;
   mask_.assign(static_cast<std::size_t>(cells), 0);
   for (const auto& c : clusters) mask_[c.representative] = 1;
+  mask_of_step_clusters_ = step_clusters;
   return mask_;
 }
 
@@ -42,6 +45,8 @@ bool DeliberativePlanner::needs_replan(int robot, const TeamView& view) const {
 void DeliberativePlanner::plan(const TeamView& view, Comms& comms, std::vector<RobotDirective>& directives,
                                std::vector<Event>& events) {
   const int n = static_cast<int>(robots_.size());
+  step_clusters_ = nullptr;  // the last step's clusters are gone
+  mask_of_step_clusters_ = false;
   for (int r = 0; r < n && !finished_; ++r)
     for (const Message& m : comms.inbox(r)) {
       if (m.type == "END") finished_ = true;
@@ -86,20 +91,61 @@ void DeliberativePlanner::plan(const TeamView& view, Comms& comms, std::vector<R
   replanning.erase(std::unique(replanning.begin(), replanning.end()), replanning.end());
   if (replanning.empty()) return;
 
-  // clusters once per step, shared by every robot that replans
-  std::vector<int> frontier = find_frontier_cells(*view.grid);
+  // clusters once per step, shared by every robot that replans; the cost map's cells derived from
+  // the grid (what the first search would begin with) meanwhile
+  std::vector<int> frontier;
+  view.run_parallel(2, [&](int item, int) {
+    if (item == 0) frontier = find_frontier_cells(*view.grid);
+    else cost_map_.prepare(*view.grid, config_.planner.path_cost);
+  });
   blacklist_.remove_from(frontier);
   remove_given_up(geo, view.time, frontier);
   std::vector<FrontierCluster> clusters = cluster_frontiers(*view.grid, frontier, config_.planner.cluster_min_size);
   // within the blacklist's radius, so that reaching a moved goal still blacklists its cluster's middle
   move_goals_out_of_cramped(*view.grid, cost_map_.clearance(), blacklist_radius, clusters);
 
+  step_clusters_ = &clusters;
+  mask_of_step_clusters_ = false;
+  auto robot_cell = [&](int r) { return geo.clamped_index_at(view.estimate->poses[r].x, view.estimate->poses[r].y); };
+  // robots that choose independently choose at once (the goals and paths of a sequential loop)
+  const int count = static_cast<int>(replanning.size());
+  std::vector<std::optional<Choice>> chosen;
+  std::vector<std::vector<int>> chosen_paths;
+  const bool at_once = chooses_independently() && view.parallel != nullptr && view.threads > 1 && count > 1;
+  if (at_once) {
+    while (static_cast<int>(thread_cost_maps_.size()) < view.threads - 1) {
+      auto map = std::make_unique<CostMap>();
+      map->set_clearance(cost_map_.clearance());
+      map->share_derived_cells_of(&cost_map_);
+      thread_cost_maps_.push_back(std::move(map));
+    }
+    cost_map_.prepare(*view.grid, config_.planner.path_cost);
+    representative_mask(clusters, geo.size());  // built here, read by every thread
+    chosen.resize(static_cast<std::size_t>(count));
+    chosen_paths.resize(static_cast<std::size_t>(count));
+    view.run_parallel(count, [&](int i, int thread) {
+      CostMap& map = thread == 0 ? cost_map_ : *thread_cost_maps_[static_cast<std::size_t>(thread - 1)];
+      map.set_closed(closed_);
+      const int r = replanning[static_cast<std::size_t>(i)];
+      std::vector<Event> none;  // chooses_independently(): no events
+      PlanContext ctx{view, r, robot_cell(r), clusters, map, comms, none};
+      chosen[static_cast<std::size_t>(i)] = choose_goal(ctx);
+      if (chosen[static_cast<std::size_t>(i)]) chosen_paths[static_cast<std::size_t>(i)] = map.path_to(chosen[static_cast<std::size_t>(i)]->goal_cell);
+    });
+  }
   std::vector<int> stranded;  // robots that found no target and no retry to wait for
-  for (int r : replanning) {
-    const Pose2& pose = view.estimate->poses[r];
-    const int cell = geo.clamped_index_at(pose.x, pose.y);
-    PlanContext ctx{view, r, cell, clusters, cost_map_, comms, events};
-    const std::optional<Choice> choice = choose_goal(ctx);
+  for (int i = 0; i < count; ++i) {
+    const int r = replanning[static_cast<std::size_t>(i)];
+    std::optional<Choice> choice;
+    std::vector<int> path_cells;
+    if (at_once) {
+      choice = std::move(chosen[static_cast<std::size_t>(i)]);
+      path_cells = std::move(chosen_paths[static_cast<std::size_t>(i)]);
+    } else {
+      PlanContext ctx{view, r, robot_cell(r), clusters, cost_map_, comms, events};
+      choice = choose_goal(ctx);
+      if (choice) path_cells = cost_map_.path_to(choice->goal_cell);
+    }
     RobotPlan& p = robots_[r];
     p.waiting_until = -1.0;
     p.waiting_for_retry = false;
@@ -127,7 +173,7 @@ void DeliberativePlanner::plan(const TeamView& view, Comms& comms, std::vector<R
     p.has_plan = true;
     p.planned_at = view.time;
     p.goal_cell = choice->goal_cell;
-    p.path = cost_map_.path_to(choice->goal_cell);
+    p.path = std::move(path_cells);
     const Eigen::Vector2d goal = geo.cell_center(choice->goal_cell);
     // the path in metres, every 5th cell and the goal, for pictures of the plan
     nlohmann::json path = nlohmann::json::array();

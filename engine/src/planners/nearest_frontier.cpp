@@ -11,6 +11,8 @@ class NearestFrontierPlanner final : public DeliberativePlanner {
   using DeliberativePlanner::DeliberativePlanner;
 
  protected:
+  bool chooses_independently() const override { return true; }  // the nearest, whatever the others take
+
   std::optional<Choice> choose_goal(PlanContext& ctx) override {
     if (ctx.clusters.empty()) return std::nullopt;
     const auto& mask = representative_mask(ctx.clusters, ctx.view.grid->geometry().size());
