@@ -128,6 +128,27 @@ TEST(Cli, SetOverrideReachesTheTrial) {
   EXPECT_EQ(j["termination"], "step_cap");
 }
 
+// --threads changes how fast a trial runs, never what it records: one trial id, read back
+TEST(Cli, RunOnSeveralThreadsIsTheSameTrial) {
+  const fs::path dir = temp_dir();
+  const Output one = run("run small --robots 3 --seed 2 --threads 1 --db " + (dir / "t1.db").string() + " --json");
+  const Output two = run("run small --robots 3 --seed 2 --threads 2 --db " + (dir / "t2.db").string() + " --json");
+  ASSERT_EQ(one.status, 0) << one.text;
+  ASSERT_EQ(two.status, 0) << two.text;
+  const auto a = nlohmann::json::parse(one.text), b = nlohmann::json::parse(two.text);
+  EXPECT_EQ(a["trial_id"], b["trial_id"]);
+  EXPECT_EQ(a["steps"], b["steps"]);
+  EXPECT_EQ(a["explored_fraction"], b["explored_fraction"]);
+  EXPECT_EQ(a["path_length_m"], b["path_length_m"]);
+  const Output again = run("run small --robots 3 --seed 2 --threads 2 --db " + (dir / "t1.db").string() + " --json");
+  ASSERT_EQ(again.status, 0) << again.text;
+  EXPECT_EQ(nlohmann::json::parse(again.text)["already_recorded"], true);
+
+  const Output negative = run("run small --threads -1 --db " + (dir / "t3.db").string());
+  EXPECT_EQ(negative.status, 2) << negative.text;
+  EXPECT_NE(negative.text.find("--threads"), std::string::npos) << negative.text;
+}
+
 TEST(Cli, BadInputGivesExitTwoAndAPreciseMessage) {
   const fs::path dir = temp_dir();
   const Output unknown = run("run small --set laser.beamz=3 --db " + (dir / "x.db").string());
