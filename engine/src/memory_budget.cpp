@@ -21,6 +21,9 @@ constexpr double kMiB = 1024.0 * 1024.0;
 // scan and change marks), explored bookkeeping 2, and two planner cost maps of 24 each (cost 8,
 // parent 4, penalty 4, two summed-area tables 8)
 constexpr double kBytesPerCell = 1 + 10 + 2 + 2 * 24;
+// each thread of a trial beyond the first: its scan marks 1, and a search's own arrays where the
+// robots choose at once (cost 8, parent 4, settling bucket 8, fill mark 1)
+constexpr double kBytesPerCellAndThread = 1 + 8 + 4 + 8 + 1;
 
 }  // namespace
 
@@ -37,9 +40,9 @@ int ResourceLimits::thread_count() const {
 }
 
 std::string MemoryEstimate::describe(double resolution) const {
-  return fmt::format("grid {:.0f} x {:.0f} cells at {} m: {:.1f} MiB; ray-casting index: {:.1f} MiB; {}: {:.1f} MiB",
-                     grid_width, grid_height, resolution, grid_bytes / kMiB, index_bytes / kMiB, slam_what,
-                     slam_bytes / kMiB);
+  return fmt::format("grid {:.0f} x {:.0f} cells at {} m{}: {:.1f} MiB; ray-casting index: {:.1f} MiB; {}: {:.1f} MiB",
+                     grid_width, grid_height, resolution, threads > 1 ? fmt::format(" for {} threads", threads) : "",
+                     grid_bytes / kMiB, index_bytes / kMiB, slam_what, slam_bytes / kMiB);
 }
 
 MemoryEstimate estimate_trial_memory(const Scenario& scenario, const TrialConfig& config, int threads) {
@@ -49,7 +52,8 @@ MemoryEstimate estimate_trial_memory(const Scenario& scenario, const TrialConfig
   e.grid_width = std::max(1.0, std::ceil((scenario.bounds.width() + 2 * margin) / res));
   e.grid_height = std::max(1.0, std::ceil((scenario.bounds.height() + 2 * margin) / res));
   e.grid_cells = e.grid_width * e.grid_height;
-  e.grid_bytes = e.grid_cells * (kBytesPerCell + std::max(0, threads - 1));  // one scan mark a thread
+  e.threads = std::max(1, threads);
+  e.grid_bytes = e.grid_cells * (kBytesPerCell + kBytesPerCellAndThread * std::max(0, threads - 1));
 
   // the ray-casting buckets span the bounds, every wall and every landmark
   const Bounds extent = scenario.extent();

@@ -116,12 +116,12 @@ TEST(MemoryBudget, ThreadsAreZeroForOnePerCoreOrACount) {
   EXPECT_EQ(limits.thread_count(), 3);
 }
 
-TEST(MemoryBudget, EachThreadCountsItsScanScratch) {
+TEST(MemoryBudget, EachThreadCountsItsScanMarksAndSearchArrays) {
   const Scenario scenario = load_scenario("blocks");
   TrialConfig config;
   const MemoryEstimate one = estimate_trial_memory(scenario, config, 1);
   const MemoryEstimate four = estimate_trial_memory(scenario, config, 4);
-  EXPECT_DOUBLE_EQ(four.grid_bytes - one.grid_bytes, 3 * one.grid_cells);  // a byte a cell a thread
+  EXPECT_DOUBLE_EQ(four.grid_bytes - one.grid_bytes, 3 * 22 * one.grid_cells);  // 22 bytes a cell a thread
 }
 
 }  // namespace

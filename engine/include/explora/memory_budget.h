@@ -29,6 +29,7 @@ struct MemoryEstimate {
   double grid_cells = 0;   // cells of the simulation raster (a double: absurd bounds must not overflow)
   double grid_width = 0;   // cells
   double grid_height = 0;  // cells
+  int threads = 1;         // the trial's (ResourceLimits::thread_count), counted in grid_bytes
   double grid_bytes = 0;   // truth raster, occupancy grid, explored bookkeeping, planners' cost maps
   double index_bytes = 0;  // the world's ray-casting buckets (0.25-1 m) over walls, and the landmark hash (1 m)
   double slam_bytes = 0;   // EKF covariance at its capacity, or the particles' maps
@@ -39,7 +40,7 @@ struct MemoryEstimate {
   std::string describe(double resolution) const;
 };
 
-/// threads: those the trial runs on (each traces scans in its own grid-sized scratch).
+/// threads: those the trial runs on (each traces scans, and may search, in arrays of its own).
 MemoryEstimate estimate_trial_memory(const Scenario& scenario, const TrialConfig& config, int threads = 1);
 
 /// Throws InputError naming the scenario file, "memory_budget_mb", the budget and the estimate
