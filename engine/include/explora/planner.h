@@ -45,12 +45,12 @@ struct RobotDirective {
   std::string behaviour;                            // short label recorded per step ("explore", ...)
 };
 
-/// What a planner sees each step.
 /// Runs task(item, thread) for every item in [0, count), at once where the trial has threads for
 /// it (ResourceLimits::threads; thread numbers a per-thread scratch). Items must not touch each
 /// other's data, so that the result does not depend on the thread count.
 using ParallelRun = std::function<void(int count, const std::function<void(int item, int thread)>& task)>;
 
+/// What a planner sees each step.
 struct TeamView {
   int step = 0;
   double time = 0.0;  // s of simulated time
