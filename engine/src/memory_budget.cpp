@@ -22,8 +22,9 @@ constexpr double kMiB = 1024.0 * 1024.0;
 // parent 4, penalty 4, two summed-area tables 8)
 constexpr double kBytesPerCell = 1 + 10 + 2 + 2 * 24;
 // each thread of a trial beyond the first: its scan marks 1, and a search's own arrays where the
-// robots choose at once (cost 8, parent 4, settling bucket 8, fill mark 1)
-constexpr double kBytesPerCellAndThread = 1 + 8 + 4 + 8 + 1;
+// robots choose at once (cost 8, parent 4, settling bucket 8, fill mark 1) and the visible-region
+// stamps of cost-utility and integrated (4)
+constexpr double kBytesPerCellAndThread = 1 + 8 + 4 + 8 + 1 + 4;
 
 }  // namespace
 

@@ -121,7 +121,7 @@ TEST(MemoryBudget, EachThreadCountsItsScanMarksAndSearchArrays) {
   TrialConfig config;
   const MemoryEstimate one = estimate_trial_memory(scenario, config, 1);
   const MemoryEstimate four = estimate_trial_memory(scenario, config, 4);
-  EXPECT_DOUBLE_EQ(four.grid_bytes - one.grid_bytes, 3 * 22 * one.grid_cells);  // 22 bytes a cell a thread
+  EXPECT_DOUBLE_EQ(four.grid_bytes - one.grid_bytes, 3 * 26 * one.grid_cells);  // 26 bytes a cell a thread
 }
 
 }  // namespace

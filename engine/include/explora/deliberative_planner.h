@@ -32,6 +32,7 @@
 namespace explora {
 
 class StartReachability;  // planners/start_reachability.h
+class VisibleRegion;      // planners/visible_utility.h
 
 class DeliberativePlanner : public Planner {
  public:
@@ -61,6 +62,7 @@ class DeliberativePlanner : public Planner {
     CostMap& cost_map;                             // scratch: compute() it from robot_cell
     Comms& comms;
     std::vector<Event>& events;
+    int thread = 0;  // the thread choose_goal() runs on (below view.threads), for scratch of its own
   };
 
   /// The goal for ctx.robot, or nothing when no target is reachable (the robot then waits while a
@@ -85,6 +87,8 @@ class DeliberativePlanner : public Planner {
   /// Cells closed to paths (CostMap::set_closed) where robots stalled, this step, or nullptr when
   /// none; a strategy with cost maps of its own closes them there too.
   const std::vector<std::uint8_t>* closed_cells() const { return closed_; }
+  /// The visible-region scratch of ctx's thread (the utility of cost-utility and integrated).
+  VisibleRegion& visible_region(const PlanContext& ctx);
   /// A mask (one byte per cell) with the representatives of `clusters` set; reused scratch (built
   /// once a step for the clusters the robots plan with).
   const std::vector<std::uint8_t>& representative_mask(const std::vector<FrontierCluster>& clusters, int cells);
@@ -132,6 +136,7 @@ class DeliberativePlanner : public Planner {
   bool mask_of_step_clusters_ = false;                           // mask_ holds their representatives
   CostMap cost_map_;
   std::vector<std::unique_ptr<CostMap>> thread_cost_maps_;  // threads 1, 2, ... of chooses_independently()
+  std::vector<std::unique_ptr<VisibleRegion>> visible_regions_;  // per thread
 };
 
 }  // namespace explora

@@ -14,7 +14,7 @@ struct TrialConfig;
 /// whether a trial runs and how fast, never what it computes, so it is not in the trial id.
 struct ResourceLimits {
   double memory_budget_mb = 4096.0;  // MiB one trial may use; typically 4096 (campaign jobs x this < RAM)
-  // threads one trial may use (its robots' scans, nearest frontier's choices, writing its records;
+  // threads one trial may use (its robots' scans, independent goal choices, writing its records;
   // the same bits with any count); typically 1 in a campaign, whose jobs use the cores, and the
   // core count for a single run; 0 = one per core
   int threads = 1;

@@ -21,6 +21,9 @@ class CostUtilityPlanner final : public DeliberativePlanner {
   using DeliberativePlanner::DeliberativePlanner;
 
  protected:
+  // the goal's score reads the grid, the robot's own pose and the map, never another's choice
+  bool chooses_independently() const override { return true; }
+
   std::optional<Choice> choose_goal(PlanContext& ctx) override {
     if (ctx.clusters.empty()) return std::nullopt;
     const CostUtilityConfig& cu = config().planner.settings<CostUtilityConfig>();
@@ -35,7 +38,7 @@ class CostUtilityPlanner final : public DeliberativePlanner {
       // only the robot's own cell is skipped, unless it is the only target (the original's &&
       // skipped every target sharing a row or a column with the robot)
       if (target == ctx.robot_cell && targets.size() > 1) continue;
-      const double utility = visible_unknown_utility(region_, grid, target, cu.utility_radius);
+      const double utility = visible_unknown_utility(visible_region(ctx), grid, target, cu.utility_radius);
       const double path_cost = ctx.cost_map.cost(target);
       const double cost = max_cost > 0.0 ? path_cost / max_cost : 0.0;
       const double score = cu.utility_weight * utility - cu.cost_weight * cost;
@@ -45,9 +48,6 @@ class CostUtilityPlanner final : public DeliberativePlanner {
     }
     return best;
   }
-
- private:
-  VisibleRegion region_;
 };
 
 }  // namespace

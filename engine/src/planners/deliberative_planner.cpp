@@ -3,6 +3,7 @@
 #include "explora/clearance.h"
 #include "planners/planning_radii.h"
 #include "planners/start_reachability.h"
+#include "planners/visible_utility.h"
 
 #include <algorithm>
 #include <cmath>
@@ -20,6 +21,10 @@ DeliberativePlanner::DeliberativePlanner(const TrialConfig& config)
 }
 
 DeliberativePlanner::~DeliberativePlanner() = default;
+
+VisibleRegion& DeliberativePlanner::visible_region(const PlanContext& ctx) {
+  return *visible_regions_.at(static_cast<std::size_t>(ctx.thread));
+}
 
 const std::vector<std::uint8_t>& DeliberativePlanner::representative_mask(const std::vector<FrontierCluster>& clusters,
                                                                           int cells) {
@@ -112,6 +117,8 @@ void DeliberativePlanner::plan(const TeamView& view, Comms& comms, std::vector<R
   std::vector<std::optional<Choice>> chosen;
   std::vector<std::vector<int>> chosen_paths;
   const bool at_once = chooses_independently() && view.parallel != nullptr && view.threads > 1 && count > 1;
+  while (static_cast<int>(visible_regions_.size()) < std::max(1, at_once ? view.threads : 1))
+    visible_regions_.push_back(std::make_unique<VisibleRegion>());
   if (at_once) {
     while (static_cast<int>(thread_cost_maps_.size()) < view.threads - 1) {
       auto map = std::make_unique<CostMap>();
@@ -128,7 +135,7 @@ void DeliberativePlanner::plan(const TeamView& view, Comms& comms, std::vector<R
       map.set_closed(closed_);
       const int r = replanning[static_cast<std::size_t>(i)];
       std::vector<Event> none;  // chooses_independently(): no events
-      PlanContext ctx{view, r, robot_cell(r), clusters, map, comms, none};
+      PlanContext ctx{view, r, robot_cell(r), clusters, map, comms, none, thread};
       chosen[static_cast<std::size_t>(i)] = choose_goal(ctx);
       if (chosen[static_cast<std::size_t>(i)]) chosen_paths[static_cast<std::size_t>(i)] = map.path_to(chosen[static_cast<std::size_t>(i)]->goal_cell);
     });

@@ -83,6 +83,9 @@ class IntegratedPlanner final : public DeliberativePlanner {
   using DeliberativePlanner::DeliberativePlanner;
 
  protected:
+  // the goal's score reads the grid, the robot's own pose and the map, never another's choice
+  bool chooses_independently() const override { return true; }
+
   std::optional<Choice> choose_goal(PlanContext& ctx) override {
     if (ctx.clusters.empty()) return std::nullopt;
     const IntegratedConfig& ic = config().planner.settings<IntegratedConfig>();
@@ -106,7 +109,7 @@ class IntegratedPlanner final : public DeliberativePlanner {
     for (int target : targets) {
       // only the robot's own cell is skipped, unless it is the only target (the original's &&)
       if (target == ctx.robot_cell && targets.size() > 1) continue;
-      Candidate c{target, visible_unknown_utility(region_, grid, target, ic.utility_radius), ctx.cost_map.cost(target),
+      Candidate c{target, visible_unknown_utility(visible_region(ctx), grid, target, ic.utility_radius), ctx.cost_map.cost(target),
                   localisability(g.cell_center(target), *ctx.view.estimate, p_now, ic)};
       max_utility = std::max(max_utility, c.utility);
       candidates.push_back(c);
@@ -129,9 +132,6 @@ class IntegratedPlanner final : public DeliberativePlanner {
     }
     return best;
   }
-
- private:
-  VisibleRegion region_;
 };
 
 }  // namespace
