@@ -71,7 +71,8 @@ Action add_run_command(CLI::App& app) {
   cmd->add_option("--memory-budget", o->limits.memory_budget_mb, "MiB the trial may use; a larger one is refused before it starts")
       ->capture_default_str();
   cmd->add_option("--threads", o->limits.threads,
-                  "threads for the robots' laser scans, 0 = one per core (the same results with any count)")
+                  "threads for the robots' scans, independent goal choices and writing the records, 0 = one per core "
+                  "(the same results with any count)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--json", o->json, "print one JSON object instead of the summary");

@@ -139,10 +139,14 @@ void CostMap::update_penalties(const OccupancyGrid& grid, const PathCostConfig& 
   }
 }
 
+bool CostMap::derived_with_terms(const GridGeometry& geometry, const PathCostConfig& config) const {
+  return derived_stamp_ != 0 && derived_geometry_ == geometry && derived_inflate_cells_ == config.inflate_cells &&
+         derived_proximity_weight_ == config.proximity_weight && derived_inflated_cost_ == config.inflated_cost &&
+         derived_clearance_ == clearance_;
+}
+
 bool CostMap::derived_for(const OccupancyGrid& grid, const PathCostConfig& config) const {
-  return derived_stamp_ == grid.stamp() && derived_geometry_ == grid.geometry() &&
-         derived_inflate_cells_ == config.inflate_cells && derived_proximity_weight_ == config.proximity_weight &&
-         derived_inflated_cost_ == config.inflated_cost && derived_clearance_ == clearance_;
+  return derived_stamp_ == grid.stamp() && derived_with_terms(grid.geometry(), config);
 }
 
 void CostMap::refresh_derived(const OccupancyGrid& grid, const PathCostConfig& config) {
@@ -154,9 +158,7 @@ void CostMap::refresh_derived(const OccupancyGrid& grid, const PathCostConfig& c
   if (derived_for(grid, config)) return;  // nothing changed since
   const GridGeometry& g = grid.geometry();
   const CellRect whole{0, 0, g.width - 1, g.height - 1};
-  const bool same_terms = derived_stamp_ != 0 && derived_geometry_ == g && derived_inflate_cells_ == config.inflate_cells &&
-                          derived_proximity_weight_ == config.proximity_weight &&
-                          derived_inflated_cost_ == config.inflated_cost && derived_clearance_ == clearance_;
+  const bool same_terms = derived_with_terms(g, config);
   changes_.clear();
   // where the grid says what changed since the maps were derived, only the cells near that;
   // else (another grid, other terms, a change log that does not reach back) all of them

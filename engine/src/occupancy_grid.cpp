@@ -152,7 +152,7 @@ inline void OccupancyGrid::update_cell(int index, bool hit) {
 void ScanTracer::trace(const OccupancyGrid& grid, const LaserScan& scan, const LaserConfig& laser,
                        std::vector<ScanCell>& out) {
   out.clear();
-  const bool counting = grid.config().model == "counting";
+  const bool counting = !grid.occ_count_.empty();
   const GridGeometry& g = grid.geometry();
   if (touched_.size() != static_cast<std::size_t>(g.size())) touched_.assign(static_cast<std::size_t>(g.size()), kNone);
   const double sx = scan.sensor_pose.x, sy = scan.sensor_pose.y;
@@ -244,7 +244,6 @@ void OccupancyGrid::apply(const std::vector<ScanCell>& cells) {
   for (const ScanCell& c : cells) update_cell(c.index, c.hit);
   record_change(pending_);
 }
-
 
 void OccupancyGrid::set_state(int index, CellState state) {
   assert(index >= 0 && index < geometry_.size() && "set_state outside the grid");

@@ -113,6 +113,8 @@ class CostMap {
   MoveRules move_rules(const OccupancyGrid& grid, double start_reach2, double watch_reach2) const;
   const std::vector<float>& penalties() const { return derived_source_ ? derived_source_->penalty_ : penalty_; }
   const std::vector<std::uint8_t>& cramped() const { return derived_source_ ? derived_source_->cramped_ : cramped_; }
+  /// Whether penalty_ and cramped_ were derived with these terms (clearance_ included), for any stamp.
+  bool derived_with_terms(const GridGeometry& geometry, const PathCostConfig& config) const;
   /// Whether penalty_ and cramped_ hold what grid and config derive (clearance_ included).
   bool derived_for(const OccupancyGrid& grid, const PathCostConfig& config) const;
 

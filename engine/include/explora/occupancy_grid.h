@@ -122,6 +122,7 @@ class OccupancyGrid {
   bool is_contact(int index) const { return !contact_.empty() && contact_[static_cast<std::size_t>(index)] != 0; }
 
  private:
+  friend class ScanTracer;  // reads the model (occ_count_) and geometry, never the cells
   void update_cell(int index, bool hit);
   /// Closes one modification: a new stamp, and the rectangle of what changed in the log.
   void record_change(const CellRect& changed);

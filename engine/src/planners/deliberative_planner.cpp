@@ -126,7 +126,7 @@ void DeliberativePlanner::plan(const TeamView& view, Comms& comms, std::vector<R
       map->share_derived_cells_of(&cost_map_);
       thread_cost_maps_.push_back(std::move(map));
     }
-    cost_map_.prepare(*view.grid, config_.planner.path_cost);
+    // cost_map_ was prepared beside the frontier above: the thread maps read its derived cells
     representative_mask(clusters, geo.size());  // built here, read by every thread
     chosen.resize(static_cast<std::size_t>(count));
     chosen_paths.resize(static_cast<std::size_t>(count));
