@@ -27,6 +27,7 @@ struct CampaignOptions {
   std::string file;
   std::string db;
   int jobs = 0;
+  bool one_thread_per_trial = false;
   ResourceLimits limits;
   std::string shard;
   int tasks = 0;
@@ -134,6 +135,7 @@ int run(const CampaignOptions& o) {
   CampaignRunOptions run;
   run.db_path = o.db;
   run.jobs = o.jobs;
+  run.share_idle_cores = !o.one_thread_per_trial;
   run.limits = o.limits;
   run.stop = &g_stop;
   run.on_progress = [&](const CampaignProgress& p) { display.update(p, false); };
@@ -223,6 +225,9 @@ Action add_campaign_command(CLI::App& app) {
   run_cmd->add_option("file", o->file, "campaign YAML (docs/campaigns.md)")->required();
   run_cmd->add_option("--db", o->db, "SQLite database to record into")->required();
   run_cmd->add_option("--jobs", o->jobs, "worker threads (default: all cores)")->check(CLI::Range(1, 1024));
+  run_cmd->add_flag("--one-thread-per-trial", o->one_thread_per_trial,
+                    "each trial on one thread throughout (default: once fewer trials than jobs are left, "
+                    "a trial of several robots takes the cores the others freed; the same bits either way)");
   run_cmd->add_option("--memory-budget", o->limits.memory_budget_mb,
                       "MiB each trial may use; a larger one is recorded as failed before it starts")
       ->capture_default_str();

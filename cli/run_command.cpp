@@ -20,7 +20,7 @@ struct RunOptions {
   TrialOptions trial;
   std::string db = "explora.db";
   bool json = false;
-  ResourceLimits limits{.threads = 0};  // a single run may use every core
+  ResourceLimits limits{.threads = 0, .thread_share = {}};  // a single run may use every core
 };
 
 std::string number(double v, const char* format = "{:.3f}") { return std::isfinite(v) ? fmt::format(fmt::runtime(format), v) : "-"; }

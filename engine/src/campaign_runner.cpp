@@ -1,12 +1,14 @@
 // The campaign worker pool: whole trials on worker threads, each with its own Store connection
 // on one file (WAL, busy timeout), skipping trials already completed there.
 #include <algorithm>
+#include <atomic>
 #include <cassert>
 #include <condition_variable>
 #include <mutex>
 #include <thread>
 
 #include "explora/campaign.h"
+#include "explora/memory_budget.h"
 #include "explora/store.h"
 #include "explora/trial.h"
 #include "explora/version.h"
@@ -47,6 +49,32 @@ TrialResult record_trial_spec(const TrialSpec& spec, Store& store, const Resourc
   return result;
 }
 
+namespace {
+
+// lowers the count of running trials however the trial ends
+struct RunningTrial {
+  std::atomic<int>& count;
+  ~RunningTrial() { --count; }
+};
+
+}  // namespace
+
+ResourceLimits shared_core_limits(const TrialSpec& spec, const ResourceLimits& base, int cores,
+                                  const std::atomic<int>& trials_running) {
+  ResourceLimits limits = base;
+  int threads = std::min(cores, std::max(1, spec.config.robots));
+  try {
+    const double budget = base.memory_budget_mb * 1024.0 * 1024.0;
+    while (threads > 1 && estimate_trial_memory(*spec.scenario, spec.config, threads).total_bytes() > budget) --threads;
+  } catch (const std::exception&) {
+    threads = 1;  // the trial's own checks will say what is wrong
+  }
+  if (threads <= 1) return limits;
+  limits.threads = threads;
+  limits.thread_share = [cores, &trials_running] { return std::max(1, cores / std::max(1, trials_running.load())); };
+  return limits;
+}
+
 CampaignRunResult run_campaign(const std::vector<TrialSpec>& specs, const CampaignRunOptions& options) {
   const auto started = std::chrono::steady_clock::now();
   CampaignRunResult out;
@@ -70,7 +98,9 @@ CampaignRunResult run_campaign(const std::vector<TrialSpec>& specs, const Campai
   }
 
   int jobs = options.jobs > 0 ? options.jobs : static_cast<int>(std::thread::hardware_concurrency());
+  const int cores = std::max(1, jobs);  // before the clamp: a campaign of one trial still has them
   jobs = std::clamp(jobs, 1, std::max(1, static_cast<int>(todo.size())));
+  std::atomic<int> trials_running{0};
 
   std::mutex mutex;
   std::condition_variable changed;
@@ -106,7 +136,16 @@ CampaignRunResult run_campaign(const std::vector<TrialSpec>& specs, const Campai
       std::string problem;
       try {
         // another process on the same file may have recorded it since the run began
-        status = store->has_completed_trial(spec->trial_id) ? "already" : record_trial_spec(*spec, *store, options.limits).status;
+        if (store->has_completed_trial(spec->trial_id)) {
+          status = "already";
+        } else {
+          const ResourceLimits limits = options.share_idle_cores && cores > 1
+                                            ? shared_core_limits(*spec, options.limits, cores, trials_running)
+                                            : options.limits;
+          ++trials_running;
+          const RunningTrial counted{trials_running};
+          status = record_trial_spec(*spec, *store, limits).status;
+        }
       } catch (const std::exception& e) {
         problem = spec->trial_id + ": " + e.what();
       }

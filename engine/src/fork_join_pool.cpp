@@ -1,9 +1,16 @@
 #include "fork_join_pool.h"
 
+#include <algorithm>
+
 namespace explora {
 
-ForkJoinPool::ForkJoinPool(int threads) {
+ForkJoinPool::ForkJoinPool(int threads) : active_(std::max(1, threads)) {
   for (int t = 1; t < threads; ++t) workers_.emplace_back([this, t] { work(t); });
+}
+
+void ForkJoinPool::set_active_threads(int n) {
+  std::lock_guard lock(mutex_);
+  active_ = std::clamp(n, 1, threads());
 }
 
 ForkJoinPool::~ForkJoinPool() {
@@ -16,7 +23,7 @@ ForkJoinPool::~ForkJoinPool() {
 }
 
 bool ForkJoinPool::run_one_item(std::unique_lock<std::mutex>& lock, int thread) {
-  if (task_ == nullptr || next_item_ >= count_) return false;
+  if (task_ == nullptr || next_item_ >= count_ || thread >= active_) return false;
   const int item = next_item_++;
   const std::function<void(int, int)>& task = *task_;
   lock.unlock();
@@ -37,7 +44,7 @@ bool ForkJoinPool::run_one_item(std::unique_lock<std::mutex>& lock, int thread) 
 
 void ForkJoinPool::run(int count, const std::function<void(int, int)>& task) {
   if (count <= 0) return;
-  if (workers_.empty() || count == 1) {
+  if (active_ == 1 || count == 1) {
     for (int i = 0; i < count; ++i) task(i, 0);
     return;
   }

@@ -29,6 +29,11 @@ class ForkJoinPool {
   ForkJoinPool& operator=(const ForkJoinPool&) = delete;
 
   int threads() const { return static_cast<int>(workers_.size()) + 1; }
+  /// The threads the next runs' items use, clamped to [1, threads()] (all at first): a trial
+  /// shares its cores with others that start and end around it. Background jobs still go to the
+  /// first worker. Not while a run is in progress (the caller's thread only).
+  void set_active_threads(int n);
+  int active_threads() const { return active_; }
   /// Runs task(item, thread) for every item in [0, count); thread is in [0, threads()), 0 being
   /// the caller's. Rethrows the exception of the lowest item that threw, once all have run. Not
   /// reentrant: one caller at a time.
@@ -42,6 +47,7 @@ class ForkJoinPool {
   bool run_one_item(std::unique_lock<std::mutex>& lock, int thread);  // false when none is left
 
   std::vector<std::thread> workers_;
+  int active_ = 1;  // set by the caller only, read by the workers under mutex_ during a run
   std::mutex mutex_;
   std::condition_variable wake_, finished_;
   // the current run, under mutex_

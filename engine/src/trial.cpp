@@ -70,6 +70,7 @@ struct Trial::State {
   // the robots' scans of a step: simulated and traced on the pool, applied to the grid in robot
   // order (so the grid is the same whatever the thread count)
   ForkJoinPool pool;  // ResourceLimits::thread_count() threads
+  std::function<int()> thread_share;  // ResourceLimits::thread_share
   std::vector<ScanTracer> tracers;                // per thread
   std::vector<LaserScan> scans;                   // per robot
   std::vector<std::vector<ScanCell>> scan_cells;  // per robot
@@ -119,6 +120,7 @@ Trial::Trial(const Scenario& scenario, const TrialConfig& config, const Resource
   check_memory_budget(scenario, config, limits);
   state_ = std::make_unique<State>(scenario, config, limits.thread_count());
   State& s = *state_;
+  s.thread_share = limits.thread_share;
   const int n = config.robots;
 
   Rng placement = Rng::stream(config.seed, StreamKind::kPlacement, 0);
@@ -434,7 +436,10 @@ TrialResult Trial::run(TrialRecorder* recorder, const std::atomic<bool>* stop) {
   if (recorder && s.pool.threads() > 1) recorder = &async.emplace(*recorder, s.pool);
   if (recorder) recorder->begin(s.info);
   try {
-    while (!(stop && stop->load(std::memory_order_relaxed)) && step(recorder)) {
+    for (;;) {
+      if (stop && stop->load(std::memory_order_relaxed)) break;
+      if (s.thread_share) s.pool.set_active_threads(s.thread_share());
+      if (!step(recorder)) break;
     }
   } catch (const RecorderError&) {
     throw;  // nothing more can be recorded; the recorder has said why

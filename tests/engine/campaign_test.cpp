@@ -301,6 +301,50 @@ TEST_F(CampaignTest, OneTwoJobsAndMergedShardsRecordIdenticalTrials) {
   EXPECT_EQ(digests(db("two.db")), a);
 }
 
+TEST_F(CampaignTest, TheLastTrialsTakeTheCoresTheOthersFreedWithTheSameBits) {
+  const std::vector<TrialSpec> specs = expand_text(R"(name: tail
+scenarios: [small]
+planners: [nearest-frontier]
+slam: [ekf]
+robots: [1, 3]
+seeds: [5]
+sweep:
+  simulation.max_steps: [250]
+)");
+  ASSERT_EQ(specs.size(), 2u);
+  const TrialSpec& single = specs[0];
+  const TrialSpec& team = specs[1];
+  ASSERT_EQ(team.config.robots, 3);
+  std::atomic<int> running{2};
+  const ResourceLimits base;
+  const ResourceLimits shared = shared_core_limits(team, base, 2, running);
+  EXPECT_EQ(shared.threads, 2);
+  ASSERT_TRUE(shared.thread_share);
+  EXPECT_EQ(shared.thread_share(), 1) << "two trials on two cores: one each";
+  running = 1;
+  EXPECT_EQ(shared.thread_share(), 2) << "the last trial takes the core the other freed";
+  EXPECT_EQ(shared_core_limits(team, base, 8, running).threads, 3) << "no more threads than robots";
+  EXPECT_FALSE(shared_core_limits(single, base, 2, running).thread_share) << "a single robot has nothing to share";
+  EXPECT_FALSE(shared_core_limits(team, base, 1, running).thread_share);
+  ResourceLimits tight;
+  const double one_thread_mib = estimate_trial_memory(*team.scenario, team.config, 1).total_bytes() / (1024.0 * 1024.0);
+  tight.memory_budget_mb = one_thread_mib + 0.01;
+  EXPECT_FALSE(shared_core_limits(team, tight, 2, running).thread_share) << "a second thread would not fit the budget";
+
+  // one job's worth of trials: both on two cores (the 3-robot one with two threads) or one
+  // thread a trial record the same rows
+  CampaignRunOptions o;
+  o.jobs = 2;
+  o.db_path = db("shared.db");
+  ASSERT_TRUE(run_campaign(specs, o).complete());
+  o.share_idle_cores = false;
+  o.db_path = db("unshared.db");
+  ASSERT_TRUE(run_campaign(specs, o).complete());
+  const auto a = digests(db("unshared.db"));
+  ASSERT_EQ(a.size(), 2u);
+  EXPECT_EQ(digests(db("shared.db")), a);
+}
+
 TEST_F(CampaignTest, AFailingTrialIsRecordedAsFailedAndTheOthersFinish) {
   const std::vector<TrialSpec> specs = expand_text(R"(name: f
 scenarios: [small]

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <stdexcept>
 #include <string>
@@ -33,6 +34,33 @@ TEST(ForkJoinPool, RunsEveryItemOnceOnAThreadItNames) {
 TEST(ForkJoinPool, ItemsRunOnSeveralThreadsAtOnce) {
   // two items that each wait for the other to have started: done only if both run at once
   ForkJoinPool pool(2);
+  std::atomic<int> started{0};
+  pool.run(2, [&](int, int) {
+    ++started;
+    while (started.load() < 2) {
+    }
+  });
+  EXPECT_EQ(started.load(), 2);
+}
+
+TEST(ForkJoinPool, ActiveThreadsBoundTheThreadsThatRunItems) {
+  ForkJoinPool pool(3);
+  EXPECT_EQ(pool.active_threads(), 3);
+  for (int active : {1, 2, 3, 0, 9}) {
+    pool.set_active_threads(active);
+    const int expected = std::clamp(active, 1, 3);
+    EXPECT_EQ(pool.active_threads(), expected);
+    for (int round = 0; round < 20; ++round) {
+      std::vector<int> on(64, -1);
+      pool.run(64, [&](int item, int thread) { on[static_cast<std::size_t>(item)] = thread; });
+      for (int t : on) {
+        EXPECT_GE(t, 0);
+        EXPECT_LT(t, expected) << "with " << active << " active";
+      }
+    }
+  }
+  // two items that wait for each other still run at once with two of three active
+  pool.set_active_threads(2);
   std::atomic<int> started{0};
   pool.run(2, [&](int, int) {
     ++started;

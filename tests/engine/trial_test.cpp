@@ -127,6 +127,32 @@ TEST(Trial, TheThreadCountDoesNotChangeWhatIsRecorded) {
   }
 }
 
+// ResourceLimits::thread_share: a campaign's last trials take the cores the others freed, so the
+// threads a trial uses change between its steps; that must not change a bit either.
+TEST(Trial, AThreadShareThatChangesBetweenStepsDoesNotChangeWhatIsRecorded) {
+  const Scenario scenario = load_scenario("blocks");
+  TrialConfig config = small_config(5, 3);
+  apply_scenario_defaults(config, scenario);
+  config.slam.backend = "ekf";
+  config.simulation.max_steps = 300;
+  auto run_with = [&](const std::string& name, const ResourceLimits& limits) {
+    const fs::path db = temp_db(name);
+    auto store = Store::open(db.string(), OpenMode::kReadWrite);
+    auto recorder = store->make_recorder();
+    Trial trial(scenario, config, limits);
+    const TrialResult r = trial.run(recorder.get());
+    EXPECT_EQ(r.status, "finished") << r.reason;
+    return store->content_digest(trial.info().trial_id);
+  };
+  const std::string one = run_with("share_one.db", ResourceLimits{});
+  ResourceLimits shared;
+  shared.threads = 3;
+  int asked = 0;
+  shared.thread_share = [&asked] { return std::vector<int>{1, 2, 3, 2, 0, 7}[static_cast<std::size_t>(asked++ % 6)]; };
+  EXPECT_EQ(run_with("share_changing.db", shared), one);
+  EXPECT_GE(asked, config.simulation.max_steps) << "the share is asked before every step";
+}
+
 TEST(Trial, TrialIdDependsOnScenarioContentAndConfiguration) {
   const Scenario small = load_scenario("small");
   const Scenario blocks = load_scenario("blocks");

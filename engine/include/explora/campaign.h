@@ -103,6 +103,10 @@ struct CampaignRunOptions {
   std::string db_path;
   ResourceLimits limits;  // per trial; a trial over budget is recorded as failed, with the numbers
   int jobs = 0;  // worker threads; 0 = std::thread::hardware_concurrency()
+  // the campaign's jobs are its cores: once fewer trials than jobs run (the last ones), a trial
+  // takes the cores the others freed, up to one per robot and as far as its memory budget allows
+  // (threads inside a trial give the same bits); false: one thread a trial throughout
+  bool share_idle_cores = true;
   /// Once true (a signal handler may set it), no new trial starts; running trials finish.
   const std::atomic<bool>* stop = nullptr;
   /// No new trial starts once this many have started in this run; -1 = no limit (tests).
@@ -126,6 +130,14 @@ struct CampaignRunResult {
 /// is recorded as failed with its reason; the others go on. Throws InputError when the store
 /// cannot be opened.
 CampaignRunResult run_campaign(const std::vector<TrialSpec>& specs, const CampaignRunOptions& options);
+
+/// The limits of one trial of a campaign whose jobs are `cores` cores: threads for as many of them
+/// as help it (one per robot: its scans are the parallel part) and its memory budget allows, of
+/// which it uses its share, max(1, cores / trials_running), asked between steps. One core, a
+/// single robot or a budget that fits one thread only: base unchanged. trials_running must
+/// outlive the trial.
+ResourceLimits shared_core_limits(const TrialSpec& spec, const ResourceLimits& base, int cores,
+                                  const std::atomic<int>& trials_running);
 
 /// Runs one spec and records it; a Trial that cannot be constructed (a planner factory that
 /// throws, a placement that fails, a trial over the memory budget) is recorded as failed with the

@@ -3,6 +3,7 @@
 // (docs/reliability.md). The estimate is an upper bound of the large arrays, not of every byte.
 #pragma once
 
+#include <functional>
 #include <string>
 
 namespace explora {
@@ -18,6 +19,10 @@ struct ResourceLimits {
   // the same bits with any count); typically 1 in a campaign, whose jobs use the cores, and the
   // core count for a single run; 0 = one per core
   int threads = 1;
+  // how many of those threads the trial may use now, asked between steps (a campaign's share of
+  // its cores among the trials running: the last trials take the cores the others freed); empty:
+  // all of them throughout
+  std::function<int()> thread_share;
 
   /// Throws InputError (key "memory_budget_mb" or "threads") unless the budget is finite and
   /// positive and threads is 0 or more.
