@@ -26,6 +26,7 @@ Action add_db_command(CLI::App& app);
 Action add_replay_command(CLI::App& app);
 Action add_export_command(CLI::App& app);
 Action add_consistency_command(CLI::App& app);
+Action add_coverage_command(CLI::App& app);
 Action add_view_command(CLI::App& app);
 
 /// Warns on stderr when `stored` (read back from `db` instead of being run again) was recorded

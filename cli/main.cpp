@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
       {"summary", add_summary_command(app)}, {"render", add_render_command(app)},
       {"report", add_report_command(app)},   {"db", add_db_command(app)},
       {"replay", add_replay_command(app)},   {"export", add_export_command(app)},
-      {"consistency", add_consistency_command(app)},
+      {"consistency", add_consistency_command(app)}, {"coverage", add_coverage_command(app)},
       {"view", add_view_command(app)},
   };
   try {

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -147,6 +148,40 @@ TEST(Cli, RunOnSeveralThreadsIsTheSameTrial) {
   const Output negative = run("run small --threads -1 --db " + (dir / "t3.db").string());
   EXPECT_EQ(negative.status, 2) << negative.text;
   EXPECT_NE(negative.text.find("--threads"), std::string::npos) << negative.text;
+}
+
+TEST(Cli, CoverageSetsWhatTheRobotsSawBesideWhatTheirGridShows) {
+  const fs::path dir = temp_dir();
+  const std::string db = (dir / "c.db").string();
+  const Output ekf = run("run blocks --robots 1 --slam ekf --seed 3 --set simulation.max_steps=900 --db " + db + " --json");
+  const Output none = run("run blocks --robots 1 --slam none --seed 3 --set simulation.max_steps=900 --db " + db + " --json");
+  ASSERT_EQ(ekf.status, 0) << ekf.text;
+  ASSERT_EQ(none.status, 0) << none.text;
+  const Output out = run("coverage " + db + " --json");
+  ASSERT_EQ(out.status, 0) << out.text;
+  std::map<std::string, nlohmann::json> rows;
+  std::istringstream lines(out.text);
+  for (std::string line; std::getline(lines, line);) {
+    const auto j = nlohmann::json::parse(line);
+    rows[j["slam"].get<std::string>()] = j;
+  }
+  ASSERT_EQ(rows.size(), 2u) << out.text;
+  // with the true pose the team's grid is the one drawn at the true poses, bar the laser's noise
+  EXPECT_NEAR(rows["none"]["seen_fraction"].get<double>(), rows["none"]["explored_fraction"].get<double>(), 0.005);
+  EXPECT_EQ(rows["none"]["explored_fraction"], nlohmann::json::parse(none.text)["explored_fraction"]);
+  EXPECT_GT(rows["none"]["poses"].get<long>(), 100);
+  // the same robot on the same seed with the EKF drives elsewhere, and its grid drifts: what it saw
+  // is measured apart from what its grid shows
+  EXPECT_GT(rows["ekf"]["seen_fraction"].get<double>(), 0.0);
+  EXPECT_EQ(rows["ekf"]["reachable_cells"], rows["none"]["reachable_cells"]);
+
+  const Output table = run("coverage " + db + " --trial " + nlohmann::json::parse(ekf.text)["trial_id"].get<std::string>());
+  ASSERT_EQ(table.status, 0) << table.text;
+  EXPECT_NE(table.text.find("seen"), std::string::npos) << table.text;
+  EXPECT_NE(table.text.find(" ekf "), std::string::npos) << table.text;
+  const Output missing = run("coverage " + db + " --trial 0000000000000000");
+  EXPECT_EQ(missing.status, 2) << missing.text;
+  EXPECT_NE(missing.text.find("0000000000000000"), std::string::npos) << missing.text;
 }
 
 TEST(Cli, BadInputGivesExitTwoAndAPreciseMessage) {
