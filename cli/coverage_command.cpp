@@ -2,7 +2,10 @@
 // reachable space from their true poses, beside the explored fraction their own grid gives.
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <atomic>
 #include <iostream>
+#include <thread>
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
@@ -16,6 +19,7 @@ namespace {
 struct CoverageOptions {
   std::string db;
   std::vector<std::string> trials;
+  int jobs = 0;
   bool json = false;
 };
 
@@ -29,6 +33,8 @@ Action add_coverage_command(CLI::App& app) {
       "fraction of their own grid: a drifted map loses only the second");
   cmd->add_option("db", o->db, "SQLite database")->required();
   cmd->add_option("--trial", o->trials, "trial id (repeatable; default: every finished trial)");
+  cmd->add_option("--jobs", o->jobs, "trials at once, each on its own store connection (default: all cores)")
+      ->check(CLI::Range(1, 1024));
   cmd->add_flag("--json", o->json, "one JSON object per trial, a line each");
   return [o] {
     auto store = Store::open(o->db, OpenMode::kReadOnly);
@@ -46,8 +52,30 @@ Action add_coverage_command(CLI::App& app) {
     if (!o->json)
       std::cout << fmt::format("{:<16}  {:<18} {:<17} {:<5} {:>2} {:>5}  {:<9} {:>9} {:>9} {:>9}\n", "trial", "scenario",
                                "planner", "slam", "N", "seed", "end", "explored", "seen", "unmapped");
-    for (const StoredTrial& t : chosen) {
-      const SeenCoverage c = seen_coverage(*store, t.trial_id);
+    // the trials on worker threads, printed in the store's order
+    std::vector<SeenCoverage> coverage(chosen.size());
+    std::vector<std::string> errors(chosen.size());
+    std::atomic<std::size_t> next{0};
+    const int jobs = std::clamp(o->jobs > 0 ? o->jobs : static_cast<int>(std::thread::hardware_concurrency()), 1,
+                                std::max(1, static_cast<int>(chosen.size())));
+    std::vector<std::thread> workers;
+    for (int w = 0; w < jobs; ++w)
+      workers.emplace_back([&] {
+        auto own = Store::open(o->db, OpenMode::kReadOnly);
+        for (std::size_t i; (i = next++) < chosen.size();) {
+          try {
+            coverage[i] = seen_coverage(*own, chosen[i].trial_id);
+          } catch (const std::exception& e) {
+            errors[i] = e.what();
+          }
+        }
+      });
+    for (std::thread& w : workers) w.join();
+    for (std::size_t i = 0; i < chosen.size(); ++i)
+      if (!errors[i].empty()) throw InputError({o->db, 0, 0}, "trial", chosen[i].trial_id, errors[i]);
+    for (std::size_t i = 0; i < chosen.size(); ++i) {
+      const StoredTrial& t = chosen[i];
+      const SeenCoverage& c = coverage[i];
       const double explored = t.result().metrics.explored_fraction;
       if (o->json) {
         const nlohmann::ordered_json j{{"trial_id", t.trial_id}, {"scenario", t.scenario_name}, {"planner", t.planner},

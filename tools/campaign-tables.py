@@ -4,13 +4,16 @@
   tools/campaign-tables.py exploration DB   # per scenario and team size: issue 16 item 4's targets
   tools/campaign-tables.py floors DB        # per floor, team size and strategy: issue 18 item 4
   tools/campaign-tables.py accuracy DB      # per team size: issue 16 item 5's figures
+  tools/campaign-tables.py coverage DB      # explored (the team's grid) beside seen (the true poses)
 
 Reads the trials table (metrics_json) and the events table; writes nothing. Python's standard
 library only (sqlite3), so it runs wherever the database is.
 """
 import json
+import os
 import sqlite3
 import statistics
+import subprocess
 import sys
 
 
@@ -126,7 +129,29 @@ def accuracy(db):
     print("code versions:", ", ".join(sorted({r["version"] for r in rows})))
 
 
+def coverage(db):
+    # `explora coverage` replays the true poses; EXPLORA names the binary (default: this checkout's build)
+    explora = os.environ.get("EXPLORA", os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "build", "cli", "explora"))
+    out = subprocess.run([explora, "coverage", db, "--json"], capture_output=True, text=True)
+    if out.returncode != 0:
+        sys.exit(f"{explora} coverage {db}: {out.stderr.strip()}")
+    rows = [json.loads(line) for line in out.stdout.splitlines() if line.strip()]
+    print("| scenario | N | strategy | trials | explored, the team's grid: mean (lowest) | seen from the true poses: mean (lowest) | trials under 90 % explored: explored -> seen (end) |")
+    print("| --- | --- | --- | --- | --- | --- | --- |")
+    for (scen, n, p), rs in sorted(groups(rows, "scenario", "robots", "planner").items()):
+        ex = [r["explored_fraction"] for r in rs]
+        seen = [r["seen_fraction"] for r in rs]
+        low = [f"{pct(r['explored_fraction'])} -> {pct(r['seen_fraction'])} ({r['termination']})"
+               for r in sorted(rs, key=lambda r: r["seed"]) if r["explored_fraction"] < 0.9]
+        print(f"| {scen} | {n} | {p} | {len(rs)} | {pct(statistics.mean(ex))} ({pct(min(ex))}) | "
+              f"{pct(statistics.mean(seen))} ({pct(min(seen))}) | {', '.join(low)} |")
+    print()
+    print(f"{len(rows)} finished trials; seen: the share of the reachable space that noiseless scans from "
+          "every recorded true pose mark known")
+
+
 if __name__ == "__main__":
-    if len(sys.argv) != 3 or sys.argv[1] not in ("exploration", "floors", "accuracy"):
+    modes = {"exploration": exploration, "floors": floors, "accuracy": accuracy, "coverage": coverage}
+    if len(sys.argv) != 3 or sys.argv[1] not in modes:
         sys.exit(__doc__)
-    {"exploration": exploration, "floors": floors, "accuracy": accuracy}[sys.argv[1]](sys.argv[2])
+    modes[sys.argv[1]](sys.argv[2])
