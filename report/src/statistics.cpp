@@ -6,6 +6,7 @@
 #include <limits>
 #include <numeric>
 
+#include "explora/chi_square.h"
 #include "explora/rng.h"
 
 namespace explora::report {
@@ -98,7 +99,7 @@ double incomplete_beta(double a, double b, double x) {
   assert(a > 0 && b > 0);
   if (x <= 0) return 0.0;
   if (x >= 1) return 1.0;
-  const double log_front = std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) + b * std::log1p(-x);
+  const double log_front = log_gamma(a + b) - log_gamma(a) - log_gamma(b) + a * std::log(x) + b * std::log1p(-x);
   if (x < (a + 1.0) / (a + b + 2.0)) return std::exp(log_front) * beta_continued_fraction(a, b, x) / a;
   return 1.0 - std::exp(log_front) * beta_continued_fraction(b, a, 1.0 - x) / b;
 }

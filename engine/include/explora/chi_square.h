@@ -4,6 +4,9 @@
 
 namespace explora {
 
+/// log |Gamma(x)|, safe on any thread: std::lgamma writes the global signgam (POSIX), a data race
+/// between a campaign's trials that compute their gates at once.
+double log_gamma(double x);
 /// Lower regularised gamma function P(a, x).
 double regularized_gamma_p(double a, double x);
 /// Chi-square cumulative distribution with dof degrees of freedom.

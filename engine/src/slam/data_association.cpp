@@ -16,6 +16,11 @@ void validate_association_quantiles(Validator& check, double gate_quantile, doub
   check.require(new_landmark_quantile >= gate_quantile, "new_landmark_quantile", Validator::str(new_landmark_quantile),
                 "must be >= gate_quantile");
 }
+double log_gamma(double x) {
+  int sign = 0;
+  return ::lgamma_r(x, &sign);
+}
+
 namespace {
 
 // series expansion, converges fast for x < a + 1
@@ -26,7 +31,7 @@ double gamma_p_series(double a, double x) {
     sum += term;
     if (std::abs(term) < std::abs(sum) * 1e-16) break;
   }
-  return sum * std::exp(-x + a * std::log(x) - std::lgamma(a));
+  return sum * std::exp(-x + a * std::log(x) - log_gamma(a));
 }
 
 // continued fraction (modified Lentz) for the upper function Q, for x >= a + 1
@@ -45,7 +50,7 @@ double gamma_q_fraction(double a, double x) {
     h *= delta;
     if (std::abs(delta - 1.0) < 1e-16) break;
   }
-  return std::exp(-x + a * std::log(x) - std::lgamma(a)) * h;
+  return std::exp(-x + a * std::log(x) - log_gamma(a)) * h;
 }
 
 // standard normal quantile (Abramowitz and Stegun 26.2.23, |error| < 4.5e-4): a starting point only
@@ -77,7 +82,7 @@ double chi2_quantile(double p, int dof) {
   double x = std::max(k * w * w * w, 1e-3);
   for (int it = 0; it < 100; ++it) {
     const double f = chi2_cdf(x, dof) - p;
-    const double log_pdf = (0.5 * k - 1.0) * std::log(x) - 0.5 * x - 0.5 * k * std::log(2.0) - std::lgamma(0.5 * k);
+    const double log_pdf = (0.5 * k - 1.0) * std::log(x) - 0.5 * x - 0.5 * k * std::log(2.0) - log_gamma(0.5 * k);
     double step = f / std::exp(log_pdf);
     // keep x positive: a step past zero becomes a halving
     if (x - step <= 0.0) step = 0.5 * x;

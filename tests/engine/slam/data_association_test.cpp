@@ -24,6 +24,15 @@ TEST(DataAssociation, ChiSquareQuantileMatchesTables) {
   EXPECT_NEAR(chi2_cdf(chi2_quantile(0.3, 7), 7), 0.3, 1e-12);
 }
 
+TEST(DataAssociation, LogGammaIsStdLgammaWithoutItsGlobalSign) {
+  // the chi-square functions run in several trials of a campaign at once: log_gamma must not
+  // write std::lgamma's global signgam (ThreadSanitizer saw two campaign jobs race on it)
+  EXPECT_NEAR(log_gamma(5.0), std::log(24.0), 1e-13);
+  EXPECT_NEAR(log_gamma(0.5), 0.5 * std::log(M_PI), 1e-13);
+  EXPECT_NEAR(log_gamma(75.0), std::lgamma(75.0), 1e-10);
+  EXPECT_NEAR(log_gamma(-0.5), std::log(2.0 * std::sqrt(M_PI)), 1e-12);  // |Gamma(-1/2)|
+}
+
 TEST(DataAssociation, NearestNeighbourPairsEachSideOnce) {
   const double inf = std::numeric_limits<double>::infinity();
   Eigen::MatrixXd d2(3, 3);
