@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <iostream>
+#include <mutex>
 #include <thread>
 #include <nlohmann/json.hpp>
 
@@ -56,6 +57,7 @@ Action add_coverage_command(CLI::App& app) {
     std::vector<SeenCoverage> coverage(chosen.size());
     std::vector<std::string> errors(chosen.size());
     std::atomic<std::size_t> next{0};
+    std::mutex reading;  // read_true_poses parses YAML, which yaml-cpp does on one thread at a time
     const int jobs = std::clamp(o->jobs > 0 ? o->jobs : static_cast<int>(std::thread::hardware_concurrency()), 1,
                                 std::max(1, static_cast<int>(chosen.size())));
     std::vector<std::thread> workers;
@@ -64,7 +66,10 @@ Action add_coverage_command(CLI::App& app) {
         auto own = Store::open(o->db, OpenMode::kReadOnly);
         for (std::size_t i; (i = next++) < chosen.size();) {
           try {
-            coverage[i] = seen_coverage(*own, chosen[i].trial_id);
+            std::unique_lock lock(reading);
+            const RecordedTruePoses r = read_true_poses(*own, chosen[i].trial_id);
+            lock.unlock();
+            coverage[i] = seen_coverage(r.scenario, r.config, r.start_poses, r.poses);
           } catch (const std::exception& e) {
             errors[i] = e.what();
           }

@@ -36,23 +36,28 @@ SeenCoverage seen_coverage(const Scenario& scenario, const TrialConfig& config, 
   return out;
 }
 
-SeenCoverage seen_coverage(const Store& store, const std::string& trial_id) {
+RecordedTruePoses read_true_poses(const Store& store, const std::string& trial_id) {
   const SourceLocation where{store.path(), 0, 0};
   const std::optional<StoredTrial> trial = store.trial(trial_id);
   if (!trial) throw InputError(where, "trial", trial_id, "no such trial in the database");
   const std::optional<std::string> content = store.scenario_content(trial_id);
   if (!content) throw InputError(where, "trial", trial_id, "has no stored scenario text");
-  const Scenario scenario = parse_scenario(*content, store.path() + ": trial " + trial_id + " scenario");
-  const TrialConfig config = trial->config();
-  std::vector<std::vector<Pose2>> poses(static_cast<std::size_t>(std::max(trial->robots, 1)));
+  RecordedTruePoses out{parse_scenario(*content, store.path() + ": trial " + trial_id + " scenario"), trial->config(),
+                        store.start_poses(trial_id), {}};
+  out.poses.resize(static_cast<std::size_t>(std::max(trial->robots, 1)));
   std::vector<StoredRobotStep> steps = store.robot_steps(trial_id);
   std::stable_sort(steps.begin(), steps.end(), [](const auto& a, const auto& b) { return a.step < b.step; });
   for (const StoredRobotStep& s : steps) {
     if (s.robot < 0) continue;
-    if (s.robot >= static_cast<int>(poses.size())) poses.resize(static_cast<std::size_t>(s.robot) + 1);
-    poses[static_cast<std::size_t>(s.robot)].push_back(s.record.true_pose);
+    if (s.robot >= static_cast<int>(out.poses.size())) out.poses.resize(static_cast<std::size_t>(s.robot) + 1);
+    out.poses[static_cast<std::size_t>(s.robot)].push_back(s.record.true_pose);
   }
-  return seen_coverage(scenario, config, store.start_poses(trial_id), poses);
+  return out;
+}
+
+SeenCoverage seen_coverage(const Store& store, const std::string& trial_id) {
+  const RecordedTruePoses r = read_true_poses(store, trial_id);
+  return seen_coverage(r.scenario, r.config, r.start_poses, r.poses);
 }
 
 }  // namespace explora

@@ -30,9 +30,21 @@ struct SeenCoverage {
 SeenCoverage seen_coverage(const Scenario& scenario, const TrialConfig& config, const std::vector<Pose2>& start_poses,
                            const std::vector<std::vector<Pose2>>& poses);
 
-/// seen_coverage of a recorded trial: its scenario, configuration, start poses and every
-/// recorded true pose. Throws InputError naming the store and the trial when it is not there or
-/// its configuration cannot be read.
+/// What seen_coverage needs of a recorded trial: its scenario, configuration, start poses and
+/// every recorded true pose, robot by robot in time order.
+struct RecordedTruePoses {
+  Scenario scenario;
+  TrialConfig config;
+  std::vector<Pose2> start_poses;
+  std::vector<std::vector<Pose2>> poses;
+};
+
+/// Reads them back. Throws InputError naming the store and the trial when it is not there or its
+/// scenario or configuration cannot be read. Parses YAML: one thread at a time (yaml-cpp's
+/// scalar conversions share buffers), where seen_coverage itself may run on many.
+RecordedTruePoses read_true_poses(const Store& store, const std::string& trial_id);
+
+/// seen_coverage of a recorded trial (read_true_poses, then the measure).
 SeenCoverage seen_coverage(const Store& store, const std::string& trial_id);
 
 }  // namespace explora
