@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <iostream>
+#include <memory>
 #include <mutex>
 #include <thread>
 #include <nlohmann/json.hpp>
@@ -63,8 +64,14 @@ Action add_coverage_command(CLI::App& app) {
     std::vector<std::thread> workers;
     for (int w = 0; w < jobs; ++w)
       workers.emplace_back([&] {
-        auto own = Store::open(o->db, OpenMode::kReadOnly);
-        for (std::size_t i; (i = next++) < chosen.size();) {
+        std::unique_ptr<Store> own;
+        try {
+          own = Store::open(o->db, OpenMode::kReadOnly);
+        } catch (const std::exception& e) {
+          // the store opened on this thread but not on a worker's: the command fails, naming why
+          for (std::size_t i; (i = next++) < chosen.size();) errors[i] = e.what();
+        }
+        for (std::size_t i; own && (i = next++) < chosen.size();) {
           try {
             std::unique_lock lock(reading);
             const RecordedTruePoses r = read_true_poses(*own, chosen[i].trial_id);
