@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <exception>
 #include <iostream>
 #include <memory>
 #include <mutex>
@@ -51,12 +52,9 @@ Action add_coverage_command(CLI::App& app) {
         chosen.push_back(std::move(*t));
       }
     }
-    if (!o->json)
-      std::cout << fmt::format("{:<16}  {:<18} {:<17} {:<5} {:>2} {:>5}  {:<9} {:>9} {:>9} {:>9}\n", "trial", "scenario",
-                               "planner", "slam", "N", "seed", "end", "explored", "seen", "unmapped");
     // the trials on worker threads, printed in the store's order
     std::vector<SeenCoverage> coverage(chosen.size());
-    std::vector<std::string> errors(chosen.size());
+    std::vector<std::exception_ptr> errors(chosen.size());  // each trial's, rethrown as it was
     std::atomic<std::size_t> next{0};
     std::mutex reading;  // read_true_poses parses YAML, which yaml-cpp does on one thread at a time
     const int jobs = std::clamp(o->jobs > 0 ? o->jobs : static_cast<int>(std::thread::hardware_concurrency()), 1,
@@ -67,9 +65,9 @@ Action add_coverage_command(CLI::App& app) {
         std::unique_ptr<Store> own;
         try {
           own = Store::open(o->db, OpenMode::kReadOnly);
-        } catch (const std::exception& e) {
+        } catch (...) {
           // the store opened on this thread but not on a worker's: the command fails, naming why
-          for (std::size_t i; (i = next++) < chosen.size();) errors[i] = e.what();
+          for (std::size_t i; (i = next++) < chosen.size();) errors[i] = std::current_exception();
         }
         for (std::size_t i; own && (i = next++) < chosen.size();) {
           try {
@@ -77,14 +75,17 @@ Action add_coverage_command(CLI::App& app) {
             const RecordedTruePoses r = read_true_poses(*own, chosen[i].trial_id);
             lock.unlock();
             coverage[i] = seen_coverage(r.scenario, r.config, r.start_poses, r.poses);
-          } catch (const std::exception& e) {
-            errors[i] = e.what();
+          } catch (...) {
+            errors[i] = std::current_exception();
           }
         }
       });
     for (std::thread& w : workers) w.join();
-    for (std::size_t i = 0; i < chosen.size(); ++i)
-      if (!errors[i].empty()) throw InputError({o->db, 0, 0}, "trial", chosen[i].trial_id, errors[i]);
+    for (const std::exception_ptr& e : errors)
+      if (e) std::rethrow_exception(e);  // read_true_poses' errors name the store and the trial
+    if (!o->json)
+      std::cout << fmt::format("{:<16}  {:<18} {:<17} {:<5} {:>2} {:>5}  {:<9} {:>9} {:>9} {:>9}\n", "trial", "scenario",
+                               "planner", "slam", "N", "seed", "end", "explored", "seen", "unmapped");
     for (std::size_t i = 0; i < chosen.size(); ++i) {
       const StoredTrial& t = chosen[i];
       const SeenCoverage& c = coverage[i];

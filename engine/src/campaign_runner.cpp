@@ -139,7 +139,7 @@ CampaignRunResult run_campaign(const std::vector<TrialSpec>& specs, const Campai
         if (store->has_completed_trial(spec->trial_id)) {
           status = "already";
         } else {
-          const ResourceLimits limits = options.share_idle_cores && cores > 1
+          const ResourceLimits limits = options.share_idle_cores
                                             ? shared_core_limits(*spec, options.limits, cores, trials_running)
                                             : options.limits;
           ++trials_running;

@@ -16,6 +16,7 @@ void validate_association_quantiles(Validator& check, double gate_quantile, doub
   check.require(new_landmark_quantile >= gate_quantile, "new_landmark_quantile", Validator::str(new_landmark_quantile),
                 "must be >= gate_quantile");
 }
+
 double log_gamma(double x) {
   int sign = 0;
   return ::lgamma_r(x, &sign);
