@@ -25,6 +25,11 @@ constexpr double kBytesPerCell = 1 + 10 + 2 + 2 * 24;
 // robots choose at once (cost 8, parent 4, settling bucket 8, fill mark 1) and the visible-region
 // stamps of cost-utility and integrated (4)
 constexpr double kBytesPerCellAndThread = 1 + 8 + 4 + 8 + 1 + 4;
+// grid.anchoring "landmarks" (anchored_submaps.h): the submaps' sum and cover 8 and a redraw mark
+// 1 per cell, each robot's open submap 2, and the closed submaps' boxes, 2 bytes a cell in each:
+// 16 boxes over a cell (whole trials on `blocks` end with 9.5 with 1 robot and 12 with 5)
+constexpr double kAnchoredBytesPerCell = 8 + 1 + 2 * 16;
+constexpr double kAnchoredBytesPerCellAndRobot = 2;
 
 }  // namespace
 
@@ -55,6 +60,8 @@ MemoryEstimate estimate_trial_memory(const Scenario& scenario, const TrialConfig
   e.grid_cells = e.grid_width * e.grid_height;
   e.threads = std::max(1, threads);
   e.grid_bytes = e.grid_cells * (kBytesPerCell + kBytesPerCellAndThread * std::max(0, threads - 1));
+  if (config.grid.anchoring == "landmarks")
+    e.grid_bytes += e.grid_cells * (kAnchoredBytesPerCell + kAnchoredBytesPerCellAndRobot * config.robots);
 
   // the ray-casting buckets span the bounds, every wall and every landmark
   const Bounds extent = scenario.extent();

@@ -42,6 +42,11 @@ void GridConfig::validate(Validator& check) const {
   check.require(log_odds_min < 0.0, "log_odds_min", Validator::str(log_odds_min), "must be < 0");
   check.gt("log_odds_max", log_odds_max, 0.0);
   check.in_range("counting_horizon", counting_horizon, 1, 255);
+  check.one_of("anchoring", anchoring, {"none", "landmarks"});
+  check.require(anchoring == "none" || model == "log-odds", "anchoring", anchoring,
+                "needs model log-odds (submaps add log-odds; counts do not move)");
+  check.gt("submap_travel", submap_travel, 0.0);
+  check.gt("submap_turn", submap_turn, 0.0);
 }
 
 OccupancyGrid::OccupancyGrid(const GridGeometry& geometry, const GridConfig& config)
@@ -147,6 +152,40 @@ inline void OccupancyGrid::update_cell(int index, bool hit) {
     changed_mark_[c] = 1;
     changed_.push_back(index);
   }
+}
+
+void OccupancyGrid::set_log_odds(int index, float l, bool known) {
+  const auto c = static_cast<std::size_t>(index);
+  if (!contact_.empty() && contact_[c]) return;  // touched: occupied for good
+  CellState next = CellState::kUnknown;
+  std::uint8_t pct = 50;
+  if (known) {
+    log_odds_[c] = std::clamp(l, static_cast<float>(config_.log_odds_min), static_cast<float>(config_.log_odds_max));
+    next = log_odds_[c] > config_.occupied_threshold ? CellState::kOccupied : CellState::kFree;
+    pct = log_odds_percent(log_odds_[c]);
+    if (next == CellState::kFree) pct = std::min<std::uint8_t>(pct, 49);
+    else pct = std::max<std::uint8_t>(pct, 51);
+  } else {
+    log_odds_[c] = 0.0f;
+  }
+  const auto prev = static_cast<CellState>(state_[c]);
+  if (pct != percent_[c] || prev != next) pending_.add(geometry_.cell_x(index), geometry_.cell_y(index));
+  percent_[c] = pct;
+  if (prev == next) return;
+  if (prev == CellState::kUnknown) ++known_cells_;
+  if (next == CellState::kUnknown) --known_cells_;
+  state_[c] = static_cast<std::uint8_t>(next);
+  if (!changed_mark_[c]) {
+    changed_mark_[c] = 1;
+    changed_.push_back(index);
+  }
+}
+
+void OccupancyGrid::assign(const std::vector<AssignedCell>& cells) {
+  assert(occ_count_.empty() && "assign needs the log-odds model");
+  pending_ = CellRect{};
+  for (const AssignedCell& c : cells) set_log_odds(c.index, c.log_odds, c.known);
+  record_change(pending_);
 }
 
 void ScanTracer::trace(const OccupancyGrid& grid, const LaserScan& scan, const LaserConfig& laser,

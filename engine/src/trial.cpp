@@ -7,6 +7,7 @@
 #include <Eigen/LU>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <optional>
 
 #include "explora/error.h"
@@ -16,6 +17,7 @@
 #include "explora/rng.h"
 #include "explora/stereo_camera.h"
 #include "explora/version.h"
+#include "anchored_submaps.h"
 #include "association_metrics.h"
 #include "async_recorder.h"
 #include "bumper.h"
@@ -53,6 +55,12 @@ struct Trial::State {
   World world;
   std::vector<Eigen::Vector2d> footprint;
   OccupancyGrid grid;
+  std::optional<AnchoredSubmaps> submaps;  // grid.anchoring "landmarks": the grid follows the landmarks' estimate
+  // developer diagnostic (docs/slam.md): with EXPLORA_SHADOW_ANCHORING set, a second grid of
+  // anchored submaps built from the same scans and estimates, so that both grids are measured on
+  // one trajectory; said on stderr at the end, never recorded
+  std::optional<OccupancyGrid> shadow_grid;
+  std::optional<AnchoredSubmaps> shadow_submaps;
   std::unique_ptr<SlamBackend> slam;
   std::unique_ptr<Planner> planner;
   Comms comms;
@@ -112,7 +120,13 @@ struct Trial::State {
         pool(threads),
         tracers(static_cast<std::size_t>(pool.threads())),
         scans(static_cast<std::size_t>(c.robots)),
-        scan_cells(static_cast<std::size_t>(c.robots)) {}
+        scan_cells(static_cast<std::size_t>(c.robots)) {
+    if (c.grid.anchoring == "landmarks") submaps.emplace(grid, c.robots);
+    if (std::getenv("EXPLORA_SHADOW_ANCHORING") && c.grid.model == "log-odds") {
+      shadow_grid.emplace(world.geometry(), c.grid);
+      shadow_submaps.emplace(*shadow_grid, c.robots);
+    }
+  }
 };
 
 Trial::Trial(const Scenario& scenario, const TrialConfig& config, const ResourceLimits& limits) {
@@ -238,11 +252,17 @@ bool Trial::step(TrialRecorder* recorder) {
     scan.sensor_pose = mounted(est.poses[r], c.laser.offset_x, c.laser.offset_y);
     s.tracers[static_cast<std::size_t>(thread)].trace(s.grid, scan, c.laser, s.scan_cells[static_cast<std::size_t>(r)]);
   });
+  if (s.submaps) s.submaps->update(est, s.grid);
+  if (s.shadow_submaps) {
+    s.shadow_submaps->update(est, *s.shadow_grid);
+    for (int r = 0; r < n; ++r) s.shadow_submaps->add_scan(r, s.scan_cells[static_cast<std::size_t>(r)], *s.shadow_grid);
+  }
   for (int r = 0; r < n; ++r) {
     int hits = 0;
     for (bool h : s.scans[static_cast<std::size_t>(r)].hit) hits += h;
     rec.robots[r].laser_hits = hits;
-    s.grid.apply(s.scan_cells[static_cast<std::size_t>(r)]);
+    if (s.submaps) s.submaps->add_scan(r, s.scan_cells[static_cast<std::size_t>(r)], s.grid);
+    else s.grid.apply(s.scan_cells[static_cast<std::size_t>(r)]);
   }
   // bumper contacts, placed by the estimated pose like the scans; just past the touched surface,
   // so that the cell is the wall's and not the free one in front of it
@@ -258,11 +278,18 @@ bool Trial::step(TrialRecorder* recorder) {
       rec.events.push_back(make_event(s.step, r, "CONTACT", {{"cell", {centre.x(), centre.y()}}}));
     }
   }
-  for (int cell : s.grid.take_changed())
-    if (s.reachable[cell] && !s.counted[cell] && s.grid.state(cell) != CellState::kUnknown) {
+  // explored: reachable cells known now (a moved submap can leave a cell unknown again)
+  for (int cell : s.grid.take_changed()) {
+    if (!s.reachable[cell]) continue;
+    const bool known = s.grid.state(cell) != CellState::kUnknown;
+    if (known && !s.counted[cell]) {
       s.counted[cell] = 1;
       ++s.explored_cells;
+    } else if (!known && s.counted[cell]) {
+      s.counted[cell] = 0;
+      --s.explored_cells;
     }
+  }
 
   // 5. planner
   s.comms.deliver(s.true_poses);
@@ -425,6 +452,17 @@ bool Trial::step(TrialRecorder* recorder) {
     }
     if (recorder && c.recording.landmarks && !est.landmarks.empty()) recorder->record_landmarks(est.landmarks);
     if (recorder) recorder->finish(s.result);
+    if (s.shadow_grid) {
+      long known = 0;
+      for (std::size_t i = 0; i < s.reachable.size(); ++i)
+        known += s.reachable[i] && s.shadow_grid->state(static_cast<int>(i)) != CellState::kUnknown;
+      std::fprintf(stderr,
+                   "shadow anchoring: grid explored %.4f occupancy accuracy %.4f; anchored explored %.4f occupancy "
+                   "accuracy %.4f (%d submaps, %ld redraws, %.1f MiB)\n",
+                   explored, m.occupancy_accuracy, static_cast<double>(known) / static_cast<double>(s.reachable_cells),
+                   occupancy_accuracy(s.world.occupied(), *s.shadow_grid), s.shadow_submaps->submaps(),
+                   s.shadow_submaps->redraws(), static_cast<double>(s.shadow_submaps->memory_bytes()) / (1024.0 * 1024.0));
+    }
   }
   return !s.done;
 }

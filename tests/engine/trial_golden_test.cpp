@@ -71,7 +71,7 @@ TEST_P(TrialGolden, RecordsTheSameBitsInEveryBuild) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Small, TrialGolden,
-                         ::testing::Values(Golden{"none", "1781163ffb089a41"}, Golden{"ekf", "d3ccd9a1e5433f19"}),
+                         ::testing::Values(Golden{"none", "2db6d7acd720b069"}, Golden{"ekf", "2fc1e610ff7c18c1"}),
                          [](const auto& info) { return std::string(info.param.slam); });
 
 }  // namespace

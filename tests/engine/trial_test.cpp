@@ -87,15 +87,17 @@ TEST(Trial, SameSeedSameDatabaseContentOtherSeedDiffers) {
 // ResourceLimits::threads: the robots' scans on several threads, nearest frontier's robots
 // choosing at once and the records written beside the steps must not change a bit of what is
 // recorded (nor the trial id: it is not configuration). Every strategy with the true pose, and
-// nearest frontier with the EKF on more threads than robots too.
+// nearest frontier with the EKF on more threads than robots too, and with the grid's submaps
+// anchored to the EKF's landmarks.
 TEST(Trial, TheThreadCountDoesNotChangeWhatIsRecorded) {
   const Scenario scenario = load_scenario("blocks");
   struct Case {
     std::string planner, slam;
     std::vector<int> threads;
     int max_steps;
+    std::string anchoring = "none";
   };
-  std::vector<Case> cases{{"nearest-frontier", "ekf", {1, 2, 3, 8}, 300}};
+  std::vector<Case> cases{{"nearest-frontier", "ekf", {1, 2, 3, 8}, 300}, {"nearest-frontier", "ekf", {1, 2}, 300, "landmarks"}};
   for (const std::string planner : {"nearest-frontier", "cost-utility", "reactive", "coordinated", "market",
                                     "integrated", "hybrid"})
     cases.push_back({planner, "none", {1, 2}, 800});
@@ -105,10 +107,12 @@ TEST(Trial, TheThreadCountDoesNotChangeWhatIsRecorded) {
     config.planner.name = k.planner;
     config.slam.backend = k.slam;
     config.simulation.max_steps = k.max_steps;
+    config.grid.anchoring = k.anchoring;
     std::vector<std::string> digests;
     std::string trial_id;
     for (int threads : k.threads) {
-      const fs::path db = temp_db("threads_" + k.planner + "_" + k.slam + "_" + std::to_string(threads) + ".db");
+      const fs::path db =
+          temp_db("threads_" + k.planner + "_" + k.slam + "_" + k.anchoring + "_" + std::to_string(threads) + ".db");
       auto store = Store::open(db.string(), OpenMode::kReadWrite);
       auto recorder = store->make_recorder();
       ResourceLimits limits;

@@ -23,6 +23,12 @@ struct GridConfig {
   double occupied_threshold = 0.0;  // log-odds above: occupied (below: free; exactly 0: unknown)
   int counting_horizon = 33;     // counting model: cap on a cell's count; typically 33
   bool bumper_contacts = true;   // a bumper's contact marks its cell occupied for good (the laser cannot clear it); typically true
+  // "none": a scan stays where it was drawn; "landmarks": each robot's scans are kept in submaps
+  // anchored to the landmarks it observed meanwhile, and a submap moves when the SLAM estimate of
+  // its landmarks moves (a loop closure redraws the grid it drew); log-odds model only; typically none
+  std::string anchoring = "none";
+  double submap_travel = 2.0;    // m, a robot's estimated travel after which its submap closes; typically 2
+  double submap_turn = 1.0;      // rad, a robot's estimated turning that closes its submap; typically 1
 
   template <class V> void visit(V& v) {
     v.field("resolution", resolution, "m", "cell size");
@@ -36,6 +42,10 @@ struct GridConfig {
     v.field("counting_horizon", counting_horizon, "count", "counting model: cap on a cell's count");
     v.field("bumper_contacts", bumper_contacts, "1",
             "a bumper's contact point marks its cell occupied for good; false = the laser alone builds the grid");
+    v.field("anchoring", anchoring, "",
+            "none, or landmarks: scans kept in per-robot submaps that follow the estimate of the landmarks seen with them");
+    v.field("submap_travel", submap_travel, "m", "anchoring: a robot's estimated travel that closes its submap");
+    v.field("submap_turn", submap_turn, "rad", "anchoring: a robot's estimated turning that closes its submap");
   }
   void validate(Validator& check) const;
 };
@@ -58,6 +68,13 @@ enum class CellState : std::uint8_t { kUnknown = 0, kFree = 1, kOccupied = 2 };
 inline constexpr std::uint8_t kUnknownCell = static_cast<std::uint8_t>(CellState::kUnknown);
 inline constexpr std::uint8_t kFreeCell = static_cast<std::uint8_t>(CellState::kFree);
 inline constexpr std::uint8_t kOccupiedCell = static_cast<std::uint8_t>(CellState::kOccupied);
+
+/// A cell's log-odds set outright (OccupancyGrid::assign); `known` false makes it unknown again.
+struct AssignedCell {
+  int index = 0;
+  float log_odds = 0.0f;
+  bool known = true;
+};
 
 /// A cell one scan updates: crossed by a beam (a miss) or at the end of a beam with an echo (a
 /// hit, which wins over the misses of the same scan).
@@ -111,6 +128,9 @@ class OccupancyGrid {
   /// had `since` (appended to `out`); false when the grid does not remember that far back (or
   /// never had that stamp), so the consumer must derive everything again.
   bool changes_since(std::uint64_t since, std::vector<CellRect>& out) const;
+  /// Sets cells' log-odds outright, clamped (log-odds model only; touched cells keep theirs): how
+  /// a grid that is the sum of moving submaps writes what it computed. One change of the stamp.
+  void assign(const std::vector<AssignedCell>& cells);
   /// Forces one cell to a state, as if fully observed (free: log-odds min / no hits; occupied:
   /// log-odds max / all hits; unknown: never observed). For hand-made maps in tests and tools.
   void set_state(int index, CellState state);
@@ -124,6 +144,8 @@ class OccupancyGrid {
  private:
   friend class ScanTracer;  // reads the model (occ_count_) and geometry, never the cells
   void update_cell(int index, bool hit);
+  // the log-odds model's cell set to l (clamped, known) or to unknown; notes what changed
+  void set_log_odds(int index, float l, bool known);
   /// Closes one modification: a new stamp, and the rectangle of what changed in the log.
   void record_change(const CellRect& changed);
   std::uint8_t log_odds_percent(float l) const;  // round(100 p), exact, via percent_lut_

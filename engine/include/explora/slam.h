@@ -51,6 +51,10 @@ struct TeamEstimate {
   std::vector<Pose2> poses;                       // per robot
   std::vector<Eigen::Matrix3d> pose_covariances;  // per robot, (x, y, theta)
   std::vector<LandmarkEstimate> landmarks;
+  // per robot, the ids (LandmarkEstimate::id) of the landmarks its observations of the last step
+  // updated or started; empty when the back end does not say (what anchors the grid's submaps,
+  // GridConfig::anchoring)
+  std::vector<std::vector<int>> observed_landmarks;
 };
 
 /// Everything a back end receives for one step.

@@ -73,8 +73,13 @@ void EkfSlam::step(const SlamStepInput& input) {
   assert(static_cast<int>(input.odometry.size()) == robots);
   for (int r = 0; r < robots; ++r) filter_.predict(r, input.odometry[r], odometry_);
   EkfUpdateStats total;
-  for (int r = 0; r < robots && r < static_cast<int>(input.observations.size()); ++r)
+  estimate_.observed_landmarks.resize(robots);
+  for (int r = 0; r < robots; ++r) {
+    estimate_.observed_landmarks[r].clear();
+    if (r >= static_cast<int>(input.observations.size())) continue;
     total += filter_.update(r, input.observations[r]);
+    estimate_.observed_landmarks[r] = filter_.last_update_landmarks();
+  }
   if (const std::string problem = filter_.health_problem(); !problem.empty())
     throw TrialFailure(input.step, "ekf: " + problem);
   stats_ = step_stats(total);

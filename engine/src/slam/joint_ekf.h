@@ -128,6 +128,8 @@ template <class Model> class JointEkf {
   /// Associates one robot's observations, updates with the matched ones in one batch, then adds
   /// the new landmarks from the updated pose.
   EkfUpdateStats update(int robot, const std::vector<Observation>& observations);
+  /// The landmarks (indices) the last update() matched or started, in observation order.
+  const std::vector<int>& last_update_landmarks() const { return last_update_landmarks_; }
 
   /// Per observation: its landmark index or -1, and whether an unmatched one would start a landmark.
   struct AssociationResult {
@@ -204,6 +206,7 @@ template <class Model> class JointEkf {
   std::map<int, int> by_true_id_;  // for known association
   std::vector<Eigen::Vector3d> propagated_;  // per robot, the pose its last prediction gave
   Eigen::MatrixXd b_, k_, c_;       // scratch of the batch update, kept to avoid reallocation
+  std::vector<int> last_update_landmarks_;
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -495,6 +498,7 @@ typename JointEkf<Model>::AssociationResult JointEkf<Model>::associate(int robot
 template <class Model>
 EkfUpdateStats JointEkf<Model>::update(int robot, const std::vector<Observation>& obs) {
   EkfUpdateStats stats;
+  last_update_landmarks_.clear();
   const int q = static_cast<int>(obs.size());
   if (q == 0) return stats;
   const AssociationResult a = associate(robot, obs);
@@ -506,6 +510,7 @@ EkfUpdateStats JointEkf<Model>::update(int robot, const std::vector<Observation>
   if (!pairs.empty()) stats = batch_update(robot, obs, pairs);
   for (const auto& p : pairs) {
     LandmarkInfo& l = landmarks_[p.landmark];
+    last_update_landmarks_.push_back(p.landmark);
     ++l.sightings;
     if (const Descriptor* d = Model::descriptor(obs[p.observation]); d && d->size() == l.descriptor.size()) {
       ++l.descriptor_samples;
@@ -521,6 +526,7 @@ EkfUpdateStats JointEkf<Model>::update(int robot, const std::vector<Observation>
       ++stats.rejected;
     } else if (is_new[i] && landmarks() < options_.max_landmarks) {
       stats.duplicates += held;
+      last_update_landmarks_.push_back(landmarks());
       add_landmark(robot, obs[i]);
       ++stats.new_landmarks;
     } else {
