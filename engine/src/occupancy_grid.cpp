@@ -43,8 +43,8 @@ void GridConfig::validate(Validator& check) const {
   check.gt("log_odds_max", log_odds_max, 0.0);
   check.in_range("counting_horizon", counting_horizon, 1, 255);
   check.one_of("anchoring", anchoring, {"none", "landmarks"});
-  check.require(anchoring == "none" || model == "log-odds", "anchoring", anchoring,
-                "needs model log-odds (submaps add log-odds; counts do not move)");
+  check.require(anchoring == "none" || model != "counting", "anchoring", anchoring,
+                "needs model log-odds (submaps add log-odds; counts do not move): with model counting set anchoring none");
   check.gt("submap_travel", submap_travel, 0.0);
   check.gt("submap_turn", submap_turn, 0.0);
 }
@@ -110,6 +110,19 @@ inline std::uint8_t OccupancyGrid::log_odds_percent(float l) const {
   return exact_log_odds_percent(l);
 }
 
+inline void OccupancyGrid::change_state(int index, CellState next) {
+  const auto c = static_cast<std::size_t>(index);
+  const auto prev = static_cast<CellState>(state_[c]);
+  if (prev == next) return;
+  if (prev == CellState::kUnknown) ++known_cells_;
+  if (next == CellState::kUnknown) --known_cells_;
+  state_[c] = static_cast<std::uint8_t>(next);
+  if (!changed_mark_[c]) {
+    changed_mark_[c] = 1;
+    changed_.push_back(index);
+  }
+}
+
 inline void OccupancyGrid::update_cell(int index, bool hit) {
   const auto c = static_cast<std::size_t>(index);
   if (!contact_.empty() && contact_[c]) return;  // touched: occupied for good
@@ -144,14 +157,7 @@ inline void OccupancyGrid::update_cell(int index, bool hit) {
   const auto prev = static_cast<CellState>(state_[c]);
   if (pct != percent_[c] || prev != next) pending_.add(geometry_.cell_x(index), geometry_.cell_y(index));
   percent_[c] = pct;
-
-  if (prev == next) return;
-  if (prev == CellState::kUnknown) ++known_cells_;
-  state_[c] = static_cast<std::uint8_t>(next);
-  if (!changed_mark_[c]) {
-    changed_mark_[c] = 1;
-    changed_.push_back(index);
-  }
+  change_state(index, next);
 }
 
 void OccupancyGrid::set_log_odds(int index, float l, bool known) {
@@ -171,14 +177,7 @@ void OccupancyGrid::set_log_odds(int index, float l, bool known) {
   const auto prev = static_cast<CellState>(state_[c]);
   if (pct != percent_[c] || prev != next) pending_.add(geometry_.cell_x(index), geometry_.cell_y(index));
   percent_[c] = pct;
-  if (prev == next) return;
-  if (prev == CellState::kUnknown) ++known_cells_;
-  if (next == CellState::kUnknown) --known_cells_;
-  state_[c] = static_cast<std::uint8_t>(next);
-  if (!changed_mark_[c]) {
-    changed_mark_[c] = 1;
-    changed_.push_back(index);
-  }
+  change_state(index, next);
 }
 
 void OccupancyGrid::assign(const std::vector<AssignedCell>& cells) {
@@ -301,15 +300,7 @@ void OccupancyGrid::set_state(int index, CellState state) {
   else percent_[c] = std::clamp<std::uint8_t>(log_odds_percent(log_odds_[c]), occupied ? 51 : 0, occupied ? 100 : 49);
   // one cell: stamped as changed whatever it held, which is cheap and never wrong
   record_change(CellRect{geometry_.cell_x(index), geometry_.cell_y(index), geometry_.cell_x(index), geometry_.cell_y(index)});
-  const auto prev = static_cast<CellState>(state_[c]);
-  if (prev == state) return;
-  if (prev == CellState::kUnknown) ++known_cells_;
-  if (state == CellState::kUnknown) --known_cells_;
-  state_[c] = static_cast<std::uint8_t>(state);
-  if (!changed_mark_[c]) {
-    changed_mark_[c] = 1;
-    changed_.push_back(index);
-  }
+  change_state(index, state);
 }
 
 bool OccupancyGrid::mark_contact(int index) {

@@ -121,7 +121,9 @@ struct Trial::State {
         tracers(static_cast<std::size_t>(pool.threads())),
         scans(static_cast<std::size_t>(c.robots)),
         scan_cells(static_cast<std::size_t>(c.robots)) {
-    if (c.grid.anchoring == "landmarks") submaps.emplace(grid, c.robots);
+    // with the true pose nothing moves, and a back end that does not say what each robot observed
+    // anchors nothing: both keep the plain grid
+    if (c.grid.anchoring == "landmarks" && slam->reports_observed_landmarks()) submaps.emplace(grid, c.robots);
     if (std::getenv("EXPLORA_SHADOW_ANCHORING") && c.grid.model == "log-odds") {
       shadow_grid.emplace(world.geometry(), c.grid);
       shadow_submaps.emplace(*shadow_grid, c.robots);

@@ -70,7 +70,8 @@ TEST(AnchoredSubmaps, ASubmapMovesWithTheLandmarksItsRobotSaw) {
   TeamEstimate estimate;
   estimate.poses = {Pose2{2.0, 5.0, 0.0}};
   estimate.pose_covariances = {Eigen::Matrix3d::Identity()};
-  estimate.landmarks = {{7, 7, {3.0, 4.0, 1.0}, {}}, {9, 9, {4.0, 6.0, 1.0}, {}}, {4, 4, {2.0, 6.0, 1.0}, {}}};
+  const Eigen::Matrix3d cov = 0.01 * Eigen::Matrix3d::Identity();
+  estimate.landmarks = {{7, 7, {3.0, 4.0, 1.0}, cov}, {9, 9, {4.0, 6.0, 1.0}, cov}, {4, 4, {2.0, 6.0, 1.0}, cov}};
   estimate.observed_landmarks = {{7, 9, 4}};
   EXPECT_EQ(submaps.update(estimate, grid), 0);  // the robot's first submap, anchored to what it sees
   // free cells x 20..39 on row 50, the wall at x 40

@@ -25,7 +25,8 @@ struct GridConfig {
   bool bumper_contacts = true;   // a bumper's contact marks its cell occupied for good (the laser cannot clear it); typically true
   // "none": a scan stays where it was drawn; "landmarks": each robot's scans are kept in submaps
   // anchored to the landmarks it observed meanwhile, and a submap moves when the SLAM estimate of
-  // its landmarks moves (a loop closure redraws the grid it drew); log-odds model only; typically none
+  // its landmarks moves (a loop closure redraws the grid it drew), where the back end says what
+  // each robot observed (ekf); log-odds model only; typically none (docs/slam.md: why not yet the default)
   std::string anchoring = "none";
   double submap_travel = 2.0;    // m, a robot's estimated travel after which its submap closes; typically 2
   double submap_turn = 1.0;      // rad, a robot's estimated turning that closes its submap; typically 1
@@ -43,7 +44,8 @@ struct GridConfig {
     v.field("bumper_contacts", bumper_contacts, "1",
             "a bumper's contact point marks its cell occupied for good; false = the laser alone builds the grid");
     v.field("anchoring", anchoring, "",
-            "none, or landmarks: scans kept in per-robot submaps that follow the estimate of the landmarks seen with them");
+            "landmarks: scans kept in per-robot submaps that follow the estimate of the landmarks seen with them "
+            "(ekf; the true pose and pf keep the plain grid); none: scans stay where they were drawn");
     v.field("submap_travel", submap_travel, "m", "anchoring: a robot's estimated travel that closes its submap");
     v.field("submap_turn", submap_turn, "rad", "anchoring: a robot's estimated turning that closes its submap");
   }
@@ -146,6 +148,8 @@ class OccupancyGrid {
   void update_cell(int index, bool hit);
   // the log-odds model's cell set to l (clamped, known) or to unknown; notes what changed
   void set_log_odds(int index, float l, bool known);
+  // the cell's state becomes `next`: the known count and the changed list follow
+  void change_state(int index, CellState next);
   /// Closes one modification: a new stamp, and the rectangle of what changed in the log.
   void record_change(const CellRect& changed);
   std::uint8_t log_odds_percent(float l) const;  // round(100 p), exact, via percent_lut_

@@ -90,6 +90,9 @@ class SlamBackend {
   virtual void step(const SlamStepInput& input) = 0;
   virtual const TeamEstimate& estimate() const = 0;
   virtual SlamStepStats last_step_stats() const { return {}; }
+  /// Whether estimate().observed_landmarks says which landmarks each robot observed (what
+  /// anchors the grid's submaps, GridConfig::anchoring; without it the grid is the plain one).
+  virtual bool reports_observed_landmarks() const { return false; }
 };
 
 using SlamFactory = std::function<std::unique_ptr<SlamBackend>(const TrialConfig& config)>;

@@ -24,6 +24,7 @@ class EkfSlam final : public SlamBackend {
   void step(const SlamStepInput& input) override;
   const TeamEstimate& estimate() const override { return estimate_; }
   SlamStepStats last_step_stats() const override { return stats_; }
+  bool reports_observed_landmarks() const override { return true; }
 
   const JointEkf<StereoModel>& filter() const { return filter_; }
 
