@@ -40,7 +40,7 @@ Rigid2 fit_rigid(const std::vector<Eigen::Vector2d>& from, const std::vector<Eig
     t.c = std::cos(angle);
     t.s = std::sin(angle);
   }
-  const Eigen::Vector2d rotated{t.c * pf.x() - t.s * pf.y(), t.s * pf.x() + t.c * pf.y()};
+  const Eigen::Vector2d rotated = t.apply(pf);  // no translation yet
   t.tx = pt.x() - rotated.x();
   t.ty = pt.y() - rotated.y();
   return t;
@@ -65,7 +65,7 @@ std::size_t AnchoredSubmaps::memory_bytes() const {
   for (const Open& o : open_) bytes += o.value.capacity() * sizeof(std::int16_t) + o.touched.capacity() * sizeof(int);
   for (const Closed& m : closed_)
     bytes += m.value.capacity() * sizeof(std::int16_t) + m.anchors.capacity() * sizeof(int) +
-             m.anchored_at.capacity() * sizeof(Eigen::Vector2d);
+             m.anchored_at.capacity() * sizeof(Eigen::Vector2d) + m.weights.capacity() * sizeof(double);
   return bytes;
 }
 
@@ -135,14 +135,25 @@ void AnchoredSubmaps::close(int robot) {
   o.turn = 0.0;
 }
 
+std::array<Eigen::Vector2d, 4> AnchoredSubmaps::corners(const CellRect& box) const {
+  const double res = geometry_.resolution;
+  const double x0 = geometry_.origin_x + box.x0 * res, x1 = geometry_.origin_x + (box.x1 + 1) * res;
+  const double y0 = geometry_.origin_y + box.y0 * res, y1 = geometry_.origin_y + (box.y1 + 1) * res;
+  return {Eigen::Vector2d(x0, y0), Eigen::Vector2d(x1, y0), Eigen::Vector2d(x0, y1), Eigen::Vector2d(x1, y1)};
+}
+
+const LandmarkEstimate* AnchoredSubmaps::exported(int id, const TeamEstimate& estimate) const {
+  if (id < 0 || id >= static_cast<int>(index_of_id_.size()) || index_of_id_[static_cast<std::size_t>(id)] < 0) return nullptr;
+  return &estimate.landmarks[static_cast<std::size_t>(index_of_id_[static_cast<std::size_t>(id)])];
+}
+
 void AnchoredSubmaps::draw(const Closed& m, const Rigid2& t, int sign) {
   const int w = m.box.x1 - m.box.x0 + 1, h = m.box.y1 - m.box.y0 + 1;
   const double res = geometry_.resolution;
   // the box's corners where t takes them, as grid cells
   CellRect target;
-  for (const auto& corner : {Eigen::Vector2d(m.box.x0, m.box.y0), Eigen::Vector2d(m.box.x1 + 1, m.box.y0),
-                             Eigen::Vector2d(m.box.x0, m.box.y1 + 1), Eigen::Vector2d(m.box.x1 + 1, m.box.y1 + 1)}) {
-    const Eigen::Vector2d q = t.apply({geometry_.origin_x + corner.x() * res, geometry_.origin_y + corner.y() * res});
+  for (const Eigen::Vector2d& corner : corners(m.box)) {
+    const Eigen::Vector2d q = t.apply(corner);
     target.add(geometry_.world_to_cell_x(q.x()), geometry_.world_to_cell_y(q.y()));
   }
   target.x0 = std::max(target.x0, 0);
@@ -173,10 +184,9 @@ Rigid2 AnchoredSubmaps::anchored_motion(const std::vector<int>& anchors, const s
   from_.clear();
   weights_.clear();
   for (std::size_t a = 0; a < anchors.size(); ++a) {
-    const int id = anchors[a];
-    if (id >= static_cast<int>(index_of_id_.size()) || index_of_id_[static_cast<std::size_t>(id)] < 0) continue;
-    const Eigen::Vector3d& p = estimate.landmarks[static_cast<std::size_t>(index_of_id_[static_cast<std::size_t>(id)])].position;
-    now_.emplace_back(p.x(), p.y());
+    const LandmarkEstimate* l = exported(anchors[a], estimate);
+    if (!l) continue;
+    now_.emplace_back(l->position.x(), l->position.y());
     from_.push_back(at[a]);
     weights_.push_back(weights[a]);
   }
@@ -184,13 +194,8 @@ Rigid2 AnchoredSubmaps::anchored_motion(const std::vector<int>& anchors, const s
 }
 
 double AnchoredSubmaps::corner_shift(const CellRect& box, const Rigid2& a, const Rigid2& b) const {
-  const double res = geometry_.resolution;
   double shift = 0.0;
-  for (const auto& corner : {Eigen::Vector2d(box.x0, box.y0), Eigen::Vector2d(box.x1 + 1, box.y0),
-                             Eigen::Vector2d(box.x0, box.y1 + 1), Eigen::Vector2d(box.x1 + 1, box.y1 + 1)}) {
-    const Eigen::Vector2d p{geometry_.origin_x + corner.x() * res, geometry_.origin_y + corner.y() * res};
-    shift = std::max(shift, (a.apply(p) - b.apply(p)).norm());
-  }
+  for (const Eigen::Vector2d& p : corners(box)) shift = std::max(shift, (a.apply(p) - b.apply(p)).norm());
   return shift;
 }
 
@@ -202,10 +207,6 @@ int AnchoredSubmaps::update(const TeamEstimate& estimate, OccupancyGrid& grid) {
   index_of_id_.assign(static_cast<std::size_t>(max_id + 1), -1);
   for (std::size_t i = 0; i < estimate.landmarks.size(); ++i)
     if (estimate.landmarks[i].id >= 0) index_of_id_[static_cast<std::size_t>(estimate.landmarks[i].id)] = static_cast<int>(i);
-  auto exported = [&](int id) -> const LandmarkEstimate* {
-    if (id < 0 || id >= static_cast<int>(index_of_id_.size()) || index_of_id_[static_cast<std::size_t>(id)] < 0) return nullptr;
-    return &estimate.landmarks[static_cast<std::size_t>(index_of_id_[static_cast<std::size_t>(id)])];
-  };
 
   for (std::size_t r = 0; r < open_.size(); ++r) {
     Open& o = open_[r];
@@ -222,13 +223,13 @@ int AnchoredSubmaps::update(const TeamEstimate& estimate, OccupancyGrid& grid) {
     // this step's sightings anchor the submap this step's scan goes into
     if (r < estimate.observed_landmarks.size())
       for (const int id : estimate.observed_landmarks[r])
-        if (exported(id) && std::find(o.landmarks.begin(), o.landmarks.end(), id) == o.landmarks.end()) o.landmarks.push_back(id);
+        if (exported(id, estimate) && std::find(o.landmarks.begin(), o.landmarks.end(), id) == o.landmarks.end()) o.landmarks.push_back(id);
     // its anchors where the estimate has them as this step's scan is drawn: the frame of its last scan
     o.landmark_at.clear();
     o.landmark_weight.clear();
     std::size_t kept = 0;
     for (const int id : o.landmarks) {
-      const LandmarkEstimate* l = exported(id);
+      const LandmarkEstimate* l = exported(id, estimate);
       if (!l) continue;  // no longer exported
       o.landmarks[kept++] = id;
       o.landmark_at.emplace_back(l->position.x(), l->position.y());

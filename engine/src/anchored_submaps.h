@@ -17,6 +17,7 @@
 // whatever the thread count.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -93,6 +94,9 @@ class AnchoredSubmaps {
                          const std::vector<double>& weights, const TeamEstimate& estimate);
   // how far apart a and b put the box's corners, m
   double corner_shift(const CellRect& box, const Rigid2& a, const Rigid2& b) const;
+  std::array<Eigen::Vector2d, 4> corners(const CellRect& box) const;  // the box's outer corners, world m
+  // the estimate's landmark of this id (index_of_id_ of this step), or null where it is not exported
+  const LandmarkEstimate* exported(int id, const TeamEstimate& estimate) const;
   // adds (sign +1) or removes (-1) a closed submap drawn with `t`, noting the cells it changed
   void draw(const Closed& m, const Rigid2& t, int sign);
   void touch(int cell);

@@ -123,6 +123,17 @@ inline void OccupancyGrid::change_state(int index, CellState next) {
   }
 }
 
+inline void OccupancyGrid::store_cell(int index, CellState next, std::uint8_t pct) {
+  // a known cell never reads 50, and its percent agrees with its state
+  if (next == CellState::kFree) pct = std::min<std::uint8_t>(pct, 49);
+  else if (next == CellState::kOccupied) pct = std::max<std::uint8_t>(pct, 51);
+  const auto c = static_cast<std::size_t>(index);
+  if (pct != percent_[c] || static_cast<CellState>(state_[c]) != next)
+    pending_.add(geometry_.cell_x(index), geometry_.cell_y(index));
+  percent_[c] = pct;
+  change_state(index, next);
+}
+
 inline void OccupancyGrid::update_cell(int index, bool hit) {
   const auto c = static_cast<std::size_t>(index);
   if (!contact_.empty() && contact_[c]) return;  // touched: occupied for good
@@ -151,13 +162,7 @@ inline void OccupancyGrid::update_cell(int index, bool hit) {
     next = log_odds_[c] > config_.occupied_threshold ? CellState::kOccupied : CellState::kFree;
     pct = log_odds_percent(log_odds_[c]);
   }
-  // a known cell never reads 50, and its percent agrees with its state
-  if (next == CellState::kFree) pct = std::min<std::uint8_t>(pct, 49);
-  else pct = std::max<std::uint8_t>(pct, 51);
-  const auto prev = static_cast<CellState>(state_[c]);
-  if (pct != percent_[c] || prev != next) pending_.add(geometry_.cell_x(index), geometry_.cell_y(index));
-  percent_[c] = pct;
-  change_state(index, next);
+  store_cell(index, next, pct);
 }
 
 void OccupancyGrid::set_log_odds(int index, float l, bool known) {
@@ -169,15 +174,10 @@ void OccupancyGrid::set_log_odds(int index, float l, bool known) {
     log_odds_[c] = std::clamp(l, static_cast<float>(config_.log_odds_min), static_cast<float>(config_.log_odds_max));
     next = log_odds_[c] > config_.occupied_threshold ? CellState::kOccupied : CellState::kFree;
     pct = log_odds_percent(log_odds_[c]);
-    if (next == CellState::kFree) pct = std::min<std::uint8_t>(pct, 49);
-    else pct = std::max<std::uint8_t>(pct, 51);
   } else {
     log_odds_[c] = 0.0f;
   }
-  const auto prev = static_cast<CellState>(state_[c]);
-  if (pct != percent_[c] || prev != next) pending_.add(geometry_.cell_x(index), geometry_.cell_y(index));
-  percent_[c] = pct;
-  change_state(index, next);
+  store_cell(index, next, pct);
 }
 
 void OccupancyGrid::assign(const std::vector<AssignedCell>& cells) {

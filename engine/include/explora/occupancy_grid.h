@@ -148,6 +148,9 @@ class OccupancyGrid {
   void update_cell(int index, bool hit);
   // the log-odds model's cell set to l (clamped, known) or to unknown; notes what changed
   void set_log_odds(int index, float l, bool known);
+  // the cell now reads `next` with `pct` (a known cell's kept off 50, on its state's side): the
+  // pending change rectangle, the percent and the state
+  void store_cell(int index, CellState next, std::uint8_t pct);
   // the cell's state becomes `next`: the known count and the changed list follow
   void change_state(int index, CellState next);
   /// Closes one modification: a new stamp, and the rectangle of what changed in the log.
