@@ -30,6 +30,8 @@ constexpr double kBytesPerCellAndThread = 1 + 8 + 4 + 8 + 1 + 4;
 // 16 boxes over a cell (whole trials on `blocks` end with 9.5 with 1 robot and 12 with 5)
 constexpr double kAnchoredBytesPerCell = 8 + 1 + 2 * 16;
 constexpr double kAnchoredBytesPerCellAndRobot = 2;
+// and with grid.control_grid "plain" a second occupancy grid (as above) for the controller
+constexpr double kControlGridBytesPerCell = 10;
 
 }  // namespace
 
@@ -61,7 +63,8 @@ MemoryEstimate estimate_trial_memory(const Scenario& scenario, const TrialConfig
   e.threads = std::max(1, threads);
   e.grid_bytes = e.grid_cells * (kBytesPerCell + kBytesPerCellAndThread * std::max(0, threads - 1));
   if (config.grid.anchoring == "landmarks")
-    e.grid_bytes += e.grid_cells * (kAnchoredBytesPerCell + kAnchoredBytesPerCellAndRobot * config.robots);
+    e.grid_bytes += e.grid_cells * (kAnchoredBytesPerCell + kAnchoredBytesPerCellAndRobot * config.robots +
+                                    (config.grid.control_grid == "plain" ? kControlGridBytesPerCell : 0.0));
 
   // the ray-casting buckets span the bounds, every wall and every landmark
   const Bounds extent = scenario.extent();

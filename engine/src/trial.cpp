@@ -56,6 +56,9 @@ struct Trial::State {
   std::vector<Eigen::Vector2d> footprint;
   OccupancyGrid grid;
   std::optional<AnchoredSubmaps> submaps;  // grid.anchoring "landmarks": the grid follows the landmarks' estimate
+  // with submaps and grid.control_grid "plain": every scan also drawn where it was taken, for the
+  // controller, the footprint guard and avoid-obstacles
+  std::optional<OccupancyGrid> plain_grid;
   // developer diagnostic (docs/slam.md): with EXPLORA_SHADOW_ANCHORING set, a second grid of
   // anchored submaps built from the same scans and estimates, so that both grids are measured on
   // one trajectory; said on stderr at the end, never recorded
@@ -123,7 +126,10 @@ struct Trial::State {
         scan_cells(static_cast<std::size_t>(c.robots)) {
     // with the true pose nothing moves, and a back end that does not say what each robot observed
     // anchors nothing: both keep the plain grid
-    if (c.grid.anchoring == "landmarks" && slam->reports_observed_landmarks()) submaps.emplace(grid, c.robots);
+    if (c.grid.anchoring == "landmarks" && slam->reports_observed_landmarks()) {
+      submaps.emplace(grid, c.robots);
+      if (c.grid.control_grid == "plain") plain_grid.emplace(world.geometry(), c.grid);
+    }
     if (std::getenv("EXPLORA_SHADOW_ANCHORING") && c.grid.model == "log-odds") {
       shadow_grid.emplace(world.geometry(), c.grid);
       shadow_submaps.emplace(*shadow_grid, c.robots);
@@ -265,6 +271,7 @@ bool Trial::step(TrialRecorder* recorder) {
     rec.robots[r].laser_hits = hits;
     if (s.submaps) s.submaps->add_scan(r, s.scan_cells[static_cast<std::size_t>(r)], s.grid);
     else s.grid.apply(s.scan_cells[static_cast<std::size_t>(r)]);
+    if (s.plain_grid) s.plain_grid->apply(s.scan_cells[static_cast<std::size_t>(r)]);
   }
   // bumper contacts, placed by the estimated pose like the scans; just past the touched surface,
   // so that the cell is the wall's and not the free one in front of it
@@ -275,11 +282,13 @@ bool Trial::step(TrialRecorder* recorder) {
     const Eigen::Vector2d inside = reach > 0.0 ? Eigen::Vector2d(local * (1.0 + 0.01 / reach)) : local;
     const Eigen::Vector2d at = est.poses[r].transform(inside);
     const int cell = s.grid.geometry().index_at(at.x(), at.y());
+    if (cell >= 0 && s.plain_grid) s.plain_grid->mark_contact(cell);
     if (cell >= 0 && s.grid.mark_contact(cell)) {
       const Eigen::Vector2d centre = s.grid.geometry().cell_center(cell);
       rec.events.push_back(make_event(s.step, r, "CONTACT", {{"cell", {centre.x(), centre.y()}}}));
     }
   }
+  if (s.plain_grid) s.plain_grid->take_changed();  // nobody counts its cells
   // explored: reachable cells known now (a moved submap can leave a cell unknown again)
   for (int cell : s.grid.take_changed()) {
     if (!s.reachable[cell]) continue;
@@ -300,6 +309,7 @@ bool Trial::step(TrialRecorder* recorder) {
   view.time = s.time;
   view.config = &c;
   view.grid = &s.grid;
+  view.control_grid = s.plain_grid ? &*s.plain_grid : nullptr;
   view.estimate = &est;
   view.last_control = &s.control;
   const ParallelRun parallel = [&s](int count, const std::function<void(int, int)>& task) { s.pool.run(count, task); };
@@ -311,18 +321,19 @@ bool Trial::step(TrialRecorder* recorder) {
                           {{"type", m.type}, {"to", m.to}, {"values", m.values}}));
 
   // 6. controller, steering by the estimated pose
+  const OccupancyGrid& control_grid = view.local_grid();
   for (int r = 0; r < n; ++r) {
     const RobotDirective& d = s.directives[r];
     ControlOutput out;
     if (d.mode == RobotDirective::Mode::kFollowPath)
-      out = follow_path(s.grid, est.poses[r], d.path, c.controller, c.robot.v_max, c.robot.w_max, s.carrot_clearance);
+      out = follow_path(control_grid, est.poses[r], d.path, c.controller, c.robot.v_max, c.robot.w_max, s.carrot_clearance);
     else if (d.mode == RobotDirective::Mode::kVelocity)
       out.command = d.velocity;
     // right after a blocked motion the bumper has the robot (its back-off and escapes): a guard
     // that turned a blocked command into a turn the walls block too would repeat it for ever
     if (d.mode != RobotDirective::Mode::kIdle && !s.collided[r]) {
       const Eigen::Vector2d* target = d.mode == RobotDirective::Mode::kFollowPath ? &out.carrot : d.has_goal ? &d.goal : nullptr;
-      const GuardedCommand guarded = guard_command(s.grid, est.poses[r], s.footprint, out.command, target, c.controller,
+      const GuardedCommand guarded = guard_command(control_grid, est.poses[r], s.footprint, out.command, target, c.controller,
                                                    c.robot.v_max, c.robot.w_max, dt);
       s.result.metrics.guarded_commands += guarded.action != GuardAction::kPassed && guarded.action != GuardAction::kNoSafeMotion;
       out.command = guarded.command;

@@ -60,6 +60,23 @@ TEST(MemoryBudget, GrowsWithTheSlamStateItCounts) {
   EXPECT_NEAR(estimate_trial_memory(scenario, config).slam_bytes / pf_100, 4.0, 1e-9);
 }
 
+// grid.anchoring: the submaps' sum, cover and boxes, each robot's open submap, and with
+// grid.control_grid "plain" the second grid the controller reads
+TEST(MemoryBudget, CountsTheAnchoredSubmapsAndTheControlGrid) {
+  const Scenario scenario = load_scenario("blocks");
+  TrialConfig config;
+  config.robots = 3;
+  config.slam.backend = "ekf";
+  const MemoryEstimate plain = estimate_trial_memory(scenario, config);
+  config.grid.anchoring = "landmarks";
+  const MemoryEstimate anchored = estimate_trial_memory(scenario, config);
+  config.grid.control_grid = "anchored";
+  const MemoryEstimate without_control_grid = estimate_trial_memory(scenario, config);
+  EXPECT_NEAR((anchored.grid_bytes - plain.grid_bytes) / plain.grid_cells, 8 + 1 + 2 * 16 + 2 * 3 + 10, 1e-9);
+  EXPECT_NEAR((anchored.grid_bytes - without_control_grid.grid_bytes) / plain.grid_cells, 10, 1e-9);
+  EXPECT_EQ(anchored.slam_bytes, plain.slam_bytes);
+}
+
 TEST(MemoryBudget, ATrialWithinTheBudgetRuns) {
   const Scenario scenario = load_scenario("small");
   TrialConfig config;

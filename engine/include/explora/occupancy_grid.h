@@ -30,6 +30,11 @@ struct GridConfig {
   std::string anchoring = "none";
   double submap_travel = 2.0;    // m, a robot's estimated travel after which its submap closes; typically 2
   double submap_turn = 1.0;      // rad, a robot's estimated turning that closes its submap; typically 1
+  // with anchoring: the grid that the path follower, the footprint guard and the behaviours'
+  // avoid-obstacles read. "plain": a second grid whose scans stay where they were drawn, as the
+  // robot's own recent scans agree with its estimated pose; "anchored": the planner's (moved
+  // submaps put walls where the robot's estimate and its last scans do not); typically plain
+  std::string control_grid = "plain";
 
   template <class V> void visit(V& v) {
     v.field("resolution", resolution, "m", "cell size");
@@ -48,6 +53,9 @@ struct GridConfig {
             "(ekf; the true pose and pf keep the plain grid); none: scans stay where they were drawn");
     v.field("submap_travel", submap_travel, "m", "anchoring: a robot's estimated travel that closes its submap");
     v.field("submap_turn", submap_turn, "rad", "anchoring: a robot's estimated turning that closes its submap");
+    v.field("control_grid", control_grid, "",
+            "anchoring: the grid the controller, footprint guard and avoid-obstacles read: plain (a second grid, scans "
+            "where they were drawn) or anchored (the planner's)");
   }
   void validate(Validator& check) const;
 };

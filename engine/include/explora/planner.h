@@ -56,10 +56,15 @@ struct TeamView {
   double time = 0.0;  // s of simulated time
   const TrialConfig* config = nullptr;
   const OccupancyGrid* grid = nullptr;
+  // the grid local obstacle avoidance reads (GridConfig::control_grid); null: `grid`
+  const OccupancyGrid* control_grid = nullptr;
   const TeamEstimate* estimate = nullptr;
   const std::vector<ControlOutput>* last_control = nullptr;  // per robot, from the previous step
   const ParallelRun* parallel = nullptr;                     // null: one after another
   int threads = 1;                                           // parallel's thread numbers are below this
+
+  /// What a behaviour that keeps the robot off walls reads (avoid-obstacles, the carrot in sight).
+  const OccupancyGrid& local_grid() const { return control_grid != nullptr ? *control_grid : *grid; }
 
   /// Runs task for items [0, count) through `parallel`, or in order where there is none.
   void run_parallel(int count, const std::function<void(int item, int thread)>& task) const {

@@ -527,7 +527,7 @@ class HybridPlanner final : public Planner {
     s.following = false;
     field_.reset(g, pose, cc.window_cells);
     obstacles_.clear();
-    occupied_near_window(grid, field_.center_x(), field_.center_y(), field_.half(), hc.avoid_obstacles.sigma, obstacles_);
+    occupied_near_window(view.local_grid(), field_.center_x(), field_.center_y(), field_.half(), hc.avoid_obstacles.sigma, obstacles_);
     field_.add(obstacles_, hc.avoid_obstacles, false);
     if (s.state == State::kPlanned && s.target >= 0) {
       field_.add(std::vector<Eigen::Vector2d>{g.cell_center(s.target)}, hc.go_to_goal, true);

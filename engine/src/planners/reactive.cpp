@@ -184,10 +184,10 @@ class ReactivePlanner final : public Planner {
         continue;
       }
       // escaping, as the reference: the path with avoid obstacles + go to goal toward its carrot
-      const Eigen::Vector2d carrot = choose_carrot(grid, pose, s.path, config_.controller, config_.robot.passage_radius());
+      const Eigen::Vector2d carrot = choose_carrot(view.local_grid(), pose, s.path, config_.controller, config_.robot.passage_radius());
       field_.reset(g, pose, config_.controller.window_cells);
       obstacles_.clear();
-      occupied_near_window(grid, field_.center_x(), field_.center_y(), field_.half(), rc.avoid_obstacles.sigma, obstacles_);
+      occupied_near_window(view.local_grid(), field_.center_x(), field_.center_y(), field_.half(), rc.avoid_obstacles.sigma, obstacles_);
       field_.add(obstacles_, rc.avoid_obstacles, false);
       field_.add(std::vector<Eigen::Vector2d>{carrot}, rc.go_to_goal, true);
       const Steering steering = field_.steer(config_.controller.local_minimum_cells2);
@@ -245,7 +245,7 @@ class ReactivePlanner final : public Planner {
       return x >= x0 && x <= x1 && y >= y0 && y <= y1;
     };
     obstacles_.clear();
-    occupied_near_window(grid, cx, cy, field_.half(), rc.avoid_obstacles.sigma, obstacles_);
+    occupied_near_window(view.local_grid(), cx, cy, field_.half(), rc.avoid_obstacles.sigma, obstacles_);
     field_.add(obstacles_, rc.avoid_obstacles, false);
     if (returning) {
       sources_.clear();

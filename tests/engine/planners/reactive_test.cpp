@@ -32,15 +32,17 @@ struct ReactiveDrive {
     estimate.poses = {start};
     estimate.pose_covariances = {Eigen::Matrix3d::Zero()};
   }
-  // one step: plan on the grid, then move the estimate exactly as commanded
-  void step(const OccupancyGrid& grid, int k) {
+  // one step: plan on the grid (and avoid the walls of `control`, where given), then move the
+  // estimate exactly as commanded
+  void step(const OccupancyGrid& grid, int k, const OccupancyGrid* control = nullptr) {
     TeamView view;
     view.step = k;
     view.time = k * config.simulation.dt;
     view.config = &config;
     view.grid = &grid;
+    view.control_grid = control;
     view.estimate = &estimate;
-    view.last_control = &control;
+    view.last_control = &this->control;
     comms.deliver(estimate.poses);
     planner->plan(view, comms, directives, events);
     comms.take_sent();
@@ -48,7 +50,7 @@ struct ReactiveDrive {
     ASSERT_NE(directives[0].mode, RobotDirective::Mode::kIdle);
     const VelocityCommand v = directives[0].mode == RobotDirective::Mode::kVelocity
                                   ? directives[0].velocity
-                                  : follow_path(grid, estimate.poses[0], directives[0].path, config.controller,
+                                  : follow_path(view.local_grid(), estimate.poses[0], directives[0].path, config.controller,
                                                 config.robot.v_max, config.robot.w_max, config.robot.passage_radius())
                                         .command;
     estimate.poses[0] = unicycle_step(estimate.poses[0], v.v, v.w, config.simulation.dt);
@@ -114,6 +116,32 @@ TEST(Reactive, ReturnsToPrecisePosesOnlyWhenIntegrated) {
       drive.step(grid, 41);
       EXPECT_EQ(drive.directives[0].behaviour, "explore");
     }
+  }
+}
+
+// GridConfig::control_grid: avoid-obstacles and the path follower read the grid the controller
+// reads (with anchored submaps the plain one, whose walls agree with the robot's estimate), not
+// the planner's. A wall across the way in the control grid only: driven by the planner's grid
+// alone the robot crosses it on its way to the frontier; with the control grid it keeps off it.
+TEST(Reactive, AvoidsTheWallsOfTheControlGrid) {
+  const OccupancyGrid grid = walled_grid(10, 6, 9.0);
+  OccupancyGrid control = grid;
+  wall(control, 6.45, 0.0, 6.55, 6.0);
+  const GridGeometry& g = grid.geometry();
+  TrialConfig c;
+  c.planner.name = "reactive";
+  for (const bool with_control : {false, true}) {
+    SCOPED_TRACE(with_control ? "with the control grid" : "the planner's grid alone");
+    ReactiveDrive drive(c, {4.8, 3.0, 0.0});
+    double farthest_x = 0;
+    for (int k = 1; k <= 400; ++k) {
+      drive.step(grid, k, with_control ? &control : nullptr);
+      const Pose2& p = drive.estimate.poses[0];
+      farthest_x = std::max(farthest_x, p.x);
+      if (with_control) ASSERT_NE(control.state(g.index_at(p.x, p.y)), CellState::kOccupied) << "step " << k;
+    }
+    if (with_control) EXPECT_LT(farthest_x, 6.45);
+    else EXPECT_GT(farthest_x, 7.0);
   }
 }
 
