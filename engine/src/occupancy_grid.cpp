@@ -44,6 +44,7 @@ void GridConfig::validate(Validator& check) const {
   check.in_range("counting_horizon", counting_horizon, 1, 255);
   check.one_of("anchoring", anchoring, {"none", "landmarks"});
   check.one_of("control_grid", control_grid, {"plain", "anchored"});
+  check.gt("control_clamp", control_clamp, 0.0);
   check.require(anchoring == "none" || model != "counting", "anchoring", anchoring,
                 "needs model log-odds (submaps add log-odds; counts do not move): with model counting set anchoring none");
   check.gt("submap_travel", submap_travel, 0.0);

@@ -46,6 +46,15 @@ Pose2 mounted(const Pose2& robot, double ox, double oy) {
   return {p.x(), p.y(), robot.theta};
 }
 
+// the controller's plain grid (GridConfig::control_grid): the team's model, clamped close to 0 so
+// that the last few scans decide
+GridConfig control_grid_config(const GridConfig& grid) {
+  GridConfig c = grid;
+  c.log_odds_max = std::min(c.log_odds_max, grid.control_clamp);
+  c.log_odds_min = std::max(c.log_odds_min, -grid.control_clamp);
+  return c;
+}
+
 }  // namespace
 
 struct Trial::State {
@@ -128,7 +137,7 @@ struct Trial::State {
     // anchors nothing: both keep the plain grid
     if (c.grid.anchoring == "landmarks" && slam->reports_observed_landmarks()) {
       submaps.emplace(grid, c.robots);
-      if (c.grid.control_grid == "plain") plain_grid.emplace(world.geometry(), c.grid);
+      if (c.grid.control_grid == "plain") plain_grid.emplace(world.geometry(), control_grid_config(c.grid));
     }
     if (std::getenv("EXPLORA_SHADOW_ANCHORING") && c.grid.model == "log-odds") {
       shadow_grid.emplace(world.geometry(), c.grid);

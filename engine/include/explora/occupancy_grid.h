@@ -35,6 +35,10 @@ struct GridConfig {
   // robot's own recent scans agree with its estimated pose; "anchored": the planner's (moved
   // submaps put walls where the robot's estimate and its last scans do not); typically plain
   std::string control_grid = "plain";
+  // control_grid plain: its log-odds clamp on either side, so that the robot's last few scans
+  // overrule what older passes drew there at another drift (1.2: two hits or three misses turn a
+  // cell); typically 1.2
+  double control_clamp = 1.2;
 
   template <class V> void visit(V& v) {
     v.field("resolution", resolution, "m", "cell size");
@@ -56,6 +60,8 @@ struct GridConfig {
     v.field("control_grid", control_grid, "",
             "anchoring: the grid the controller, footprint guard and avoid-obstacles read: plain (a second grid, scans "
             "where they were drawn) or anchored (the planner's)");
+    v.field("control_clamp", control_clamp, "1",
+            "control_grid plain: its log-odds clamp on either side, so that the last few scans overrule older passes");
   }
   void validate(Validator& check) const;
 };
