@@ -62,7 +62,9 @@ MemoryEstimate estimate_trial_memory(const Scenario& scenario, const TrialConfig
   e.grid_cells = e.grid_width * e.grid_height;
   e.threads = std::max(1, threads);
   e.grid_bytes = e.grid_cells * (kBytesPerCell + kBytesPerCellAndThread * std::max(0, threads - 1));
-  if (config.grid.anchoring == "landmarks")
+  // the built-in back ends that report no observed landmarks keep the plain grid (a registered one
+  // is counted as if it anchored)
+  if (config.grid.anchors_submaps() && config.slam.backend != "none" && config.slam.backend != "pf")
     e.grid_bytes += e.grid_cells * (kAnchoredBytesPerCell + kAnchoredBytesPerCellAndRobot * config.robots +
                                     (config.grid.control_grid == "plain" ? kControlGridBytesPerCell : 0.0));
 

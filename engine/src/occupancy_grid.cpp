@@ -45,10 +45,15 @@ void GridConfig::validate(Validator& check) const {
   check.one_of("anchoring", anchoring, {"none", "landmarks"});
   check.one_of("control_grid", control_grid, {"plain", "anchored"});
   check.gt("control_clamp", control_clamp, 0.0);
-  check.require(anchoring == "none" || model != "counting", "anchoring", anchoring,
-                "needs model log-odds (submaps add log-odds; counts do not move): with model counting set anchoring none");
   check.gt("submap_travel", submap_travel, 0.0);
   check.gt("submap_turn", submap_turn, 0.0);
+}
+
+GridConfig GridConfig::control_grid_config() const {
+  GridConfig c = *this;
+  c.log_odds_max = std::min(log_odds_max, control_clamp);
+  c.log_odds_min = std::max(log_odds_min, -control_clamp);
+  return c;
 }
 
 OccupancyGrid::OccupancyGrid(const GridGeometry& geometry, const GridConfig& config)

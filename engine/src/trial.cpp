@@ -46,15 +46,6 @@ Pose2 mounted(const Pose2& robot, double ox, double oy) {
   return {p.x(), p.y(), robot.theta};
 }
 
-// the controller's plain grid (GridConfig::control_grid): the team's model, clamped close to 0 so
-// that the last few scans decide
-GridConfig control_grid_config(const GridConfig& grid) {
-  GridConfig c = grid;
-  c.log_odds_max = std::min(c.log_odds_max, grid.control_clamp);
-  c.log_odds_min = std::max(c.log_odds_min, -grid.control_clamp);
-  return c;
-}
-
 }  // namespace
 
 struct Trial::State {
@@ -133,11 +124,11 @@ struct Trial::State {
         tracers(static_cast<std::size_t>(pool.threads())),
         scans(static_cast<std::size_t>(c.robots)),
         scan_cells(static_cast<std::size_t>(c.robots)) {
-    // with the true pose nothing moves, and a back end that does not say what each robot observed
-    // anchors nothing: both keep the plain grid
-    if (c.grid.anchoring == "landmarks" && slam->reports_observed_landmarks()) {
+    // with the true pose nothing moves, a back end that does not say what each robot observed
+    // anchors nothing, and counts do not move: all keep the plain grid
+    if (c.grid.anchors_submaps() && slam->reports_observed_landmarks()) {
       submaps.emplace(grid, c.robots);
-      if (c.grid.control_grid == "plain") plain_grid.emplace(world.geometry(), control_grid_config(c.grid));
+      if (c.grid.control_grid == "plain") plain_grid.emplace(world.geometry(), c.grid.control_grid_config());
     }
     if (std::getenv("EXPLORA_SHADOW_ANCHORING") && c.grid.model == "log-odds") {
       shadow_grid.emplace(world.geometry(), c.grid);

@@ -145,17 +145,36 @@ TEST(AnchoredSubmaps, OverlappingSubmapsAddTheirLogOdds) {
   EXPECT_EQ(grid.percent(cell), 41);  // p(-0.35) = 0.413
 }
 
-TEST(GridConfig, AnchoringNeedsTheLogOddsModel) {
-  GridConfig config;
-  config.anchoring = "landmarks";
-  config.model = "counting";
-  Validator check("grid");
-  config.validate(check);
-  EXPECT_FALSE(check.ok());
-  config.model = "log-odds";
-  Validator ok("grid");
-  config.validate(ok);
-  EXPECT_TRUE(ok.ok());
+// anchoring "landmarks" (the default) applies where it can: the counting model, the true pose and
+// the particle filter keep the plain grid, so their trials run as with anchoring "none"
+TEST(AnchoredSubmaps, TheCountingModelAndBackEndsWithoutObservedLandmarksKeepThePlainGrid) {
+  const Scenario scenario = load_scenario("small");
+  struct Case {
+    std::string model, slam;
+  };
+  for (const Case& k : {Case{"counting", "ekf"}, Case{"log-odds", "none"}, Case{"log-odds", "pf"}}) {
+    SCOPED_TRACE(k.model + " with " + k.slam);
+    std::vector<std::vector<std::uint8_t>> grids;
+    std::vector<std::vector<Pose2>> poses;
+    for (const char* anchoring : {"none", "landmarks"}) {
+      TrialConfig config;
+      config.robots = 2;
+      config.seed = 3;
+      apply_scenario_defaults(config, scenario);
+      config.grid.model = k.model;
+      config.grid.anchoring = anchoring;
+      config.slam.backend = k.slam;
+      Trial trial(scenario, config);
+      for (int step = 0; step < 150 && trial.step(nullptr);) ++step;
+      grids.push_back(trial.grid().states());
+      poses.push_back(trial.true_poses());
+    }
+    EXPECT_EQ(grids[1], grids[0]);
+    for (std::size_t r = 0; r < poses[0].size(); ++r) {
+      EXPECT_EQ(poses[1][r].x, poses[0][r].x);
+      EXPECT_EQ(poses[1][r].y, poses[0][r].y);
+    }
+  }
 }
 
 }  // namespace

@@ -67,6 +67,7 @@ TEST(MemoryBudget, CountsTheAnchoredSubmapsAndTheControlGrid) {
   TrialConfig config;
   config.robots = 3;
   config.slam.backend = "ekf";
+  config.grid.anchoring = "none";
   const MemoryEstimate plain = estimate_trial_memory(scenario, config);
   config.grid.anchoring = "landmarks";
   const MemoryEstimate anchored = estimate_trial_memory(scenario, config);
@@ -75,6 +76,12 @@ TEST(MemoryBudget, CountsTheAnchoredSubmapsAndTheControlGrid) {
   EXPECT_NEAR((anchored.grid_bytes - plain.grid_bytes) / plain.grid_cells, 8 + 1 + 2 * 16 + 2 * 3 + 10, 1e-9);
   EXPECT_NEAR((anchored.grid_bytes - without_control_grid.grid_bytes) / plain.grid_cells, 10, 1e-9);
   EXPECT_EQ(anchored.slam_bytes, plain.slam_bytes);
+  // where the plain grid is kept, nothing is counted
+  config.grid.control_grid = "plain";
+  config.slam.backend = "pf";
+  const double pf_anchored = estimate_trial_memory(scenario, config).grid_bytes;
+  config.grid.anchoring = "none";
+  EXPECT_EQ(pf_anchored, estimate_trial_memory(scenario, config).grid_bytes);
 }
 
 TEST(MemoryBudget, ATrialWithinTheBudgetRuns) {

@@ -57,6 +57,28 @@ TEST(GridConfig, DefaultsValidateAndBadValuesAreReported) {
   EXPECT_EQ(fields, (std::set<std::string>{"resolution", "model", "log_odds_miss", "counting_horizon"}));
 }
 
+// grid.control_grid "plain": a cell an earlier pass drew free, at another drift, turns occupied
+// after two scans that hit it; in the team's grid it is still free after four (five turn it)
+TEST(GridConfig, TheControlGridForgetsAnOlderPassInAFewScans) {
+  const GridConfig team;
+  const GridConfig control = team.control_grid_config();
+  EXPECT_EQ(control.log_odds_max, team.control_clamp);
+  EXPECT_EQ(control.log_odds_min, -team.control_clamp);
+  GridConfig loose = team;
+  loose.control_clamp = 10.0;
+  EXPECT_EQ(loose.control_grid_config().log_odds_max, team.log_odds_max) << "never wider than the team's clamps";
+  OccupancyGrid team_grid(small_geometry(), team), control_grid(small_geometry(), control);
+  const int cell = small_geometry().index(15, 5);
+  for (OccupancyGrid* grid : {&team_grid, &control_grid})
+    for (int k = 0; k < 20; ++k) grid->integrate(scan_at(0.55, 0.55, 0.0, {2.0f}, {false}), forward_laser(1));
+  ASSERT_EQ(team_grid.state(cell), CellState::kFree);
+  ASSERT_EQ(control_grid.state(cell), CellState::kFree);
+  for (int k = 0; k < 2; ++k) control_grid.integrate(scan_at(0.55, 0.55, 0.0, {1.0f}, {true}), forward_laser(1));
+  for (int k = 0; k < 4; ++k) team_grid.integrate(scan_at(0.55, 0.55, 0.0, {1.0f}, {true}), forward_laser(1));
+  EXPECT_EQ(control_grid.state(cell), CellState::kOccupied);
+  EXPECT_EQ(team_grid.state(cell), CellState::kFree);
+}
+
 // a bumper's contact (grid.bumper_contacts): a wall thinner than a cell lets beams through the
 // rest of its cell; the contact keeps the cell occupied whatever they say
 TEST(OccupancyGrid, ABumperContactStaysOccupiedThroughBeamsThatCrossIt) {

@@ -71,7 +71,7 @@ TEST_P(TrialGolden, RecordsTheSameBitsInEveryBuild) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Small, TrialGolden,
-                         ::testing::Values(Golden{"none", "2db6d7acd720b069"}, Golden{"ekf", "2fc1e610ff7c18c1"}),
+                         ::testing::Values(Golden{"none", "1acd18755b923868"}, Golden{"ekf", "5498706c30f2c506"}),
                          [](const auto& info) { return std::string(info.param.slam); });
 
 }  // namespace

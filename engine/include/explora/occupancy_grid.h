@@ -23,10 +23,11 @@ struct GridConfig {
   double occupied_threshold = 0.0;  // log-odds above: occupied (below: free; exactly 0: unknown)
   int counting_horizon = 33;     // counting model: cap on a cell's count; typically 33
   bool bumper_contacts = true;   // a bumper's contact marks its cell occupied for good (the laser cannot clear it); typically true
-  // "none": a scan stays where it was drawn; "landmarks": each robot's scans are kept in submaps
-  // anchored to the landmarks it observed meanwhile, and a submap moves when the SLAM estimate of
-  // its landmarks moves (a loop closure redraws the grid it drew), where the back end says what
-  // each robot observed (ekf); log-odds model only; typically none (docs/slam.md: why not yet the default)
+  // "landmarks": each robot's scans are kept in submaps anchored to the landmarks it observed
+  // meanwhile, and a submap moves when the SLAM estimate of its landmarks moves (a loop closure
+  // redraws the grid it drew), where the back end says what each robot observed (ekf) and the
+  // model is log-odds (the true pose, pf and the counting model keep the plain grid); "none": a
+  // scan stays where it was drawn; typically none (docs/slam.md: why not yet the default)
   std::string anchoring = "none";
   double submap_travel = 2.0;    // m, a robot's estimated travel after which its submap closes; typically 2
   double submap_turn = 1.0;      // rad, a robot's estimated turning that closes its submap; typically 1
@@ -54,7 +55,7 @@ struct GridConfig {
             "a bumper's contact point marks its cell occupied for good; false = the laser alone builds the grid");
     v.field("anchoring", anchoring, "",
             "landmarks: scans kept in per-robot submaps that follow the estimate of the landmarks seen with them "
-            "(ekf; the true pose and pf keep the plain grid); none: scans stay where they were drawn");
+            "(ekf, log-odds; the true pose, pf and the counting model keep the plain grid); none: scans stay where they were drawn");
     v.field("submap_travel", submap_travel, "m", "anchoring: a robot's estimated travel that closes its submap");
     v.field("submap_turn", submap_turn, "rad", "anchoring: a robot's estimated turning that closes its submap");
     v.field("control_grid", control_grid, "",
@@ -64,6 +65,12 @@ struct GridConfig {
             "control_grid plain: its log-odds clamp on either side, so that the last few scans overrule older passes");
   }
   void validate(Validator& check) const;
+  /// Whether the model lets scans be kept in anchored submaps (anchoring "landmarks", log-odds:
+  /// counts do not move); the back end must also say what each robot observed.
+  bool anchors_submaps() const { return anchoring == "landmarks" && model == "log-odds"; }
+  /// The controller's plain grid (control_grid "plain"): this model with its clamps at most
+  /// control_clamp either side of 0, so that the last few scans decide.
+  GridConfig control_grid_config() const;
 };
 
 /// An inclusive rectangle of cells, [x0, x1] x [y0, y1]; empty when x0 > x1.
