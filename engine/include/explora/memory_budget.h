@@ -36,7 +36,7 @@ struct MemoryEstimate {
   double grid_width = 0;   // cells
   double grid_height = 0;  // cells
   int threads = 1;         // the trial's (ResourceLimits::thread_count), counted in grid_bytes
-  double grid_bytes = 0;   // truth raster, occupancy grid, explored bookkeeping, planners' cost maps, anchored submaps
+  double grid_bytes = 0;   // truth raster, occupancy grid, explored bookkeeping, planners' cost maps, anchored submaps and the controller's grid
   double index_bytes = 0;  // the world's ray-casting buckets (0.25-1 m) over walls, and the landmark hash (1 m)
   double slam_bytes = 0;   // EKF covariance at its capacity, or the particles' maps
   std::string slam_what;   // what slam_bytes counts, in words
