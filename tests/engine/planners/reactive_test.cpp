@@ -32,17 +32,17 @@ struct ReactiveDrive {
     estimate.poses = {start};
     estimate.pose_covariances = {Eigen::Matrix3d::Zero()};
   }
-  // one step: plan on the grid (and avoid the walls of `control`, where given), then move the
+  // one step: plan on the grid (and avoid the walls of `control_grid`, where given), then move the
   // estimate exactly as commanded
-  void step(const OccupancyGrid& grid, int k, const OccupancyGrid* control = nullptr) {
+  void step(const OccupancyGrid& grid, int k, const OccupancyGrid* control_grid = nullptr) {
     TeamView view;
     view.step = k;
     view.time = k * config.simulation.dt;
     view.config = &config;
     view.grid = &grid;
-    view.control_grid = control;
+    view.control_grid = control_grid;
     view.estimate = &estimate;
-    view.last_control = &this->control;
+    view.last_control = &control;
     comms.deliver(estimate.poses);
     planner->plan(view, comms, directives, events);
     comms.take_sent();
