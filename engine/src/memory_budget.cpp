@@ -32,6 +32,9 @@ constexpr double kAnchoredBytesPerCell = 8 + 1 + 2 * 16;
 constexpr double kAnchoredBytesPerCellAndRobot = 2;
 // and with grid.control_grid "plain" a second occupancy grid (as above) for the controller
 constexpr double kControlGridBytesPerCell = 10;
+// and with grid.control_obstacles kept or recent the planner's grid beside it (planning_grid.h): a copy
+// of the team's grid 10, the last hit's time 4 and an overlay mark 1 per cell
+constexpr double kPlanningGridBytesPerCell = 10 + 4 + 1;
 
 }  // namespace
 
@@ -66,7 +69,8 @@ MemoryEstimate estimate_trial_memory(const Scenario& scenario, const TrialConfig
   // is counted as if it anchored)
   if (config.grid.anchors_submaps() && config.slam.backend != "none" && config.slam.backend != "pf")
     e.grid_bytes += e.grid_cells * (kAnchoredBytesPerCell + kAnchoredBytesPerCellAndRobot * config.robots +
-                                    (config.grid.control_grid == "plain" ? kControlGridBytesPerCell : 0.0));
+                                    (config.grid.control_grid == "plain" ? kControlGridBytesPerCell : 0.0) +
+                                    (config.grid.plans_with_control_obstacles() ? kPlanningGridBytesPerCell : 0.0));
 
   // the ray-casting buckets span the bounds, every wall and every landmark
   const Bounds extent = scenario.extent();

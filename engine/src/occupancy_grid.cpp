@@ -45,6 +45,8 @@ void GridConfig::validate(Validator& check) const {
   check.one_of("anchoring", anchoring, {"none", "landmarks"});
   check.one_of("control_grid", control_grid, {"plain", "anchored"});
   check.gt("control_clamp", control_clamp, 0.0);
+  check.one_of("control_obstacles", control_obstacles, {"kept", "recent", "none"});
+  check.gt("control_obstacle_time", control_obstacle_time, 0.0);
   check.gt("submap_travel", submap_travel, 0.0);
   check.gt("submap_turn", submap_turn, 0.0);
 }
@@ -192,6 +194,31 @@ void OccupancyGrid::assign(const std::vector<AssignedCell>& cells) {
   pending_ = CellRect{};
   for (const AssignedCell& c : cells) set_log_odds(c.index, c.log_odds, c.known);
   record_change(pending_);
+}
+
+void OccupancyGrid::copy_cells(const OccupancyGrid& source, const std::vector<CellRect>& rects,
+                               const std::vector<std::uint8_t>& skip) {
+  assert(source.geometry_ == geometry_ && source.occ_count_.empty() == occ_count_.empty() && "copy_cells from another kind of grid");
+  if (!source.contact_.empty() && contact_.empty()) contact_.assign(static_cast<std::size_t>(geometry_.size()), 0);
+  CellRect changed;
+  for (const CellRect& r : rects)
+    for (int y = std::max(0, r.y0); y <= std::min(geometry_.height - 1, r.y1); ++y)
+      for (int x = std::max(0, r.x0); x <= std::min(geometry_.width - 1, r.x1); ++x) {
+        const int i = geometry_.index(x, y);
+        const auto c = static_cast<std::size_t>(i);
+        if (skip[c] != 0) continue;
+        if (occ_count_.empty()) {
+          log_odds_[c] = source.log_odds_[c];
+        } else {
+          occ_count_[c] = source.occ_count_[c];
+          total_count_[c] = source.total_count_[c];
+        }
+        if (!contact_.empty()) contact_[c] = source.contact_.empty() ? 0 : source.contact_[c];
+        percent_[c] = source.percent_[c];
+        change_state(i, source.state(i));
+        changed.add(x, y);
+      }
+  record_change(changed);
 }
 
 void ScanTracer::trace(const OccupancyGrid& grid, const LaserScan& scan, const LaserConfig& laser,

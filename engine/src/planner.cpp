@@ -31,6 +31,7 @@ void PlannerConfig::validate(Validator& check) const {
   check.gt("no_progress_distance", no_progress_distance, 0.0);
   check.ge("no_progress_backoff", no_progress_backoff, 0.0);
   check.ge("no_progress_tries", no_progress_tries, 1);
+  check.ge("seen_blocked_distance", seen_blocked_distance, 0.0);
   auto pc = check.nested("path_cost");
   path_cost.validate(pc);
   strategies.validate(check);

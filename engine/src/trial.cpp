@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <optional>
 
 #include "explora/error.h"
@@ -18,6 +19,7 @@
 #include "explora/stereo_camera.h"
 #include "explora/version.h"
 #include "anchored_submaps.h"
+#include "planning_grid.h"
 #include "association_metrics.h"
 #include "async_recorder.h"
 #include "bumper.h"
@@ -59,6 +61,9 @@ struct Trial::State {
   // with submaps and grid.control_grid "plain": every scan also drawn where it was taken, for the
   // controller, the footprint guard and avoid-obstacles
   std::optional<OccupancyGrid> plain_grid;
+  // with the plain grid and grid.control_obstacles kept or recent: the anchored grid with what that
+  // grid's hits show occupied, for the planner (planning_grid.h)
+  std::optional<PlanningGrid> planning_grid;
   // developer diagnostic (docs/slam.md): with EXPLORA_SHADOW_ANCHORING set, a second grid of
   // anchored submaps built from the same scans and estimates, so that both grids are measured on
   // one trajectory; said on stderr at the end, never recorded
@@ -129,6 +134,9 @@ struct Trial::State {
     if (c.grid.anchors_submaps() && slam->reports_observed_landmarks()) {
       submaps.emplace(grid, c.robots);
       if (c.grid.control_grid == "plain") plain_grid.emplace(world.geometry(), c.grid.control_grid_config());
+      if (c.grid.plans_with_control_obstacles())
+        planning_grid.emplace(grid, c.grid.control_obstacles == "recent" ? c.grid.control_obstacle_time
+                                                                          : std::numeric_limits<double>::infinity());
     }
     if (std::getenv("EXPLORA_SHADOW_ANCHORING") && c.grid.model == "log-odds") {
       shadow_grid.emplace(world.geometry(), c.grid);
@@ -288,7 +296,10 @@ bool Trial::step(TrialRecorder* recorder) {
       rec.events.push_back(make_event(s.step, r, "CONTACT", {{"cell", {centre.x(), centre.y()}}}));
     }
   }
-  if (s.plain_grid) s.plain_grid->take_changed();  // nobody counts its cells
+  if (s.plain_grid) {
+    const std::vector<int> control_changed = s.plain_grid->take_changed();
+    if (s.planning_grid) s.planning_grid->update(s.grid, *s.plain_grid, s.scan_cells, control_changed, s.time);
+  }
   // explored: reachable cells known now (a moved submap can leave a cell unknown again)
   for (int cell : s.grid.take_changed()) {
     if (!s.reachable[cell]) continue;
@@ -308,7 +319,7 @@ bool Trial::step(TrialRecorder* recorder) {
   view.step = s.step;
   view.time = s.time;
   view.config = &c;
-  view.grid = &s.grid;
+  view.grid = s.planning_grid ? &s.planning_grid->grid() : &s.grid;
   view.control_grid = s.plain_grid ? &*s.plain_grid : nullptr;
   view.estimate = &est;
   view.last_control = &s.control;

@@ -61,7 +61,8 @@ TEST(MemoryBudget, GrowsWithTheSlamStateItCounts) {
 }
 
 // grid.anchoring: the submaps' sum, cover and boxes, each robot's open submap, and with
-// grid.control_grid "plain" the second grid the controller reads
+// grid.control_grid "plain" the second grid the controller reads and the planner's grid
+// (grid.control_obstacles)
 TEST(MemoryBudget, CountsTheAnchoredSubmapsAndTheControlGrid) {
   const Scenario scenario = load_scenario("blocks");
   TrialConfig config;
@@ -71,10 +72,14 @@ TEST(MemoryBudget, CountsTheAnchoredSubmapsAndTheControlGrid) {
   const MemoryEstimate plain = estimate_trial_memory(scenario, config);
   config.grid.anchoring = "landmarks";
   const MemoryEstimate anchored = estimate_trial_memory(scenario, config);
+  config.grid.control_obstacles = "none";
+  const MemoryEstimate without_planning_grid = estimate_trial_memory(scenario, config);
   config.grid.control_grid = "anchored";
+  config.grid.control_obstacles = "kept";
   const MemoryEstimate without_control_grid = estimate_trial_memory(scenario, config);
-  EXPECT_NEAR((anchored.grid_bytes - plain.grid_bytes) / plain.grid_cells, 8 + 1 + 2 * 16 + 2 * 3 + 10, 1e-9);
-  EXPECT_NEAR((anchored.grid_bytes - without_control_grid.grid_bytes) / plain.grid_cells, 10, 1e-9);
+  EXPECT_NEAR((anchored.grid_bytes - plain.grid_bytes) / plain.grid_cells, 8 + 1 + 2 * 16 + 2 * 3 + 10 + 15, 1e-9);
+  EXPECT_NEAR((anchored.grid_bytes - without_planning_grid.grid_bytes) / plain.grid_cells, 15, 1e-9);
+  EXPECT_NEAR((without_planning_grid.grid_bytes - without_control_grid.grid_bytes) / plain.grid_cells, 10, 1e-9);
   EXPECT_EQ(anchored.slam_bytes, plain.slam_bytes);
   // where the plain grid is kept, nothing is counted
   config.grid.control_grid = "plain";

@@ -4,7 +4,9 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <cstdint>
 #include <set>
+#include <vector>
 
 namespace explora {
 namespace {
@@ -286,6 +288,29 @@ TEST(OccupancyGrid, AChangeLogThatDoesNotReachBackSaysSo) {
   for (int i = 0; i < 1000; ++i) grid.set_state(i % small_geometry().size(), i % 2 ? CellState::kFree : CellState::kOccupied);
   std::vector<CellRect> changes;
   EXPECT_FALSE(grid.changes_since(first, changes));
+}
+
+TEST(OccupancyGrid, CopyCellsTakesTheRectanglesButNotTheSkippedCellsInOneChange) {
+  const GridGeometry g = small_geometry();
+  OccupancyGrid source(g, GridConfig{}), copy(g, GridConfig{});
+  source.assign({{g.index(2, 2), 3.0f, true}, {g.index(3, 2), -2.0f, true}, {g.index(4, 2), 1.0f, true}});
+  source.mark_contact(g.index(5, 2));
+  std::vector<std::uint8_t> skip(static_cast<std::size_t>(g.size()), 0);
+  skip[static_cast<std::size_t>(g.index(4, 2))] = 1;
+  const std::uint64_t before = copy.stamp();
+  copy.copy_cells(source, {CellRect{2, 2, 3, 2}, CellRect{4, 2, 5, 2}}, skip);
+  EXPECT_NE(copy.stamp(), before);
+  std::vector<CellRect> changed;
+  ASSERT_TRUE(copy.changes_since(before, changed));
+  ASSERT_EQ(changed.size(), 1u);
+  EXPECT_EQ(changed[0], (CellRect{2, 2, 5, 2}));
+  for (int x : {2, 3, 5}) {
+    EXPECT_EQ(copy.state(g.index(x, 2)), source.state(g.index(x, 2))) << x;
+    EXPECT_EQ(copy.percent(g.index(x, 2)), source.percent(g.index(x, 2))) << x;
+  }
+  EXPECT_TRUE(copy.is_contact(g.index(5, 2)));
+  EXPECT_EQ(copy.state(g.index(4, 2)), CellState::kUnknown);  // skipped
+  EXPECT_EQ(copy.known_cells(), 3);
 }
 
 TEST(OccupancyGrid, SetStateMakesHandMadeMaps) {

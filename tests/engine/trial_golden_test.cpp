@@ -71,7 +71,7 @@ TEST_P(TrialGolden, RecordsTheSameBitsInEveryBuild) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Small, TrialGolden,
-                         ::testing::Values(Golden{"none", "1acd18755b923868"}, Golden{"ekf", "5498706c30f2c506"}),
+                         ::testing::Values(Golden{"none", "575b649514f22702"}, Golden{"ekf", "80bde3945b891e1f"}),
                          [](const auto& info) { return std::string(info.param.slam); });
 
 }  // namespace

@@ -112,6 +112,10 @@ class DeliberativePlanner : public Planner {
     double retry_at = 0.0;  // s
   };
   bool needs_replan(int robot, const TeamView& view) const;
+  /// With a control grid apart from the planner's (GridConfig::control_grid): where a cell of
+  /// robot's path within planner.seen_blocked_distance ahead is occupied in the control grid, closes
+  /// that place as a stall (event PATH_BLOCKED) and drops the plan. True where it did.
+  bool close_if_seen_blocked(int robot, const TeamView& view, std::vector<Event>& events);
   /// Records where `robot` stalled (planner.close_stalled_passages) into `data` (the event's).
   void record_stall(int robot, const TeamView& view, nlohmann::json& data);
   /// Records that `robot` made no progress toward goal_cell: a retry later, or the blacklist.

@@ -40,6 +40,13 @@ struct GridConfig {
   // overrule what older passes drew there at another drift (1.2: two hits or three misses turn a
   // cell); typically 1.2
   double control_clamp = 1.2;
+  // control_grid plain: what the planner's grid takes from it. "none": the anchored grid alone;
+  // "kept": also every cell a scan hit while the control grid showed it occupied, until the
+  // control grid's scans clear it (old submaps drawn at other drifts outvote thin walls and
+  // clutter that the laser sees now); "recent": only those hit within control_obstacle_time;
+  // typically kept
+  std::string control_obstacles = "kept";
+  double control_obstacle_time = 60.0;  // s, control_obstacles recent: how long a hit stays an obstacle; typically 60
 
   template <class V> void visit(V& v) {
     v.field("resolution", resolution, "m", "cell size");
@@ -63,6 +70,11 @@ struct GridConfig {
             "where they were drawn) or anchored (the planner's)");
     v.field("control_clamp", control_clamp, "1",
             "control_grid plain: its log-odds clamp on either side, so that the last few scans overrule older passes");
+    v.field("control_obstacles", control_obstacles, "",
+            "control_grid plain: the planner's grid is the anchored one plus the control grid's cells hit while occupied: "
+            "kept (until its scans clear them), recent (for control_obstacle_time) or none");
+    v.field("control_obstacle_time", control_obstacle_time, "s",
+            "control_obstacles recent: how long a hit stays an obstacle to the planner");
   }
   void validate(Validator& check) const;
   /// Whether the model lets scans be kept in anchored submaps (anchoring "landmarks", log-odds:
@@ -71,6 +83,11 @@ struct GridConfig {
   /// The controller's plain grid (control_grid "plain"): this model with its clamps at most
   /// control_clamp either side of 0, so that the last few scans decide.
   GridConfig control_grid_config() const;
+  /// Whether the planner reads a grid of its own (planning_grid.h): anchored submaps, the plain
+  /// control grid and control_obstacles other than "none".
+  bool plans_with_control_obstacles() const {
+    return anchors_submaps() && control_grid == "plain" && control_obstacles != "none";
+  }
 };
 
 /// An inclusive rectangle of cells, [x0, x1] x [y0, y1]; empty when x0 > x1.
@@ -154,6 +171,10 @@ class OccupancyGrid {
   /// Sets cells' log-odds outright, clamped (log-odds model only; touched cells keep theirs): how
   /// a grid that is the sum of moving submaps writes what it computed. One change of the stamp.
   void assign(const std::vector<AssignedCell>& cells);
+  /// Copies the cells of `rects` from `source` (the same geometry and model), bumper contacts
+  /// included, except where skip[cell] != 0 (one byte per cell): how a grid kept beside another
+  /// follows it. One change of the stamp.
+  void copy_cells(const OccupancyGrid& source, const std::vector<CellRect>& rects, const std::vector<std::uint8_t>& skip);
   /// Forces one cell to a state, as if fully observed (free: log-odds min / no hits; occupied:
   /// log-odds max / all hits; unknown: never observed). For hand-made maps in tests and tools.
   void set_state(int index, CellState state);

@@ -29,6 +29,11 @@ struct PlannerConfig {
   // closed to the team's paths for the same back-off, for good after no_progress_tries failures
   // there (explora/stalled_passages.h); false = not
   bool close_stalled_passages = true;
+  // m, with a control grid of its own (grid.control_grid=plain beside anchored submaps) a robot's
+  // path cell this near ahead that the control grid shows occupied is closed as a stall would be
+  // (with close_stalled_passages), before the robot presses into what the planner's grid shows
+  // open; 0 = off; typically 2
+  double seen_blocked_distance = 2.0;
   PathCostConfig path_cost;
   SettingsList strategies = registered_strategy_settings();  // planner.cost_utility.*, planner.market.*, ...
 
@@ -46,6 +51,8 @@ struct PlannerConfig {
     v.field("no_progress_tries", no_progress_tries, "count", "tries of one goal before the team abandons it for good (1 = at the first failure)");
     v.field("close_stalled_passages", close_stalled_passages, "bool",
             "close the place just ahead of a robot that made no progress (or whose reactive escape stalled) to paths for the back-off, for good after no_progress_tries there");
+    v.field("seen_blocked_distance", seen_blocked_distance, "m",
+            "with a control grid beside anchored submaps, a path cell this near ahead that it shows occupied closes that place as a stall would (0 = off)");
     v.section("path_cost", path_cost);
     strategies.visit(v);
   }

@@ -32,6 +32,9 @@ class StalledPassages {
   /// passage_closed_until_s); nothing for an empty path.
   void record(const GridGeometry& geometry, const std::vector<int>& path, const Eigen::Vector2d& position,
               double time, nlohmann::json& data);
+  /// A try at the place of `cell` failed at `time` (s): what record() does once it has found the
+  /// cell. Returns false, adding nothing, where that place is closed for good already.
+  bool record_at(const GridGeometry& geometry, int cell, double time, nlohmann::json& data);
   /// The cells closed at `time`, one byte per cell, or nullptr when none is.
   const std::vector<std::uint8_t>* closed(const GridGeometry& geometry, double time);
   /// The earliest reopening after `time`, or a negative value when none is pending.

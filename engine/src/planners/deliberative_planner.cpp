@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 namespace explora {
@@ -84,6 +85,11 @@ void DeliberativePlanner::plan(const TeamView& view, Comms& comms, std::vector<R
       p.progress_since = view.time;
     }
   }
+
+  if (pc.close_stalled_passages && pc.seen_blocked_distance > 0.0 && view.control_grid != nullptr &&
+      view.control_grid != view.grid)
+    for (int r = 0; r < n; ++r)
+      if (robots_[r].has_plan && close_if_seen_blocked(r, view, events)) robots_[r].has_plan = false;
 
   closed_ = stalls_.closed(geo, view.time);
   cost_map_.set_closed(closed_);
@@ -257,6 +263,39 @@ void DeliberativePlanner::give_up(int robot, int goal_cell, const TeamView& view
   }
   record_stall(robot, view, data);
   events.push_back(make_event(view.step, robot, "NO_PROGRESS", std::move(data)));
+}
+
+bool DeliberativePlanner::close_if_seen_blocked(int robot, const TeamView& view, std::vector<Event>& events) {
+  // the planner's grid votes old submaps drawn at another drift: near a door or in clutter they
+  // may outvote what the laser shows now, and the path goes where the controller's grid (and the
+  // world) is blocked. Closed as a stall, the place gets the stalls' back-off, tries and reopening.
+  const std::vector<int>& path = robots_[robot].path;
+  if (path.empty()) return false;
+  const GridGeometry& geo = view.grid->geometry();
+  const Eigen::Vector2d here = view.estimate->poses[robot].position();
+  // nearer than this the footprint guard decides, and a disc closed there would hold the robot's
+  // own cell, where a search ignores every closure
+  const double near = config_.robot.passage_radius() + geo.resolution;
+  const double far = config_.planner.seen_blocked_distance;
+  std::size_t from = 0;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < path.size(); ++k)
+    if (const double d = (geo.cell_center(path[k]) - here).squaredNorm(); d < best) {
+      best = d;
+      from = k;
+    }
+  const OccupancyGrid& control = view.local_grid();
+  for (std::size_t k = from; k < path.size(); ++k) {
+    const double d = (geo.cell_center(path[k]) - here).norm();
+    if (d > far) break;
+    if (d < near || control.state(path[k]) != CellState::kOccupied) continue;
+    const Eigen::Vector2d at = geo.cell_center(path[k]);
+    nlohmann::json data = {{"at", {at.x(), at.y()}}, {"ahead_m", d}};
+    if (!stalls_.record_at(geo, path[k], view.time, data)) return false;  // closed for good already
+    events.push_back(make_event(view.step, robot, "PATH_BLOCKED", std::move(data)));
+    return true;
+  }
+  return false;
 }
 
 void DeliberativePlanner::record_stall(int robot, const TeamView& view, nlohmann::json& data) {

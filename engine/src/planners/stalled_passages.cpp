@@ -24,13 +24,16 @@ void StalledPassages::record(const GridGeometry& geo, const std::vector<int>& pa
     }
   }
   while (i + 1 < path.size() && (geo.cell_center(path[i]) - position).norm() < radius_ + geo.resolution - 1e-9) ++i;
-  const int cell = path[i];
+  record_at(geo, path[i], time, data);
+}
+
+bool StalledPassages::record_at(const GridGeometry& geo, int cell, double time, nlohmann::json& data) {
   const double same_place = radius_ / geo.resolution;  // cells
   auto same = std::find_if(stalls_.begin(), stalls_.end(), [&](const Stall& q) {
     return std::hypot(geo.cell_x(q.cell) - geo.cell_x(cell), geo.cell_y(q.cell) - geo.cell_y(cell)) <= same_place;
   });
   if (same == stalls_.end()) same = stalls_.insert(stalls_.end(), Stall{cell, 0, 0.0});
-  if (std::isinf(same->until)) return;  // closed for good already
+  if (std::isinf(same->until)) return false;  // closed for good already
   same->cell = cell;
   ++same->tries;
   const bool for_good = same->tries >= (same->reopened ? 2 * tries_ : tries_);
@@ -45,6 +48,7 @@ void StalledPassages::record(const GridGeometry& geo, const std::vector<int>& pa
   if (std::isinf(same->until)) data["passage_closed"] = true;
   else data["passage_closed_until_s"] = same->until;
   if (same->reopened) data["reopened_before"] = true;
+  return true;
 }
 
 int StalledPassages::reopen_cutting_off(const GridGeometry& geo, double time, const CutsOff& cuts_off,

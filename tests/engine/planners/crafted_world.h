@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -101,6 +102,7 @@ struct CraftedTeam {
     view.time = step_number * config.simulation.dt;
     view.config = &config;
     view.grid = &grid;
+    view.control_grid = control_grid ? &*control_grid : nullptr;
     view.estimate = &estimate;
     view.last_control = &control;
     std::vector<Event> now;
@@ -113,6 +115,7 @@ struct CraftedTeam {
 
   TrialConfig config;
   OccupancyGrid grid;
+  std::optional<OccupancyGrid> control_grid;  // the controller's own grid (TeamView::control_grid), where set
   std::vector<Pose2> poses;
   TeamEstimate estimate;
   Comms comms;

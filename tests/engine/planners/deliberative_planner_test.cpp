@@ -200,5 +200,66 @@ TEST(StalledPassages, ADoorClosedForGoodOnARobotsOnlyWayBackToItsStartIsReopened
   EXPECT_EQ(seen.back().second["passages_reopened"].get<int>(), 0);
 }
 
+// With a control grid of its own beside anchored submaps (planner.seen_blocked_distance), a path
+// the planner's grid shows open through what the control grid shows blocked just ahead is closed
+// as a stall would be, before the robot gets there: here a wall across the corridor 1.2-1.5 m
+// ahead of the robot, in the control grid only. The robot turns to the other frontier within a
+// few steps, without a NO_PROGRESS; without a control grid, or with the rule off, it keeps going.
+struct BlockedAhead {
+  std::vector<nlohmann::json> blocked;  // PATH_BLOCKED data
+  int failures = 0;                     // NO_PROGRESS
+  double last_goal_x = -1.0;            // of the last PLAN
+  double turned_at = -1.0;              // s, the first PLAN to frontier A (x = 2 m)
+};
+BlockedAhead plan_with_a_wall_ahead(bool control_grid, double seen_blocked_distance) {
+  TrialConfig c;
+  c.planner.name = "nearest-frontier";
+  c.planner.seen_blocked_distance = seen_blocked_distance;
+  CraftedTeam team(c, testing::crafted_corridor(false), {Pose2{20.0, 6.0, 0.0}});
+  if (control_grid) {
+    team.control_grid = team.grid;
+    testing::wall(*team.control_grid, 21.2, 5.0, 21.5, 7.0);
+  }
+  BlockedAhead out;
+  while (team.step_number * c.simulation.dt <= 20.0) {
+    const double t = team.step_number * c.simulation.dt;
+    for (const Event& e : team.step()) {
+      const nlohmann::json data = nlohmann::json::parse(e.data_json);
+      if (e.type == "PATH_BLOCKED") out.blocked.push_back(data);
+      out.failures += e.type == "NO_PROGRESS";
+      if (e.type == "PLAN") {
+        out.last_goal_x = data["goal"][0].get<double>();
+        if (out.last_goal_x < 5.0 && out.turned_at < 0.0) out.turned_at = t;
+      }
+    }
+  }
+  return out;
+}
+
+TEST(SeenBlocked, APathThroughWhatTheControlGridShowsBlockedClosesThePlaceBeforeTheRobotGetsThere) {
+  const BlockedAhead seen = plan_with_a_wall_ahead(true, 2.0);
+  ASSERT_FALSE(seen.blocked.empty());
+  for (const nlohmann::json& b : seen.blocked) {
+    // a cell of the wall, 1.2-1.5 m ahead, closed for the back-off
+    EXPECT_GE(b["at"][0].get<double>(), 21.1) << b.dump();
+    EXPECT_LE(b["at"][0].get<double>(), 21.6) << b.dump();
+    EXPECT_GE(b["ahead_m"].get<double>(), 1.1) << b.dump();
+    EXPECT_TRUE(b.contains("passage_closed_until_s")) << b.dump();
+  }
+  EXPECT_EQ(seen.failures, 0);
+  EXPECT_GT(seen.turned_at, 0.0);
+  EXPECT_LT(seen.turned_at, 5.0);
+  EXPECT_LT(seen.last_goal_x, 5.0);
+}
+
+TEST(SeenBlocked, WithoutAControlGridOrWithTheRuleOffThePathStays) {
+  for (const auto& [control_grid, distance] : {std::pair{false, 2.0}, std::pair{true, 0.0}}) {
+    const BlockedAhead seen = plan_with_a_wall_ahead(control_grid, distance);
+    EXPECT_TRUE(seen.blocked.empty()) << control_grid << " " << distance;
+    EXPECT_GT(seen.last_goal_x, 25.0) << control_grid << " " << distance;
+    EXPECT_LT(seen.turned_at, 0.0) << control_grid << " " << distance;
+  }
+}
+
 }  // namespace
 }  // namespace explora

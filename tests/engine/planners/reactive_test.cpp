@@ -138,7 +138,9 @@ TEST(Reactive, AvoidsTheWallsOfTheControlGrid) {
       drive.step(grid, k, with_control ? &control : nullptr);
       const Pose2& p = drive.estimate.poses[0];
       farthest_x = std::max(farthest_x, p.x);
-      if (with_control) ASSERT_NE(control.state(g.index_at(p.x, p.y)), CellState::kOccupied) << "step " << k;
+      if (with_control) {
+        ASSERT_NE(control.state(g.index_at(p.x, p.y)), CellState::kOccupied) << "step " << k;
+      }
     }
     if (with_control) EXPECT_LT(farthest_x, 6.45);
     else EXPECT_GT(farthest_x, 7.0);
