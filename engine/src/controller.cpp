@@ -81,15 +81,7 @@ Eigen::Vector2d choose_carrot(const OccupancyGrid& grid, const Pose2& pose, cons
   const int n = static_cast<int>(path.size());
 
   // the path may be a few steps old: resume from its cell nearest the robot
-  int nearest = 0;
-  double best = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < n; ++i) {
-    const double d2 = (g.cell_center(path[static_cast<std::size_t>(i)]) - p).squaredNorm();
-    if (d2 < best) {
-      best = d2;
-      nearest = i;
-    }
-  }
+  const int nearest = static_cast<int>(nearest_path_cell(g, path, p));
   int last = nearest;
   double along = 0.0;
   for (int i = nearest + 1; i < n; ++i) {

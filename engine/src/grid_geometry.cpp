@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <limits>
 
 namespace explora {
 
@@ -18,6 +19,17 @@ GridGeometry GridGeometry::covering(const Bounds& bounds, double resolution, dou
   g.width = std::max(1, static_cast<int>(std::ceil(w * (1.0 - 1e-12) - 1e-9)));
   g.height = std::max(1, static_cast<int>(std::ceil(h * (1.0 - 1e-12) - 1e-9)));
   return g;
+}
+
+std::size_t nearest_path_cell(const GridGeometry& g, const std::vector<int>& path, const Eigen::Vector2d& p) {
+  std::size_t nearest = 0;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < path.size(); ++k)
+    if (const double d2 = (g.cell_center(path[k]) - p).squaredNorm(); d2 < best) {
+      best = d2;
+      nearest = k;
+    }
+  return nearest;
 }
 
 }  // namespace explora

@@ -67,8 +67,4 @@ void PlanningGrid::update(const OccupancyGrid& team, const OccupancyGrid& contro
   grid_.take_changed();  // nobody counts its cells
 }
 
-std::size_t PlanningGrid::memory_bytes() const {
-  return last_hit_.capacity() * sizeof(float) + overlaid_.capacity() + hits_.size() * sizeof(std::pair<float, int>);
-}
-
 }  // namespace explora

@@ -41,8 +41,6 @@ class PlanningGrid {
   const OccupancyGrid& grid() const { return grid_; }
   /// Cells the control grid makes occupied now (where the team grid may say otherwise).
   int overlaid_cells() const { return overlaid_count_; }
-  /// Bytes held beside the copied grid's own: per-cell hit times and marks, the hit queue.
-  std::size_t memory_bytes() const;
 
  private:
   OccupancyGrid grid_;

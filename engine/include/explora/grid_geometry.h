@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
+#include <vector>
 
 #include "explora/geometry.h"
 
@@ -43,5 +45,9 @@ struct GridGeometry {
   Eigen::Vector2d cell_center(int index) const { return cell_center(cell_x(index), cell_y(index)); }
   bool operator==(const GridGeometry&) const = default;
 };
+
+/// The position in `path` (cell indices) of its first cell whose centre is nearest `p` (m); 0 for
+/// an empty path. Where a robot is along a path planned a few steps ago.
+std::size_t nearest_path_cell(const GridGeometry& g, const std::vector<int>& path, const Eigen::Vector2d& p);
 
 }  // namespace explora

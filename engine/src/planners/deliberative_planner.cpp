@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <nlohmann/json.hpp>
 
 namespace explora {
@@ -277,15 +276,8 @@ bool DeliberativePlanner::close_if_seen_blocked(int robot, const TeamView& view,
   // own cell, where a search ignores every closure
   const double near = config_.robot.passage_radius() + geo.resolution;
   const double far = config_.planner.seen_blocked_distance;
-  std::size_t from = 0;
-  double best = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k < path.size(); ++k)
-    if (const double d = (geo.cell_center(path[k]) - here).squaredNorm(); d < best) {
-      best = d;
-      from = k;
-    }
   const OccupancyGrid& control = view.local_grid();
-  for (std::size_t k = from; k < path.size(); ++k) {
+  for (std::size_t k = nearest_path_cell(geo, path, here); k < path.size(); ++k) {
     const double d = (geo.cell_center(path[k]) - here).norm();
     if (d > far) break;
     if (d < near || control.state(path[k]) != CellState::kOccupied) continue;

@@ -14,15 +14,7 @@ void StalledPassages::record(const GridGeometry& geo, const std::vector<int>& pa
                              double time, nlohmann::json& data) {
   if (path.empty()) return;
   // from the path cell nearest the robot, on to the first one a passage radius and a cell away
-  std::size_t i = 0;
-  double best = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k < path.size(); ++k) {
-    const double d = (geo.cell_center(path[k]) - position).squaredNorm();
-    if (d < best) {
-      best = d;
-      i = k;
-    }
-  }
+  std::size_t i = nearest_path_cell(geo, path, position);
   while (i + 1 < path.size() && (geo.cell_center(path[i]) - position).norm() < radius_ + geo.resolution - 1e-9) ++i;
   record_at(geo, path[i], time, data);
 }
