@@ -71,7 +71,7 @@ TEST_P(TrialGolden, RecordsTheSameBitsInEveryBuild) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Small, TrialGolden,
-                         ::testing::Values(Golden{"none", "575b649514f22702"}, Golden{"ekf", "80bde3945b891e1f"}),
+                         ::testing::Values(Golden{"none", "3839693c7acf2e40"}, Golden{"ekf", "b8c6244418b97c01"}),
                          [](const auto& info) { return std::string(info.param.slam); });
 
 }  // namespace

@@ -18,6 +18,10 @@ void EkfConfig::validate(Validator& check) const {
   check.ge("max_landmarks", max_landmarks, 1);
   check.one_of("measurement_space", measurement_space, {"pixel", "point"});
   check.in_range("update_iterations", update_iterations, 1, 50);
+  check.in_range("update_steps", update_steps, 1, 50);
+  check.ge("recursive_heading_sd", recursive_heading_sd, 0.0);
+  check.require(update_steps == 1 || update_iterations == 1, "update_steps", Validator::str(update_steps),
+                "must be 1 when update_iterations is above 1 (the recursive and the iterated update are alternatives)");
   check.ge("new_landmark_max_depth", new_landmark_max_depth, 0.0);
   // the OC-EKF's motion and augmentation Jacobians are the first estimates'
   check.require(!observability_constrained || first_estimate_jacobians, "observability_constrained", "true",
@@ -40,6 +44,8 @@ JointEkfOptions ekf_options(const EkfConfig& config) {
   o.first_estimate_jacobians = config.first_estimate_jacobians;
   o.observability_constrained = config.observability_constrained;
   o.update_iterations = config.update_iterations;
+  o.update_steps = config.update_steps;
+  o.recursive_heading_sd = config.recursive_heading_sd;
   if (config.new_landmark_max_depth > 0.0) o.max_new_depth = config.new_landmark_max_depth;
   return o;
 }

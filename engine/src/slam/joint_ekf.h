@@ -49,6 +49,13 @@ struct JointEkfOptions {
   // the projection's Jacobian re-evaluated at the posterior, so that a wide prior (a loop closure)
   // is not linearised at a mean far from the truth; 1 = the plain EKF
   int update_iterations = 1;
+  // the recursive update filter (Zanetti 2012): each batch update applied in this many fractions
+  // (gain factor 1 / (N - i + 1) at fraction i), h and the Jacobians re-evaluated before each, the
+  // covariance in Joseph form; linear models get the plain update, a wide prior moves in steps
+  int update_steps = 1;
+  // ... only when the updating robot's prior heading standard deviation exceeds this (rad; 0 =
+  // always): small updates are near-linear, the wide priors of loop closures are not
+  double recursive_heading_sd = 0.0;
   double descriptor_threshold = 0.5;      // appearance: descriptor distance below which a landmark may match
   NearestBy nearest_by = NearestBy::kDescriptor;  // appearance: among the candidates, the nearest by this
   // observations measured deeper than this start no landmark: a single far stereo point is too
@@ -191,6 +198,8 @@ template <class Model> class JointEkf {
                    std::vector<LandmarkVector>& m, Eigen::VectorXd& nu, Eigen::MatrixXd& s,
                    Eigen::LLT<Eigen::MatrixXd>& llt);
   EkfUpdateStats batch_update(int robot, const std::vector<Observation>& obs, const std::vector<Pairing>& pairs);
+  // batch_update in options_.update_steps relinearised fractions (the recursive update filter)
+  EkfUpdateStats recursive_update(int robot, const std::vector<Observation>& obs, const std::vector<Pairing>& pairs);
   void add_landmark(int robot, const Observation& obs);
   // reads of the symmetric P from its lower triangle: a small block anywhere, and whole columns
   template <int R, int C> Eigen::Matrix<double, R, C> symmetric_block(int row, int col) const;
@@ -541,6 +550,8 @@ template <class Model>
 EkfUpdateStats JointEkf<Model>::batch_update(int robot, const std::vector<Observation>& obs,
                                              const std::vector<Pairing>& pairs) {
   EkfUpdateStats stats;
+  if (options_.update_steps > 1 && P_(3 * robot + 2, 3 * robot + 2) > options_.recursive_heading_sd * options_.recursive_heading_sd)
+    return recursive_update(robot, obs, pairs);
   Eigen::VectorXd nu;
   Eigen::MatrixXd s;
   joint_innovation(robot, obs, pairs, nu, s, &b_);
@@ -573,6 +584,53 @@ EkfUpdateStats JointEkf<Model>::batch_update(int robot, const std::vector<Observ
     // K B^T = W W^T with W = B L^-T (S = L L^T): a rank-kq downdate, half the Joseph form's flops
     c_ = llt.matrixL().solve(b_.transpose()).transpose();
     p.template selfadjointView<Eigen::Lower>().rankUpdate(c_, -1.0);
+  }
+  return stats;
+}
+
+template <class Model>
+EkfUpdateStats JointEkf<Model>::recursive_update(int robot, const std::vector<Observation>& obs,
+                                                 const std::vector<Pairing>& pairs) {
+  // Zanetti (2012): with e the state error and v the measurement noise, each fraction is the
+  // update of gain gamma_i G W^-1, G = P H^T + C, W = H P H^T + R + H C + C^T H^T, where
+  // C = E[e v^T] is the correlation the earlier fractions left between state and noise (they used
+  // the same z); then P <- P - (2 gamma - gamma^2) G W^-1 G^T and C <- C - K (H C + R)
+  EkfUpdateStats stats;
+  const int steps = options_.update_steps, q = static_cast<int>(pairs.size()), m = kK * q, r = 3 * robot;
+  Eigen::VectorXd nu(m);
+  Eigen::MatrixXd s, hc(m, m), corr = Eigen::MatrixXd::Zero(n_, m);
+  std::vector<typename Model::Prediction> preds(q);
+  auto p = P_.topLeftCorner(n_, n_);
+  for (int i = 1; i <= steps; ++i) {
+    const Eigen::Vector3d xi = pose_vector(robot);
+    for (int a = 0; a < q; ++a) {
+      preds[a] = predict_landmark(robot, xi, pairs[a].landmark);
+      nu.template segment<kK>(kK * a) = model_.innovation(model_.measurement(obs[pairs[a].observation]), preds[a].h);
+    }
+    innovation_covariance(robot, obs, pairs, preds, s, b_);
+    if (i == 1) {
+      const Eigen::LLT<Eigen::MatrixXd> prior(s);
+      stats.matched = q;
+      stats.nis = nu.dot(prior.solve(nu));  // of the prior's linearisation, as the gates see it
+      stats.nis_dof = m;
+    }
+    for (int a = 0; a < q; ++a) {
+      const int l = landmark_row(pairs[a].landmark);
+      hc.middleRows(kK * a, kK).noalias() = preds[a].h_r * corr.middleRows(r, 3) + preds[a].h_m * corr.middleRows(l, kD);
+    }
+    b_ += corr;                                       // G
+    const Eigen::MatrixXd w = s + hc + hc.transpose();  // W
+    const Eigen::LLT<Eigen::MatrixXd> llt(w);
+    if (llt.info() != Eigen::Success) break;  // the health check reports the covariance
+    const double gamma = 1.0 / (steps - i + 1);
+    k_ = gamma * llt.solve(b_.transpose()).transpose();
+    x_.head(n_).noalias() += k_ * nu;
+    for (int rr = 0; rr < robots_; ++rr) x_[3 * rr + 2] = wrap_angle(x_[3 * rr + 2]);
+    c_ = llt.matrixL().solve(b_.transpose()).transpose();
+    p.template selfadjointView<Eigen::Lower>().rankUpdate(c_, -(2.0 * gamma - gamma * gamma));
+    if (i == steps) break;
+    for (int a = 0; a < q; ++a) hc.template block<kK, kK>(kK * a, kK * a) += model_.covariance(obs[pairs[a].observation]);
+    corr.noalias() -= k_ * hc;
   }
   return stats;
 }

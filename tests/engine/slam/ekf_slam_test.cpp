@@ -233,6 +233,110 @@ TEST(EkfSlam, IteratedUpdateReachesTheMapEstimateOfAWidePrior) {
   EXPECT_LT(iterated, 0.02 * plain) << "plain EKF " << plain;
 }
 
+// A loop closure of a wide prior, many times with fresh noise: three landmarks mapped at the
+// start, an out-and-back drive of 6 m whose odometry leaves the heading about 10 deg uncertain,
+// then the three again in one update. The pose NEES averaged over the runs, just before that
+// update (the prior) and after it.
+struct LoopClosureNees {
+  double prior = 0.0;
+  double posterior = 0.0;
+};
+LoopClosureNees loop_closure_nees(const JointEkfOptions& options, int runs) {
+  const CameraConfig camera;
+  const StereoModel model(StereoModel::Space::kPixel, camera);
+  const OdometryConfig noise = odometry_noise(0.05, 0.08, 0.05, 0.0);
+  const std::vector<Eigen::Vector3d> landmarks{{1.8, 0.5, 0.4}, {2.2, -0.6, 0.9}, {1.5, -0.1, 1.3}};
+  const Eigen::LLT<Eigen::Matrix3d> pixel_noise(stereo_pixel_covariance(camera));
+  Rng rng(20261224);
+  const auto observe = [&](const Pose2& truth) {
+    std::vector<StereoObservation> out;
+    for (int i = 0; i < 3; ++i) {
+      StereoObservation o;
+      o.landmark_id = i;
+      o.pixel = model.predict(vec(truth), landmarks[i]).h +
+                pixel_noise.matrixL() * Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal());
+      o.point = stereo_back_project(o.pixel, camera) + Eigen::Vector3d(camera.offset_x, camera.offset_y, camera.offset_z);
+      out.push_back(o);
+    }
+    return out;
+  };
+  const auto nees = [](const JointEkf<StereoModel>& ekf, const Pose2& truth) {
+    Eigen::Vector3d e = vec(ekf.pose(0)) - vec(truth);
+    e.z() = wrap_angle(e.z());
+    return e.dot(ekf.pose_covariance(0).ldlt().solve(e));
+  };
+  std::vector<OdometryIncrement> drive;
+  for (int k = 0; k < 10; ++k) drive.push_back({0.0, 0.3, 0.0});
+  drive.push_back({M_PI / 2, 0.0, M_PI / 2});
+  for (int k = 0; k < 10; ++k) drive.push_back({0.0, 0.3, 0.0});
+  drive.push_back({M_PI / 2, 0.0, M_PI / 2});
+  LoopClosureNees out;
+  for (int run = 0; run < runs; ++run) {
+    JointEkf<StereoModel> ekf(options, model);
+    Pose2 truth{0, 0, 0};
+    ekf.initialize({truth});
+    ekf.update(0, observe(truth));
+    for (const OdometryIncrement& inc : drive) {
+      truth = apply_increment(truth, inc);
+      ekf.predict(0, sample_odometry(inc, noise, rng), noise);
+    }
+    out.prior += nees(ekf, truth) / runs;
+    ekf.update(0, observe(truth));
+    out.posterior += nees(ekf, truth) / runs;
+  }
+  return out;
+}
+
+// The plain update linearises the projection once, at a prior mean far from the truth, and more
+// than doubles the prior's NEES; the recursive update (Zanetti 2012) takes the same information
+// in five relinearised fractions and keeps most of that away. What it leaves is the prior's own
+// overconfidence (the prediction's linearisation over a 10 deg heading spread) and FEJ's
+// Jacobians, which stay at the first estimates.
+TEST(EkfSlam, RecursiveUpdateKeepsMostOfAWidePriorsLoopClosureConsistent) {
+  JointEkfOptions options{Association::kKnown, 0.99, 0.9999, 1, 10, true};
+  options.first_estimate_jacobians = true;
+  constexpr int kRuns = 2000;
+  const LoopClosureNees plain = loop_closure_nees(options, kRuns);
+  options.update_steps = 5;
+  const LoopClosureNees recursive = loop_closure_nees(options, kRuns);
+  EXPECT_DOUBLE_EQ(plain.prior, recursive.prior);  // the same noise: only the update differs
+  EXPECT_GT(plain.posterior, 2.0 * plain.prior);
+  EXPECT_LT(recursive.posterior, 1.4 * recursive.prior);
+  EXPECT_LT(recursive.posterior, 0.65 * plain.posterior);
+  // below the threshold on the prior heading's deviation the plain update runs: the same numbers
+  options.recursive_heading_sd = 1.0;
+  const LoopClosureNees gated = loop_closure_nees(options, kRuns);
+  EXPECT_DOUBLE_EQ(gated.posterior, plain.posterior);
+}
+
+// In the near-linear case (a narrow prior) the fractions add up to the plain update: the
+// correlation term C of the fractions makes the same z count once, not five times.
+TEST(EkfSlam, RecursiveUpdateOfANarrowPriorIsThePlainUpdate) {
+  const CameraConfig camera;
+  const StereoModel model(StereoModel::Space::kPixel, camera);
+  const OdometryConfig noise = odometry_noise(0.0, 0.001, 0.001, 0.0);
+  const Eigen::Vector3d landmark(2.0, 0.3, 0.5);
+  StereoObservation z;
+  z.landmark_id = 3;
+  z.pixel = model.predict(Eigen::Vector3d(0, 0, 0), landmark).h + Eigen::Vector3d(0.4, -0.3, 0.2);
+  z.point = stereo_back_project(z.pixel, camera) + Eigen::Vector3d(camera.offset_x, camera.offset_y, camera.offset_z);
+  const auto run = [&](int steps) {
+    JointEkfOptions options{Association::kKnown, 0.99, 0.9999, 1, 10, true};
+    options.update_steps = steps;
+    JointEkf<StereoModel> ekf(options, model);
+    ekf.initialize({Pose2{0, 0, 0}});
+    ekf.update(0, {z});
+    ekf.predict(0, OdometryIncrement{0.0, 0.1, 0.0}, noise);
+    ekf.predict(0, OdometryIncrement{0.0, -0.1, 0.0}, noise);
+    ekf.update(0, {z});
+    return std::make_pair(Eigen::VectorXd(ekf.mean()), Eigen::MatrixXd(ekf.covariance()));
+  };
+  const auto [x1, p1] = run(1);
+  const auto [x5, p5] = run(5);
+  EXPECT_LT((x5 - x1).norm(), 1e-6);
+  EXPECT_LT((p5 - p1).norm(), 1e-3 * p1.norm());
+}
+
 TEST(EkfSlam, CovarianceStaysSymmetricPositiveSemidefinite) {
   const LoopSim sim;
   // two robots on the same circle, half a turn apart, with nearest-neighbour association

@@ -24,6 +24,8 @@ struct EkfConfig {
   bool first_estimate_jacobians = true;  // Jacobians at each landmark's first estimate (FEJ-EKF); typically true
   bool observability_constrained = false; // measurement Jacobians at the estimate, constrained to FEJ's nullspace (OC-EKF); typically false
   int update_iterations = 1;             // count, Gauss-Newton iterations of each update (iterated EKF; 1 = plain); typically 1
+  int update_steps = 1;                  // count, recursive update (Zanetti 2012): each update in this many relinearised fractions; typically 1
+  double recursive_heading_sd = 0.0;     // rad, the recursive update only above this prior heading deviation (0 = always); typically 0.05
   double new_landmark_max_depth = 3.0;   // m, observations measured deeper start no landmark (0 = no limit); typically 3
 
   template <class V> void visit(V& v) {
@@ -46,6 +48,11 @@ struct EkfConfig {
             "of the first estimates (OC-EKF; needs first_estimate_jacobians)");
     v.field("update_iterations", update_iterations, "count",
             "Gauss-Newton iterations of each update, h and the projection relinearised at the posterior (1 = the plain EKF)");
+    v.field("update_steps", update_steps, "count",
+            "recursive update filter (Zanetti 2012): each update applied in this many fractions, h and its Jacobians "
+            "re-evaluated before each (1 = the plain EKF)");
+    v.field("recursive_heading_sd", recursive_heading_sd, "rad",
+            "update_steps apply only when the updating robot's prior heading standard deviation exceeds this (0 = always)");
     v.field("new_landmark_max_depth", new_landmark_max_depth, "m",
             "observations measured deeper than this start no landmark (0 = no limit)");
   }
