@@ -50,8 +50,9 @@ struct JointEkfOptions {
   // is not linearised at a mean far from the truth; 1 = the plain EKF
   int update_iterations = 1;
   // the recursive update filter (Zanetti 2012): each batch update applied in this many fractions
-  // (gain factor 1 / (N - i + 1) at fraction i), h and the Jacobians re-evaluated before each, the
-  // covariance in Joseph form; linear models get the plain update, a wide prior moves in steps
+  // (gain factor 1 / (N - i + 1) at fraction i), h and the projection's Jacobian re-evaluated before
+  // each (the robot-frame Jacobians stay FEJ's when those are on); a linear model gets the plain
+  // update, a wide prior moves in relinearised steps
   int update_steps = 1;
   // ... only when the updating robot's prior heading standard deviation exceeds this (rad; 0 =
   // always): small updates are near-linear, the wide priors of loop closures are not

@@ -49,8 +49,8 @@ struct EkfConfig {
     v.field("update_iterations", update_iterations, "count",
             "Gauss-Newton iterations of each update, h and the projection relinearised at the posterior (1 = the plain EKF)");
     v.field("update_steps", update_steps, "count",
-            "recursive update filter (Zanetti 2012): each update applied in this many fractions, h and its Jacobians "
-            "re-evaluated before each (1 = the plain EKF)");
+            "recursive update filter (Zanetti 2012): each update applied in this many fractions, h and the "
+            "projection's Jacobian re-evaluated before each (1 = the plain EKF)");
     v.field("recursive_heading_sd", recursive_heading_sd, "rad",
             "update_steps apply only when the updating robot's prior heading standard deviation exceeds this (0 = always)");
     v.field("new_landmark_max_depth", new_landmark_max_depth, "m",
