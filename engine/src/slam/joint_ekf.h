@@ -184,8 +184,11 @@ template <class Model> class JointEkf {
   // `bound` (a cheap trace bound skips most far landmarks)
   void individual_distances(int robot, const std::vector<Observation>& obs, double bound, Eigen::MatrixXd& d2) const;
   double joint_distance(int robot, const std::vector<Observation>& obs, const std::vector<int>& hypothesis) const;
+  // nu and S of the pairs at the current estimate; with b also B = P H^T, and then with preds_out
+  // the pairs' predictions (their Jacobians)
   void joint_innovation(int robot, const std::vector<Observation>& obs, const std::vector<Pairing>& pairs,
-                        Eigen::VectorXd& nu, Eigen::MatrixXd& s, Eigen::MatrixXd* b) const;
+                        Eigen::VectorXd& nu, Eigen::MatrixXd& s, Eigen::MatrixXd* b,
+                        std::vector<typename Model::Prediction>* preds_out = nullptr) const;
   // B = P H^T (from the robot and the landmark columns only) and S = H B + R of the pairs' predictions
   void innovation_covariance(int robot, const std::vector<Observation>& obs, const std::vector<Pairing>& pairs,
                              const std::vector<typename Model::Prediction>& preds, Eigen::MatrixXd& s,
@@ -330,7 +333,8 @@ void JointEkf<Model>::individual_distances(int robot, const std::vector<Observat
 
 template <class Model>
 void JointEkf<Model>::joint_innovation(int robot, const std::vector<Observation>& obs, const std::vector<Pairing>& pairs,
-                                       Eigen::VectorXd& nu, Eigen::MatrixXd& s, Eigen::MatrixXd* b) const {
+                                       Eigen::VectorXd& nu, Eigen::MatrixXd& s, Eigen::MatrixXd* b,
+                                       std::vector<typename Model::Prediction>* preds_out) const {
   const int q = static_cast<int>(pairs.size()), r = 3 * robot;
   const Eigen::Vector3d xr = pose_vector(robot);
   nu.resize(kK * q);
@@ -342,6 +346,7 @@ void JointEkf<Model>::joint_innovation(int robot, const std::vector<Observation>
   }
   if (b) {
     innovation_covariance(robot, obs, pairs, preds, s, *b);
+    if (preds_out) *preds_out = std::move(preds);
     return;
   }
   // only the blocks of P between this robot and the paired landmarks (for JCBB)
@@ -598,23 +603,12 @@ EkfUpdateStats JointEkf<Model>::recursive_update(int robot, const std::vector<Ob
   // the same z); then P <- P - (2 gamma - gamma^2) G W^-1 G^T and C <- C - K (H C + R)
   EkfUpdateStats stats;
   const int steps = options_.update_steps, q = static_cast<int>(pairs.size()), m = kK * q, r = 3 * robot;
-  Eigen::VectorXd nu(m);
+  Eigen::VectorXd nu;
   Eigen::MatrixXd s, hc(m, m), corr = Eigen::MatrixXd::Zero(n_, m);
-  std::vector<typename Model::Prediction> preds(q);
+  std::vector<typename Model::Prediction> preds;
   auto p = P_.topLeftCorner(n_, n_);
   for (int i = 1; i <= steps; ++i) {
-    const Eigen::Vector3d xi = pose_vector(robot);
-    for (int a = 0; a < q; ++a) {
-      preds[a] = predict_landmark(robot, xi, pairs[a].landmark);
-      nu.template segment<kK>(kK * a) = model_.innovation(model_.measurement(obs[pairs[a].observation]), preds[a].h);
-    }
-    innovation_covariance(robot, obs, pairs, preds, s, b_);
-    if (i == 1) {
-      const Eigen::LLT<Eigen::MatrixXd> prior(s);
-      stats.matched = q;
-      stats.nis = nu.dot(prior.solve(nu));  // of the prior's linearisation, as the gates see it
-      stats.nis_dof = m;
-    }
+    joint_innovation(robot, obs, pairs, nu, s, &b_, &preds);
     for (int a = 0; a < q; ++a) {
       const int l = landmark_row(pairs[a].landmark);
       hc.middleRows(kK * a, kK).noalias() = preds[a].h_r * corr.middleRows(r, 3) + preds[a].h_m * corr.middleRows(l, kD);
@@ -622,6 +616,11 @@ EkfUpdateStats JointEkf<Model>::recursive_update(int robot, const std::vector<Ob
     b_ += corr;                                       // G
     const Eigen::MatrixXd w = s + hc + hc.transpose();  // W
     const Eigen::LLT<Eigen::MatrixXd> llt(w);
+    if (i == 1) {  // C = 0, so W = S: the prior's linearisation, as the gates see it
+      stats.matched = q;
+      stats.nis = nu.dot(llt.solve(nu));
+      stats.nis_dof = m;
+    }
     if (llt.info() != Eigen::Success) break;  // the health check reports the covariance
     const double gamma = 1.0 / (steps - i + 1);
     k_ = gamma * llt.solve(b_.transpose()).transpose();
