@@ -222,7 +222,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadConfig{"planner:\n  name: teleport\n",
                   "c.yaml:2:9: key 'planner.name' = 'teleport': must be one of: coordinated, cost-utility, ..."},
         BadConfig{"slam:\n  backend: ekf\n  ekf:\n    association: psychic\n",
-                  "c.yaml:4:18: key 'slam.ekf.association' = 'psychic': must be one of: appearance, known, nn, jcbb"}));
+                  "c.yaml:4:18: key 'slam.ekf.association' = 'psychic': must be one of: appearance, known, nn, jcbb"},
+        BadConfig{"slam:\n  ekf:\n    landmark_init: exact\n",
+                  "c.yaml:3:20: key 'slam.ekf.landmark_init' = 'exact': must be one of: unscented, linear"}));
 
 }  // namespace
 }  // namespace explora

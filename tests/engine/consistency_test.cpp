@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "explora/robot.h"
 #include "explora/slam/ekf.h"
@@ -103,6 +104,27 @@ TEST(Consistency, EkfDefaultsAreNeverOverconfidentOneRobotOnSmall) {
     EXPECT_LT(std::abs(r.normalised_error_mean[a]), 0.3) << "axis " << a;
     EXPECT_LT(r.normalised_error_rms[a], 1.2) << "axis " << a;
   }
+}
+
+// Issue 16 item 1's second case: 3 robots on `blocks` for 600 s, known ids, 50 runs, the
+// exploration of seed 1 and then the drive back over it (about 40 s on 2 cores). With the
+// linearised start of new landmarks (slam.ekf.landmark_init=linear) the same trajectory was in
+// the band on 89.9 % of its robot-steps, 8.1 % above it; the unscented start brings it to 93.7 %
+// (3.8 % above). Seeds 2-5 of `blocks` are still far from the band (docs/slam.md): this checks
+// the trajectory the issue's figure was taken on, not every one.
+TEST(Consistency, EkfDefaultsStayInTheBandThreeRobotsOnBlocks) {
+  // the sanitized build runs the small trajectory's tests 45 times slower: this one would take
+  // half an hour there, so only the Release suite (make check, the first half of make test) runs it
+  if (!std::string(EXPLORA_SANITIZER_FLAGS).empty()) GTEST_SKIP() << "about 30 min under the sanitizers; make check runs it";
+  const Scenario scenario = load_scenario("blocks");
+  const TrialConfig c = known_ekf(3);
+  ConsistencyOptions o;
+  o.runs = 50;
+  o.duration_s = 600.0;
+  const ConsistencyResult r = run_consistency(scenario, c, reference_trajectory(scenario, c, o.duration_s), o);
+  EXPECT_GE(r.fraction_in_band, 0.90) << "above " << r.fraction_above_band << ", mean NEES " << r.nees_mean;
+  EXPECT_LT(r.nees_mean, 1.2 * 3.0);
+  EXPECT_GT(r.single_run_in_bounds, 0.9);
 }
 
 // the same check fails the filter as the original tool had it (point space, no first-estimate

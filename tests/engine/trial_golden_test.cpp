@@ -71,7 +71,7 @@ TEST_P(TrialGolden, RecordsTheSameBitsInEveryBuild) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Small, TrialGolden,
-                         ::testing::Values(Golden{"none", "3839693c7acf2e40"}, Golden{"ekf", "b8c6244418b97c01"}),
+                         ::testing::Values(Golden{"none", "7db0c316da47613f"}, Golden{"ekf", "2c41ddf97fc7e085"}),
                          [](const auto& info) { return std::string(info.param.slam); });
 
 }  // namespace

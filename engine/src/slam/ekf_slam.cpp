@@ -23,6 +23,7 @@ void EkfConfig::validate(Validator& check) const {
   check.require(update_steps == 1 || update_iterations == 1, "update_steps", Validator::str(update_steps),
                 "must be 1 when update_iterations is above 1 (the recursive and the iterated update are alternatives)");
   check.ge("new_landmark_max_depth", new_landmark_max_depth, 0.0);
+  check.one_of("landmark_init", landmark_init, {"unscented", "linear"});
   // the OC-EKF's motion and augmentation Jacobians are the first estimates'
   check.require(!observability_constrained || first_estimate_jacobians, "observability_constrained", "true",
                 "needs first_estimate_jacobians=true");
@@ -47,6 +48,7 @@ JointEkfOptions ekf_options(const EkfConfig& config) {
   o.update_steps = config.update_steps;
   o.recursive_heading_sd = config.recursive_heading_sd;
   if (config.new_landmark_max_depth > 0.0) o.max_new_depth = config.new_landmark_max_depth;
+  o.unscented_landmark_init = config.landmark_init == "unscented";
   return o;
 }
 

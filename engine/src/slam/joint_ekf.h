@@ -10,6 +10,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -62,6 +63,12 @@ struct JointEkfOptions {
   // observations measured deeper than this start no landmark: a single far stereo point is too
   // skewed for a Gaussian (its linearised covariance is smallest where its depth came out too near)
   double max_new_depth = std::numeric_limits<double>::infinity();
+  // a new landmark's mean and the measurement's share of its covariance from the unscented
+  // transform of the inverse model over the measurement noise (2k sigma points, the robot at its
+  // estimate), instead of the linearisation at the noisy measurement: the stereo depth f b / d is
+  // convex in the disparity, so the linearised mean is too near and its covariance smallest where
+  // the disparity came out too large
+  bool unscented_landmark_init = false;
 };
 
 /// Association outcomes and consistency of one update (or a sum of them).
@@ -205,6 +212,12 @@ template <class Model> class JointEkf {
   // batch_update in options_.update_steps relinearised fractions (the recursive update filter)
   EkfUpdateStats recursive_update(int robot, const std::vector<Observation>& obs, const std::vector<Pairing>& pairs);
   void add_landmark(int robot, const Observation& obs);
+  // the unscented transform of the inverse model over the measurement noise: the new landmark's
+  // mean and the noise's share of its covariance; false (and nothing written) where a sigma point
+  // cannot be inverted
+  bool unscented_inverse(const Eigen::Vector3d& pose, const typename Model::Measurement& z,
+                         const typename Model::MeasurementCovariance& noise, LandmarkVector& mean,
+                         LandmarkCovariance& from_noise) const;
   // reads of the symmetric P from its lower triangle: a small block anywhere, and whole columns
   template <int R, int C> Eigen::Matrix<double, R, C> symmetric_block(int row, int col) const;
   Eigen::MatrixXd symmetric_columns(int col, int width) const;
@@ -657,7 +670,16 @@ template <class Model> Eigen::MatrixXd JointEkf<Model>::symmetric_columns(int co
 template <class Model> void JointEkf<Model>::add_landmark(int robot, const Observation& obs) {
   const int r = 3 * robot, l = n_;
   reserve(n_ + kD);
-  auto inv = model_.inverse(pose_vector(robot), model_.measurement(obs));
+  const Eigen::Vector3d pose = pose_vector(robot);
+  const typename Model::Measurement z = model_.measurement(obs);
+  const typename Model::MeasurementCovariance noise = model_.covariance(obs);
+  auto inv = model_.inverse(pose, z);
+  LandmarkCovariance from_noise = inv.j_z * noise * inv.j_z.transpose();
+  if (options_.unscented_landmark_init && unscented_inverse(pose, z, noise, inv.m, from_noise)) {
+    // the heading column at the new mean: both models rotate a robot-frame point about the robot
+    inv.j_r(0, 2) = -(inv.m.y() - pose.y());
+    inv.j_r(1, 2) = inv.m.x() - pose.x();
+  }
   if (options_.first_estimate_jacobians) {
     // the heading column at the propagated pose, as the later first-estimate Jacobians of this
     // landmark will have it, so the unobservable heading stays unobservable through the augmentation
@@ -668,13 +690,38 @@ template <class Model> void JointEkf<Model>::add_landmark(int robot, const Obser
   const Eigen::Matrix<double, kD, Eigen::Dynamic> cross = inv.j_r * symmetric_columns(r, 3).transpose();
   n_ += kD;
   P_.block(l, 0, kD, l) = cross;
-  LandmarkCovariance pmm = cross.template block<kD, 3>(0, r) * inv.j_r.transpose() +
-                           inv.j_z * model_.covariance(obs) * inv.j_z.transpose();
+  LandmarkCovariance pmm = cross.template block<kD, 3>(0, r) * inv.j_r.transpose() + from_noise;
   P_.template block<kD, kD>(l, l) = 0.5 * (pmm + pmm.transpose());
   x_.template segment<kD>(l) = inv.m;
   by_true_id_.emplace(Model::landmark_id(obs), landmarks());
   const Descriptor* d = Model::descriptor(obs);
   landmarks_.push_back({Model::landmark_id(obs), 1, inv.m, d ? *d : Descriptor(), d ? 1 : 0});
+}
+
+template <class Model>
+bool JointEkf<Model>::unscented_inverse(const Eigen::Vector3d& pose, const typename Model::Measurement& z,
+                                         const typename Model::MeasurementCovariance& noise, LandmarkVector& mean,
+                                         LandmarkCovariance& from_noise) const {
+  // 2k points z +- sqrt(k) L e_i, weights 1 / (2k) (kappa = 0, Julier and Uhlmann's choice for a
+  // Gaussian of k = 3 dimensions); the linearised values stay where a point cannot be inverted
+  const Eigen::LLT<typename Model::MeasurementCovariance> llt(noise);
+  if (llt.info() != Eigen::Success) return false;
+  const typename Model::MeasurementCovariance spread = std::sqrt(static_cast<double>(kK)) * llt.matrixL().toDenseMatrix();
+  std::array<LandmarkVector, 2 * kK> points;
+  for (int i = 0; i < kK; ++i)
+    for (int sign = 0; sign < 2; ++sign) {
+      const typename Model::Measurement zi = sign ? (z - spread.col(i)).eval() : (z + spread.col(i)).eval();
+      if (!model_.invertible(zi)) return false;
+      points[2 * i + sign] = model_.inverse(pose, zi).m;
+    }
+  LandmarkVector m = LandmarkVector::Zero();
+  for (const LandmarkVector& p : points) m += p;
+  m /= 2.0 * kK;
+  LandmarkCovariance c = LandmarkCovariance::Zero();
+  for (const LandmarkVector& p : points) c.noalias() += (p - m) * (p - m).transpose();
+  mean = m;
+  from_noise = c / (2.0 * kK);
+  return true;
 }
 
 template <class Model> std::string JointEkf<Model>::health_problem() const {

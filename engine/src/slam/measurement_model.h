@@ -65,6 +65,8 @@ struct StereoModel {
   Prediction predict_linearised(const Eigen::Vector3d& pose, const LandmarkVector& m, const Eigen::Vector3d& pose_lin,
                                 const LandmarkVector& m_lin) const;
   Inverse inverse(const Eigen::Vector3d& pose, const Measurement& z) const;
+  /// Whether z has a point: pixels need a positive disparity.
+  bool invertible(const Measurement& z) const { return space == Space::kPoint || z.z() > 0.0; }
   static Measurement innovation(const Measurement& z, const Measurement& h) { return z - h; }
 
   static int landmark_id(const Observation& o) { return o.landmark_id; }
@@ -118,6 +120,8 @@ struct RangeBearingModel {
   static Prediction predict_linearised(const Eigen::Vector3d& pose, const LandmarkVector& m,
                                        const Eigen::Vector3d& pose_lin, const LandmarkVector& m_lin);
   static Inverse inverse(const Eigen::Vector3d& pose, const Measurement& z);
+  /// Whether z has a point: a positive range.
+  static bool invertible(const Measurement& z) { return z.x() > 0.0; }
   static Measurement innovation(const Measurement& z, const Measurement& h) {
     return {z.x() - h.x(), wrap_angle(z.y() - h.y())};
   }

@@ -337,6 +337,63 @@ TEST(EkfSlam, RecursiveUpdateOfANarrowPriorIsThePlainUpdate) {
   EXPECT_LT((p5 - p1).norm(), 1e-3 * p1.norm());
 }
 
+// A landmark first seen at `depth` ahead (3 m is the default depth limit: 10 px of disparity
+// against 1 px of noise), many times with fresh pixel noise, from a pose known exactly: the NEES
+// of its initial estimate and its depth error over the depth's standard deviation, averaged.
+struct InitialLandmarkError {
+  double nees = 0.0;
+  double depth_bias = 0.0;  // mean of (estimated - true depth) / its standard deviation
+  double depth_error = 0.0;  // m, mean of estimated - true depth
+};
+InitialLandmarkError initial_landmark_error(bool unscented, double depth, int runs) {
+  const CameraConfig camera;
+  const StereoModel model(StereoModel::Space::kPixel, camera);
+  const Eigen::Vector3d landmark(depth, 0.3, 1.2);
+  const Eigen::LLT<Eigen::Matrix3d> pixel_noise(stereo_pixel_covariance(camera));
+  JointEkfOptions options{Association::kKnown, 0.99, 0.9999, 1, 10, true};
+  options.first_estimate_jacobians = true;
+  options.unscented_landmark_init = unscented;
+  Rng rng(20261225);
+  InitialLandmarkError out;
+  for (int run = 0; run < runs; ++run) {
+    StereoObservation o;
+    o.landmark_id = 0;
+    o.pixel = model.predict(Eigen::Vector3d::Zero(), landmark).h +
+              pixel_noise.matrixL() * Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal());
+    o.point = stereo_back_project(o.pixel, camera) + Eigen::Vector3d(camera.offset_x, camera.offset_y, camera.offset_z);
+    JointEkf<StereoModel> ekf(options, model);
+    ekf.initialize({Pose2{0, 0, 0}});
+    ekf.update(0, {o});
+    const Eigen::Vector3d e = ekf.landmark(0) - landmark;
+    const Eigen::Matrix3d p = ekf.landmark_covariance(0);
+    out.nees += e.dot(p.ldlt().solve(e)) / runs;
+    out.depth_bias += e.x() / std::sqrt(p(0, 0)) / runs;
+    out.depth_error += e.x() / runs;
+  }
+  return out;
+}
+
+// The back-projection f b / d is convex in the disparity, and a landmark linearised at its noisy
+// pixels gets its smallest depth variance where the disparity came out too large (the point too
+// near): its normalised depth error is biased toward the robot (-0.08 / -0.11 / -0.18 standard
+// deviations at 2 / 3 / 5 m) and its NEES above 3 (3.05 / 3.08 / 3.18). The unscented transform of
+// the same pixels through the inverse model widens the depth where it is long and moves the mean
+// out (by E[1/d] > 1/d: in metres it lies farther from the truth on average, 6 cm at 3 m against
+// the linearised 3 cm, as the posterior mean of a skewed depth does): NEES 3.01 / 3.01 / 2.99,
+// normalised bias -0.01 to -0.03. 20,000 runs: the NEES's standard error is 0.017, the bias's 0.007.
+TEST(EkfSlam, UnscentedStartOfAFarLandmarkIsHonestWhereTheLinearisedOneIsNot) {
+  constexpr int kRuns = 20000;
+  for (const double depth : {2.0, 3.0, 5.0}) {
+    const InitialLandmarkError linear = initial_landmark_error(false, depth, kRuns);
+    const InitialLandmarkError unscented = initial_landmark_error(true, depth, kRuns);
+    EXPECT_LT(linear.depth_bias, -0.06) << depth << " m";
+    EXPECT_LT(std::abs(unscented.depth_bias), 0.04) << depth << " m";
+    EXPECT_NEAR(unscented.nees, 3.0, 0.05) << depth << " m";
+    EXPECT_GT(unscented.depth_error, linear.depth_error) << depth << " m";
+    if (depth >= 3.0) EXPECT_GT(linear.nees, 3.06) << depth << " m";
+  }
+}
+
 TEST(EkfSlam, CovarianceStaysSymmetricPositiveSemidefinite) {
   const LoopSim sim;
   // two robots on the same circle, half a turn apart, with nearest-neighbour association

@@ -27,6 +27,7 @@ struct EkfConfig {
   int update_steps = 1;                  // count, recursive update (Zanetti 2012): each update in this many relinearised fractions; typically 1
   double recursive_heading_sd = 0.0;     // rad, the recursive update only above this prior heading deviation (0 = always); typically 0.05
   double new_landmark_max_depth = 3.0;   // m, observations measured deeper start no landmark (0 = no limit); typically 3
+  std::string landmark_init = "unscented";  // unscented (sigma points over the measurement noise) | linear (at the noisy measurement); typically unscented
 
   template <class V> void visit(V& v) {
     v.field("association", association, "", "data association: appearance, known, nn or jcbb");
@@ -55,6 +56,9 @@ struct EkfConfig {
             "update_steps apply only when the updating robot's prior heading standard deviation exceeds this (0 = always)");
     v.field("new_landmark_max_depth", new_landmark_max_depth, "m",
             "observations measured deeper than this start no landmark (0 = no limit)");
+    v.field("landmark_init", landmark_init, "",
+            "a new landmark's mean and covariance: unscented (sigma points of the measurement noise through the "
+            "inverse model) or linear (linearised at the noisy measurement, the original tool's)");
   }
   void validate(Validator& check) const;
 };
