@@ -66,8 +66,8 @@ struct JointEkfOptions {
   // a new landmark's mean and the measurement's share of its covariance from the unscented
   // transform of the inverse model over the measurement noise (2k sigma points, the robot at its
   // estimate), instead of the linearisation at the noisy measurement: the stereo depth f b / d is
-  // convex in the disparity, so the linearised mean is too near and its covariance smallest where
-  // the disparity came out too large
+  // convex in the disparity, and its linearised variance is smallest where the disparity came out
+  // too large, so a new landmark's depth error over its deviation is biased toward the robot
   bool unscented_landmark_init = false;
 };
 
@@ -702,8 +702,8 @@ template <class Model>
 bool JointEkf<Model>::unscented_inverse(const Eigen::Vector3d& pose, const typename Model::Measurement& z,
                                          const typename Model::MeasurementCovariance& noise, LandmarkVector& mean,
                                          LandmarkCovariance& from_noise) const {
-  // 2k points z +- sqrt(k) L e_i, weights 1 / (2k) (kappa = 0, Julier and Uhlmann's choice for a
-  // Gaussian of k = 3 dimensions); the linearised values stay where a point cannot be inverted
+  // 2k points z +- sqrt(k) L e_i, weights 1 / (2k) (kappa = 0: Julier and Uhlmann's 3 - k for the
+  // stereo k = 3); the linearised values stay where a point cannot be inverted
   const Eigen::LLT<typename Model::MeasurementCovariance> llt(noise);
   if (llt.info() != Eigen::Success) return false;
   const typename Model::MeasurementCovariance spread = std::sqrt(static_cast<double>(kK)) * llt.matrixL().toDenseMatrix();

@@ -394,6 +394,34 @@ TEST(EkfSlam, UnscentedStartOfAFarLandmarkIsHonestWhereTheLinearisedOneIsNot) {
   }
 }
 
+// A disparity of 1 px against 1 px of noise: the sigma point sqrt(3) sd below it has no depth, so
+// the start is the linearised one, exactly (with the default 3 m limit no observation gets here).
+TEST(EkfSlam, UnscentedStartFallsBackToTheLinearisedOneWhereASigmaPointHasNoDepth) {
+  const CameraConfig camera;
+  const StereoModel model(StereoModel::Space::kPixel, camera);
+  StereoObservation o;
+  o.landmark_id = 0;
+  o.pixel = Eigen::Vector3d(150.0, 110.0, 1.0);
+  o.point = stereo_back_project(o.pixel, camera) + Eigen::Vector3d(camera.offset_x, camera.offset_y, camera.offset_z);
+  const auto start = [&](bool unscented) {
+    JointEkfOptions options{Association::kKnown, 0.99, 0.9999, 1, 10, true};
+    options.unscented_landmark_init = unscented;
+    JointEkf<StereoModel> ekf(options, model);
+    ekf.initialize({Pose2{1.0, 2.0, 0.3}});
+    ekf.update(0, {o});
+    return std::make_pair(Eigen::VectorXd(ekf.mean()), Eigen::MatrixXd(ekf.covariance()));
+  };
+  const auto [x_linear, p_linear] = start(false);
+  const auto [x_unscented, p_unscented] = start(true);
+  ASSERT_EQ(x_linear.size(), 6);
+  EXPECT_EQ(x_unscented, x_linear);
+  EXPECT_EQ(p_unscented, p_linear);
+  // at 10 px the same call does move the mean: the branch above is the fallback, not a no-op
+  o.pixel.z() = 10.0;
+  o.point = stereo_back_project(o.pixel, camera) + Eigen::Vector3d(camera.offset_x, camera.offset_y, camera.offset_z);
+  EXPECT_GT((start(true).first - start(false).first).norm(), 1e-3);
+}
+
 TEST(EkfSlam, CovarianceStaysSymmetricPositiveSemidefinite) {
   const LoopSim sim;
   // two robots on the same circle, half a turn apart, with nearest-neighbour association
