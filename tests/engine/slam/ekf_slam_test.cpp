@@ -64,6 +64,16 @@ TEST(EkfSlam, PredictionPropagatesWithTheMotionJacobians) {
   EXPECT_LT((ekf.pose_covariance(0) - (fv * p2 * fv.transpose() + gv * m * gv.transpose())).norm(), 1e-9);
 }
 
+// a stereo observation of landmark `id` at these pixels, with the robot-frame point the camera
+// back-projects from them (what simulate_stereo records)
+StereoObservation stereo_observation(int id, const Eigen::Vector3d& pixel, const CameraConfig& camera) {
+  StereoObservation o;
+  o.landmark_id = id;
+  o.pixel = pixel;
+  o.point = stereo_back_project(pixel, camera) + Eigen::Vector3d(camera.offset_x, camera.offset_y, camera.offset_z);
+  return o;
+}
+
 // odometry noise with the four alphas of reference 1.3 (std-linear)
 OdometryConfig odometry_noise(double alpha1, double alpha2, double alpha3, double alpha4) {
   OdometryConfig noise;
@@ -197,11 +207,7 @@ TEST(EkfSlam, IteratedUpdateReachesTheMapEstimateOfAWidePrior) {
   const StereoModel model(StereoModel::Space::kPixel, camera);
   const Eigen::Vector3d landmark(3.0, 0.4, 1.0);
   const auto observation = [&](const Eigen::Vector3d& from, const Eigen::Vector3d& offset_px) {
-    StereoObservation o;
-    o.landmark_id = 7;
-    o.pixel = model.predict(from, landmark).h + offset_px;
-    o.point = stereo_back_project(o.pixel, camera) + Eigen::Vector3d(camera.offset_x, camera.offset_y, camera.offset_z);
-    return o;
+    return stereo_observation(7, model.predict(from, landmark).h + offset_px, camera);
   };
   const auto map_gradient_norm = [&](int iterations) {
     JointEkfOptions options{Association::kKnown, 0.99, 0.9999, 1, 10, true};
@@ -250,14 +256,10 @@ LoopClosureNees loop_closure_nees(const JointEkfOptions& options, int runs) {
   Rng rng(20261224);
   const auto observe = [&](const Pose2& truth) {
     std::vector<StereoObservation> out;
-    for (int i = 0; i < 3; ++i) {
-      StereoObservation o;
-      o.landmark_id = i;
-      o.pixel = model.predict(vec(truth), landmarks[i]).h +
-                pixel_noise.matrixL() * Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal());
-      o.point = stereo_back_project(o.pixel, camera) + Eigen::Vector3d(camera.offset_x, camera.offset_y, camera.offset_z);
-      out.push_back(o);
-    }
+    for (int i = 0; i < 3; ++i)
+      out.push_back(stereo_observation(i, model.predict(vec(truth), landmarks[i]).h +
+                                              pixel_noise.matrixL() * Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal()),
+                                       camera));
     return out;
   };
   const auto nees = [](const JointEkf<StereoModel>& ekf, const Pose2& truth) {
@@ -316,10 +318,8 @@ TEST(EkfSlam, RecursiveUpdateOfANarrowPriorIsThePlainUpdate) {
   const StereoModel model(StereoModel::Space::kPixel, camera);
   const OdometryConfig noise = odometry_noise(0.0, 0.001, 0.001, 0.0);
   const Eigen::Vector3d landmark(2.0, 0.3, 0.5);
-  StereoObservation z;
-  z.landmark_id = 3;
-  z.pixel = model.predict(Eigen::Vector3d(0, 0, 0), landmark).h + Eigen::Vector3d(0.4, -0.3, 0.2);
-  z.point = stereo_back_project(z.pixel, camera) + Eigen::Vector3d(camera.offset_x, camera.offset_y, camera.offset_z);
+  const StereoObservation z =
+      stereo_observation(3, model.predict(Eigen::Vector3d(0, 0, 0), landmark).h + Eigen::Vector3d(0.4, -0.3, 0.2), camera);
   const auto run = [&](int steps) {
     JointEkfOptions options{Association::kKnown, 0.99, 0.9999, 1, 10, true};
     options.update_steps = steps;
@@ -356,11 +356,10 @@ InitialLandmarkError initial_landmark_error(bool unscented, double depth, int ru
   Rng rng(20261225);
   InitialLandmarkError out;
   for (int run = 0; run < runs; ++run) {
-    StereoObservation o;
-    o.landmark_id = 0;
-    o.pixel = model.predict(Eigen::Vector3d::Zero(), landmark).h +
-              pixel_noise.matrixL() * Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal());
-    o.point = stereo_back_project(o.pixel, camera) + Eigen::Vector3d(camera.offset_x, camera.offset_y, camera.offset_z);
+    const StereoObservation o = stereo_observation(
+        0, model.predict(Eigen::Vector3d::Zero(), landmark).h +
+               pixel_noise.matrixL() * Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal()),
+        camera);
     JointEkf<StereoModel> ekf(options, model);
     ekf.initialize({Pose2{0, 0, 0}});
     ekf.update(0, {o});
@@ -399,10 +398,7 @@ TEST(EkfSlam, UnscentedStartOfAFarLandmarkIsHonestWhereTheLinearisedOneIsNot) {
 TEST(EkfSlam, UnscentedStartFallsBackToTheLinearisedOneWhereASigmaPointHasNoDepth) {
   const CameraConfig camera;
   const StereoModel model(StereoModel::Space::kPixel, camera);
-  StereoObservation o;
-  o.landmark_id = 0;
-  o.pixel = Eigen::Vector3d(150.0, 110.0, 1.0);
-  o.point = stereo_back_project(o.pixel, camera) + Eigen::Vector3d(camera.offset_x, camera.offset_y, camera.offset_z);
+  StereoObservation o = stereo_observation(0, Eigen::Vector3d(150.0, 110.0, 1.0), camera);
   const auto start = [&](bool unscented) {
     JointEkfOptions options{Association::kKnown, 0.99, 0.9999, 1, 10, true};
     options.unscented_landmark_init = unscented;
@@ -417,8 +413,7 @@ TEST(EkfSlam, UnscentedStartFallsBackToTheLinearisedOneWhereASigmaPointHasNoDept
   EXPECT_EQ(x_unscented, x_linear);
   EXPECT_EQ(p_unscented, p_linear);
   // at 10 px the same call does move the mean: the branch above is the fallback, not a no-op
-  o.pixel.z() = 10.0;
-  o.point = stereo_back_project(o.pixel, camera) + Eigen::Vector3d(camera.offset_x, camera.offset_y, camera.offset_z);
+  o = stereo_observation(0, Eigen::Vector3d(150.0, 110.0, 10.0), camera);
   EXPECT_GT((start(true).first - start(false).first).norm(), 1e-3);
 }
 
