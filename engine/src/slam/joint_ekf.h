@@ -675,16 +675,16 @@ template <class Model> void JointEkf<Model>::add_landmark(int robot, const Obser
   const typename Model::MeasurementCovariance noise = model_.covariance(obs);
   auto inv = model_.inverse(pose, z);
   LandmarkCovariance from_noise = inv.j_z * noise * inv.j_z.transpose();
-  if (options_.unscented_landmark_init && unscented_inverse(pose, z, noise, inv.m, from_noise)) {
-    // the heading column at the new mean: both models rotate a robot-frame point about the robot
-    inv.j_r(0, 2) = -(inv.m.y() - pose.y());
-    inv.j_r(1, 2) = inv.m.x() - pose.x();
-  }
-  if (options_.first_estimate_jacobians) {
-    // the heading column at the propagated pose, as the later first-estimate Jacobians of this
-    // landmark will have it, so the unobservable heading stays unobservable through the augmentation
-    inv.j_r(0, 2) = -(inv.m.y() - propagated_[robot].y());
-    inv.j_r(1, 2) = inv.m.x() - propagated_[robot].x();
+  const bool moved = options_.unscented_landmark_init && unscented_inverse(pose, z, noise, inv.m, from_noise);
+  // both models rotate a robot-frame point about the robot, so the heading column is the landmark
+  // about the robot turned a quarter: at the propagated pose with FEJ, as the later first-estimate
+  // Jacobians of this landmark will have it (the unobservable heading stays unobservable through
+  // the augmentation); else at the estimate, which the inverse model already used unless the
+  // unscented mean moved the landmark
+  if (options_.first_estimate_jacobians || moved) {
+    const Eigen::Vector3d& about = options_.first_estimate_jacobians ? propagated_[robot] : pose;
+    inv.j_r(0, 2) = -(inv.m.y() - about.y());
+    inv.j_r(1, 2) = inv.m.x() - about.x();
   }
   // P_m,x = J_r P_r,x and P_mm = J_r P_rr J_r^T + J_z R J_z^T (reference 4.1)
   const Eigen::Matrix<double, kD, Eigen::Dynamic> cross = inv.j_r * symmetric_columns(r, 3).transpose();
