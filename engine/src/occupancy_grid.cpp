@@ -49,6 +49,7 @@ void GridConfig::validate(Validator& check) const {
   check.gt("control_obstacle_time", control_obstacle_time, 0.0);
   check.gt("submap_travel", submap_travel, 0.0);
   check.gt("submap_turn", submap_turn, 0.0);
+  check.ge("release_min_share", release_min_share, 0.0);
 }
 
 GridConfig GridConfig::control_grid_config() const {
@@ -143,11 +144,29 @@ inline void OccupancyGrid::store_cell(int index, CellState next, std::uint8_t pc
   change_state(index, next);
 }
 
-inline void OccupancyGrid::update_cell(int index, bool hit) {
+inline void OccupancyGrid::store_evidence(int index) {
   const auto c = static_cast<std::size_t>(index);
-  if (!contact_.empty() && contact_[c]) return;  // touched: occupied for good
   CellState next;
   std::uint8_t pct;
+  if (!occ_count_.empty()) {
+    const int occ = occ_count_[c], total = total_count_[c];
+    if (total == 0) {
+      next = CellState::kUnknown;
+      pct = 50;
+    } else {
+      // value = 100 occ / total; exactly 50 counts as occupied (the original's value == 50 is unknown)
+      next = 2 * occ < total ? CellState::kFree : CellState::kOccupied;
+      pct = static_cast<std::uint8_t>((200 * occ + total) / (2 * total));
+    }
+  } else {
+    next = log_odds_[c] > config_.occupied_threshold ? CellState::kOccupied : CellState::kFree;
+    pct = log_odds_percent(log_odds_[c]);
+  }
+  store_cell(index, next, pct);
+}
+
+inline void OccupancyGrid::update_cell(int index, bool hit) {
+  const auto c = static_cast<std::size_t>(index);
   if (!occ_count_.empty()) {
     const int horizon = config_.counting_horizon;
     int occ = occ_count_[c], total = total_count_[c];
@@ -161,22 +180,18 @@ inline void OccupancyGrid::update_cell(int index, bool hit) {
     }
     occ_count_[c] = static_cast<std::uint8_t>(occ);
     total_count_[c] = static_cast<std::uint8_t>(total);
-    // value = 100 occ / total; exactly 50 counts as occupied (the original's value == 50 is unknown)
-    next = 2 * occ < total ? CellState::kFree : CellState::kOccupied;
-    pct = static_cast<std::uint8_t>((200 * occ + total) / (2 * total));
   } else {
     const double l = std::clamp(static_cast<double>(log_odds_[c]) + (hit ? config_.log_odds_hit : config_.log_odds_miss),
                                 config_.log_odds_min, config_.log_odds_max);
     log_odds_[c] = static_cast<float>(l);
-    next = log_odds_[c] > config_.occupied_threshold ? CellState::kOccupied : CellState::kFree;
-    pct = log_odds_percent(log_odds_[c]);
   }
-  store_cell(index, next, pct);
+  if (!contact_.empty() && (contact_[c] & kContactMarked)) return;  // touched: occupied while marked
+  store_evidence(index);
 }
 
 void OccupancyGrid::set_log_odds(int index, float l, bool known) {
   const auto c = static_cast<std::size_t>(index);
-  if (!contact_.empty() && contact_[c]) return;  // touched: occupied for good
+  if (!contact_.empty() && (contact_[c] & kContactMarked)) return;  // touched: occupied while marked
   CellState next = CellState::kUnknown;
   std::uint8_t pct = 50;
   if (known) {
@@ -341,10 +356,40 @@ bool OccupancyGrid::mark_contact(int index) {
   assert(index >= 0 && index < geometry_.size() && "mark_contact outside the grid");
   if (contact_.empty()) contact_.assign(static_cast<std::size_t>(geometry_.size()), 0);
   const auto c = static_cast<std::size_t>(index);
-  if (contact_[c]) return false;
+  if (contact_[c] & kContactMarked) return false;
   set_state(index, CellState::kOccupied);
-  contact_[c] = 1;
+  contact_[c] |= kContactMarked;
   return true;
+}
+
+std::vector<int> OccupancyGrid::contacts_read_free() const {
+  std::vector<int> cells;
+  if (contact_.empty()) return cells;
+  const bool counting = !occ_count_.empty();
+  for (std::size_t c = 0; c < contact_.size(); ++c) {
+    if (contact_[c] != kContactMarked) continue;  // not marked, or released once already
+    const bool free = counting ? total_count_[c] > 0 && 2 * occ_count_[c] < total_count_[c]
+                               : log_odds_[c] <= config_.occupied_threshold;
+    if (free) cells.push_back(static_cast<int>(c));
+  }
+  return cells;
+}
+
+void OccupancyGrid::release_contacts(const std::vector<int>& cells) {
+  pending_ = CellRect{};
+  for (const int index : cells) {
+    assert(is_contact(index) && "release_contacts of a cell not marked");
+    contact_[static_cast<std::size_t>(index)] = kContactReleased;
+    store_evidence(index);
+  }
+  record_change(pending_);
+}
+
+void OccupancyGrid::restore_contacts(const std::vector<int>& cells) {
+  for (const int index : cells) {
+    contact_[static_cast<std::size_t>(index)] = 0;
+    mark_contact(index);
+  }
 }
 
 std::vector<int> OccupancyGrid::take_changed() {

@@ -19,6 +19,8 @@
 #include "explora/stereo_camera.h"
 #include "explora/version.h"
 #include "anchored_submaps.h"
+#include "contact_release.h"
+#include "planners/planning_radii.h"
 #include "planning_grid.h"
 #include "association_metrics.h"
 #include "async_recorder.h"
@@ -83,6 +85,10 @@ struct Trial::State {
   double carrot_clearance = 0.0;  // m, the path follower's (robot.passage_radius())
   std::vector<std::optional<Eigen::Vector2d>> contact;  // per robot: this step's bumper contact, robot frame
   std::vector<Bumper> bumpers;
+  // grid.release_contacts: the contacts last handed back to the laser, and the step it was done
+  std::vector<int> released_contacts;
+  int contacts_released_at = -1;
+  bool plan_again_without_disputed_contacts(std::vector<Event>& events);
   // the robots' scans of a step: simulated and traced on the pool, applied to the grid in robot
   // order (so the grid is the same whatever the thread count)
   ForkJoinPool pool;  // ResourceLimits::thread_count() threads
@@ -214,6 +220,41 @@ const OccupancyGrid& Trial::grid() const { return state_->grid; }
 const TeamEstimate& Trial::estimate() const { return state_->slam->estimate(); }
 const std::vector<Pose2>& Trial::true_poses() const { return state_->true_poses; }
 int Trial::steps_done() const { return state_->step; }
+
+// Where the team would end `done`: bumper contacts that the laser beneath them reads free may be
+// what hides the frontiers left (a contact drawn at a drifted pose narrows a door the laser sees
+// open, and seals a room). Those that cut the robots off from free space the laser has seen, with
+// a frontier in it and large against what they reach (contact_release.h), go back to the laser
+// and the planner plans again. If it
+// ends at once, nothing lay behind them: they are marked again, so that the final grid is the one
+// the team ended with. The anchored grid (grid.anchoring) keeps no laser evidence beneath a mark.
+bool Trial::State::plan_again_without_disputed_contacts(std::vector<Event>& events) {
+  State& s = *this;
+  const GridConfig& g = s.config.grid;
+  if (!g.bumper_contacts || !g.release_contacts || s.submaps) return false;
+  if (s.contacts_released_at == s.step - 1) {
+    s.grid.restore_contacts(s.released_contacts);
+    events.push_back(make_event(s.step, -1, "CONTACTS_RESTORED", {{"cells", s.released_contacts.size()}}));
+    s.released_contacts.clear();
+    s.contacts_released_at = -1;
+    return false;
+  }
+  std::vector<int> disputed = s.grid.contacts_read_free();
+  if (disputed.empty()) return false;
+  disputed = contacts_hiding_frontiers(s.grid, disputed, s.slam->estimate().poses, planning_clearance(s.config),
+                                       s.config.planner.path_cost, g.release_min_share);
+  if (disputed.empty() || !s.planner->resume(s.step)) return false;
+  s.grid.release_contacts(disputed);
+  nlohmann::json at = nlohmann::json::array();
+  for (const int cell : disputed) {
+    const Eigen::Vector2d centre = s.grid.geometry().cell_center(cell);
+    at.push_back({centre.x(), centre.y()});
+  }
+  events.push_back(make_event(s.step, -1, "CONTACTS_RELEASED", {{"cells", std::move(at)}}));
+  s.released_contacts = std::move(disputed);
+  s.contacts_released_at = s.step;
+  return true;
+}
 
 bool Trial::step(TrialRecorder* recorder) {
   State& s = *state_;
@@ -427,6 +468,7 @@ bool Trial::step(TrialRecorder* recorder) {
     reason = s.planner->stuck_reason();
     termination = reason.empty() ? "done" : "stuck";
     if (reason.empty()) reason = "no reachable frontier left";
+    if (termination == "done" && s.plan_again_without_disputed_contacts(rec.events)) termination.clear();
   } else if (all_stuck) {
     termination = "stuck";
     reason = "no robot moved " + Validator::str(c.simulation.stuck_distance) + " m in " +

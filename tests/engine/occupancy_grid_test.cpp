@@ -105,6 +105,47 @@ TEST(OccupancyGrid, ABumperContactStaysOccupiedThroughBeamsThatCrossIt) {
   }
 }
 
+// grid.release_contacts: the laser's evidence goes on beneath a contact, so that a team about to
+// end can hand the marks it disputes back to it (a contact drawn at a drifted pose in a doorway)
+TEST(OccupancyGrid, AContactKeepsTheLaserEvidenceBeneathItForARelease) {
+  for (const char* model : {"log-odds", "counting"}) {
+    GridConfig config;
+    config.model = model;
+    OccupancyGrid grid(small_geometry(), config);
+    const GridGeometry& g = grid.geometry();
+    const int speck = g.index(10, 5), wall = g.index(15, 5);
+    ASSERT_TRUE(grid.mark_contact(speck));
+    ASSERT_TRUE(grid.mark_contact(wall));
+    const LaserScan through = scan_at(0.55, 0.55, 0.0, {1.0f}, {true});  // crosses the speck, hits the wall
+    // from the strongest occupied evidence: a few misses do not dispute it (log-odds 4 - 5 x 0.4;
+    // counting 28 of 33 hits)
+    for (int k = 0; k < 5; ++k) grid.integrate(through, forward_laser(1));
+    EXPECT_TRUE(grid.contacts_read_free().empty()) << model;
+    for (int k = 0; k < 25; ++k) grid.integrate(through, forward_laser(1));
+    EXPECT_EQ(grid.state(speck), CellState::kOccupied) << model << ": marked, whatever the laser says";
+    EXPECT_EQ(grid.contacts_read_free(), std::vector<int>{speck}) << model << ": the wall is hit, not disputed";
+    const std::uint64_t before = grid.stamp();
+    grid.release_contacts({speck});
+    EXPECT_NE(grid.stamp(), before);
+    EXPECT_FALSE(grid.is_contact(speck));
+    EXPECT_EQ(grid.state(speck), CellState::kFree) << model;
+    EXPECT_LT(grid.percent(speck), 50) << model;
+    EXPECT_TRUE(grid.is_contact(wall));
+    // restored: marked again, as before the release
+    grid.restore_contacts({speck});
+    EXPECT_TRUE(grid.is_contact(speck));
+    EXPECT_EQ(grid.state(speck), CellState::kOccupied) << model;
+    for (int k = 0; k < 30; ++k) grid.integrate(through, forward_laser(1));
+    EXPECT_EQ(grid.contacts_read_free(), std::vector<int>{speck}) << model << ": a restored mark may be asked again";
+    // released, then touched again: marked for good
+    grid.release_contacts({speck});
+    EXPECT_TRUE(grid.mark_contact(speck));
+    for (int k = 0; k < 30; ++k) grid.integrate(through, forward_laser(1));
+    EXPECT_TRUE(grid.contacts_read_free().empty()) << model << ": released once";
+    EXPECT_EQ(grid.state(speck), CellState::kOccupied) << model;
+  }
+}
+
 TEST(OccupancyGrid, StartsUnknownAt50) {
   const OccupancyGrid grid(small_geometry(), GridConfig{});
   for (int c = 0; c < grid.geometry().size(); ++c) {

@@ -8,6 +8,7 @@
 
 #include "explora/config.h"
 #include "explora/scenario.h"
+#include "explora/slam/ekf.h"
 #include "explora/trial.h"
 #include "support/shared_data.h"
 
@@ -66,4 +67,32 @@ TEST(RealMaps, WholeWillowFloorStartsWhereTheTeamCanLeave) {
   const TrialResult r = run_trial(s, c);
   EXPECT_EQ(r.termination, "step_cap") << r.reason;
   EXPECT_GE(r.metrics.explored_fraction, 0.1);
+}
+
+// Issue 18, item 2: bumper contacts are drawn at the estimated pose. On the whole floor with the
+// EKF's linearised landmark start (cost-utility, 3 robots, seed 10) robot 1 bumps four times by the
+// lab's door in its first 60 s with its estimate 0.07-0.13 m off, and the marks, which the laser
+// cannot clear, narrow the door below the footprint's passage: the team ended `done` at 92.5 s with
+// 6.7 % explored. Released before that end (grid.release_contacts), the marks that the laser reads
+// free go back to it and the team leaves the lab. The control run without the release shows the
+// case still happens; if a change elsewhere moves the trajectory so that it does not, this test
+// has lost its case and needs another, not a looser bound.
+TEST(RealMaps, ContactsDrawnAtADriftedPoseDoNotSealTheStartRoom) {
+  const fs::path data = explora::testing::shared_data_dir() / "willow_garage";
+  EXPLORA_REQUIRE_SHARED_DATA(fs::is_directory(data), "real map folder not found at " << data.string());
+  const Scenario s = bundled_map("willow_garage_full.yaml");
+  TrialConfig c = map_trial_config(s, 3);
+  c.planner.name = "cost-utility";
+  c.slam.backend = "ekf";
+  c.slam.settings<EkfConfig>().landmark_init = "linear";
+  c.seed = 10;
+  c.simulation.max_steps = 600;  // 300 s
+  TrialConfig sealed = c;
+  sealed.grid.release_contacts = false;
+  const TrialResult without = run_trial(s, sealed);
+  ASSERT_EQ(without.termination, "done") << "the case no longer happens: " << without.reason;
+  ASSERT_LT(without.metrics.explored_fraction, 0.1) << "the case no longer happens";
+  const TrialResult with = run_trial(s, c);
+  EXPECT_EQ(with.termination, "step_cap") << with.reason;
+  EXPECT_GT(with.metrics.explored_fraction, 2 * without.metrics.explored_fraction);
 }

@@ -71,7 +71,7 @@ TEST_P(TrialGolden, RecordsTheSameBitsInEveryBuild) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Small, TrialGolden,
-                         ::testing::Values(Golden{"none", "7db0c316da47613f"}, Golden{"ekf", "2c41ddf97fc7e085"}),
+                         ::testing::Values(Golden{"none", "7072ec4826268b7f"}, Golden{"ekf", "ef58725fa8872c78"}),
                          [](const auto& info) { return std::string(info.param.slam); });
 
 }  // namespace

@@ -44,6 +44,7 @@ class DeliberativePlanner : public Planner {
   bool finished() const final { return finished_; }
   std::string stuck_reason() const final { return stuck_reason_; }
   bool awaits_retry(double time) const final;
+  bool resume(int step) final;
 
  protected:
   /// A goal chosen for one robot, with the terms of its score (recorded with the plan event).
@@ -129,6 +130,7 @@ class DeliberativePlanner : public Planner {
   TrialConfig config_;
   bool finished_ = false;
   std::string stuck_reason_;  // set at the END where a robot was shut in
+  int resumed_at_step_ = -1;  // END messages sent up to this step are void (resume())
   std::vector<RobotPlan> robots_;
   FrontierBlacklist blacklist_;  // around goals already reached, or abandoned after their last try
   std::vector<GivenUp> given_up_;

@@ -22,7 +22,15 @@ struct GridConfig {
   double log_odds_max = 4.0;     // clamp; typically 4
   double occupied_threshold = 0.0;  // log-odds above: occupied (below: free; exactly 0: unknown)
   int counting_horizon = 33;     // counting model: cap on a cell's count; typically 33
-  bool bumper_contacts = true;   // a bumper's contact marks its cell occupied for good (the laser cannot clear it); typically true
+  bool bumper_contacts = true;   // a bumper's contact marks its cell occupied (the laser cannot clear it); typically true
+  // bumper_contacts: where the team would end `done`, the contacts that the laser beneath them
+  // reads free and that cut the robots off from free space seen beyond them go back to the laser
+  // and the planner plans again (a contact drawn at a drifted pose can seal a door the laser sees
+  // open); they are marked again if that finds nothing; typically true
+  bool release_contacts = true;
+  // release_contacts: the least free space seen beyond the marks, with a frontier, that they cut
+  // the robots off from, as a share of the free space the robots reach; typically 0.2
+  double release_min_share = 0.2;
   // "landmarks": each robot's scans are kept in submaps anchored to the landmarks it observed
   // meanwhile, and a submap moves when the SLAM estimate of its landmarks moves (a loop closure
   // redraws the grid it drew), where the back end says what each robot observed (ekf) and the
@@ -59,7 +67,13 @@ struct GridConfig {
     v.field("occupied_threshold", occupied_threshold, "1", "log-odds above which a cell is occupied");
     v.field("counting_horizon", counting_horizon, "count", "counting model: cap on a cell's count");
     v.field("bumper_contacts", bumper_contacts, "1",
-            "a bumper's contact point marks its cell occupied for good; false = the laser alone builds the grid");
+            "a bumper's contact point marks its cell occupied, whatever the laser says; false = the laser alone builds the grid");
+    v.field("release_contacts", release_contacts, "1",
+            "bumper_contacts: before the team ends done, contacts the laser reads free that cut the robots off from "
+            "free space seen beyond them go back to the laser and the planner plans again (marked again if that finds nothing)");
+    v.field("release_min_share", release_min_share, "1",
+            "release_contacts: the least free space seen beyond the marks, with a frontier, that they cut the robots off "
+            "from, as a share of the free space the robots reach");
     v.field("anchoring", anchoring, "",
             "landmarks: scans kept in per-robot submaps that follow the estimate of the landmarks seen with them "
             "(ekf, log-odds; the true pose, pf and the counting model keep the plain grid); none: scans stay where they were drawn");
@@ -181,13 +195,30 @@ class OccupancyGrid {
   /// A bumper touched a wall in this cell: occupied from now on, whatever the laser says later.
   /// Walls thinner than a cell (the 5 cm specks of clutter in real maps) let most beams pass
   /// through their cell and read free to the laser; without this a robot would drive into one for
-  /// ever. Returns false when the cell was already marked so.
+  /// ever. The laser's evidence goes on beneath the mark (from the strongest occupied one, so that
+  /// at the default log-odds ten misses more than hits read free), for release_contacts(). A cell
+  /// released once and touched again is marked for good. Returns false when the cell was already
+  /// marked.
   bool mark_contact(int index);
-  bool is_contact(int index) const { return !contact_.empty() && contact_[static_cast<std::size_t>(index)] != 0; }
+  bool is_contact(int index) const {
+    return !contact_.empty() && (contact_[static_cast<std::size_t>(index)] & kContactMarked) != 0;
+  }
+  /// The marked cells, never released, whose laser evidence beneath the mark reads free, in
+  /// increasing order: the marks the laser disputes. A contact drawn at a drifted pose can stand
+  /// in a doorway the laser sees open, and seal a room (docs/strategies.md).
+  std::vector<int> contacts_read_free() const;
+  /// Hands those cells (of contacts_read_free()) back to the laser: each reads what its evidence
+  /// says, and a later contact there marks it for good. One change of the stamp.
+  void release_contacts(const std::vector<int>& cells);
+  /// Marks released cells as contacts again (never released since), as they were before
+  /// release_contacts(). One change of the stamp.
+  void restore_contacts(const std::vector<int>& cells);
 
  private:
   friend class ScanTracer;  // reads the model (occ_count_) and geometry, never the cells
   void update_cell(int index, bool hit);
+  // the cell reads what its evidence (log-odds or counts) says
+  void store_evidence(int index);
   // the log-odds model's cell set to l (clamped, known) or to unknown; notes what changed
   void set_log_odds(int index, float l, bool known);
   // the cell now reads `next` with `pct` (a known cell's kept off 50, on its state's side): the
@@ -205,7 +236,10 @@ class OccupancyGrid {
   std::vector<std::uint8_t> occ_count_;  // counting model
   std::vector<std::uint8_t> total_count_;
   std::vector<std::uint8_t> state_;
-  std::vector<std::uint8_t> contact_;    // cells a bumper touched (empty until the first contact)
+  // per cell, bits: kContactMarked (a bumper's mark), kContactReleased (released once); empty
+  // until the first contact
+  std::vector<std::uint8_t> contact_;
+  static constexpr std::uint8_t kContactMarked = 1, kContactReleased = 2;
   std::vector<std::uint8_t> percent_;
   ScanTracer tracer_;                    // integrate()'s
   std::vector<ScanCell> scan_cells_;     // integrate()'s

@@ -90,6 +90,12 @@ class Planner {
   /// (simulation.stuck_time) does not count such waits. Each place and goal has a bounded number of
   /// tries (planner.no_progress_tries), so a team cannot wait so for ever.
   virtual bool awaits_retry(double /*time*/) const { return false; }
+  /// Once finished() with no stuck reason, the trial may have changed the team's map under the
+  /// planner (it released bumper contacts that the laser reads free, grid.release_contacts) and
+  /// ask it to go on: every robot plans again at the next step, END messages sent up to `step`
+  /// are void, and finished() is false until a new END. Returns whether the planner went on; one
+  /// that cannot (the default) stays finished.
+  virtual bool resume(int /*step*/) { return false; }
 };
 
 using PlannerFactory = std::function<std::unique_ptr<Planner>(const TrialConfig& config)>;

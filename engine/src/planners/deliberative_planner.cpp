@@ -54,7 +54,7 @@ void DeliberativePlanner::plan(const TeamView& view, Comms& comms, std::vector<R
   mask_of_step_clusters_ = false;
   for (int r = 0; r < n && !finished_; ++r)
     for (const Message& m : comms.inbox(r)) {
-      if (m.type == "END") finished_ = true;
+      if (m.type == "END") finished_ = finished_ || m.sent_step > resumed_at_step_;
       else receive(r, m, view);
     }
   if (finished_) {
@@ -314,6 +314,18 @@ bool DeliberativePlanner::awaits_retry(double time) const {
   return !finished_ && std::any_of(robots_.begin(), robots_.end(), [time](const RobotPlan& p) {
            return p.waiting_for_retry && p.waiting_until > time;
          });
+}
+
+bool DeliberativePlanner::resume(int step) {
+  if (!finished_ || !stuck_reason_.empty()) return false;
+  finished_ = false;
+  resumed_at_step_ = step;
+  for (RobotPlan& p : robots_) {
+    p.has_plan = false;
+    p.waiting_until = -1.0;
+    p.waiting_for_retry = false;
+  }
+  return true;
 }
 
 double DeliberativePlanner::next_retry(double time, bool with_stalls) const {

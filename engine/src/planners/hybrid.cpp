@@ -125,13 +125,25 @@ class HybridPlanner final : public Planner {
   }
 
   bool finished() const override { return finished_; }
+  bool resume(int step) override {
+    if (!finished_) return false;
+    finished_ = false;
+    resumed_at_step_ = step;
+    // every robot builds a tree at the next step, and one more with root value 0 ends the team
+    const int stop_after = config_.planner.settings<HybridConfig>().stop_after_zero_plans;
+    for (RobotState& s : robots_) {
+      s.replan = true;
+      s.zero_plans = std::max(0, stop_after - 1);
+    }
+    return true;
+  }
 
   void plan(const TeamView& view, Comms& comms, std::vector<RobotDirective>& directives,
             std::vector<Event>& events) override {
     const int n = static_cast<int>(robots_.size());
     for (int r = 0; r < n && !finished_; ++r)
       for (const Message& m : comms.inbox(r))
-        if (m.type == "END") finished_ = true;
+        if (m.type == "END") finished_ = m.sent_step > resumed_at_step_;
     const HybridConfig& hc = config_.planner.settings<HybridConfig>();
     const OccupancyGrid& grid = *view.grid;
     const GridGeometry& g = grid.geometry();
@@ -662,6 +674,7 @@ class HybridPlanner final : public Planner {
 
   TrialConfig config_;
   bool finished_ = false;
+  int resumed_at_step_ = -1;  // END messages sent up to this step are void (resume())
   std::vector<RobotState> robots_;
   CostMap cost_map_;
   std::vector<std::uint8_t> target_mask_;

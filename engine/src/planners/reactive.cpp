@@ -84,12 +84,24 @@ class ReactivePlanner final : public Planner {
            });
   }
 
+  bool resume(int step) override {
+    if (!finished_ || !stuck_reason_.empty()) return false;
+    finished_ = false;
+    resumed_at_step_ = step;
+    for (RobotState& s : robots_) {
+      s.waiting_until = -1.0;
+      s.waiting_for_reopening = false;
+      s.planned_at = -1e18;  // an escape plans again at once
+    }
+    return true;
+  }
+
   void plan(const TeamView& view, Comms& comms, std::vector<RobotDirective>& directives,
             std::vector<Event>& events) override {
     const int n = static_cast<int>(robots_.size());
     for (int r = 0; r < n && !finished_; ++r)
       for (const Message& m : comms.inbox(r))
-        if (m.type == "END") finished_ = true;
+        if (m.type == "END") finished_ = m.sent_step > resumed_at_step_;
     if (finished_) {
       for (auto& d : directives) d = RobotDirective{};
       return;
@@ -362,6 +374,7 @@ class ReactivePlanner final : public Planner {
   StartReachability starts_;  // whether a passage closed for good shuts a robot in
   std::string stuck_reason_;  // set at the END where a robot was shut in
   bool finished_ = false;
+  int resumed_at_step_ = -1;  // END messages sent up to this step are void (resume())
   std::vector<RobotState> robots_;
   std::vector<int> frontier_cells_;
   std::vector<FrontierCluster> clusters_;
