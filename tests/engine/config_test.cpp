@@ -224,7 +224,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadConfig{"slam:\n  backend: ekf\n  ekf:\n    association: psychic\n",
                   "c.yaml:4:18: key 'slam.ekf.association' = 'psychic': must be one of: appearance, known, nn, jcbb"},
         BadConfig{"slam:\n  ekf:\n    landmark_init: exact\n",
-                  "c.yaml:3:20: key 'slam.ekf.landmark_init' = 'exact': must be one of: unscented, linear"}));
+                  "c.yaml:3:20: key 'slam.ekf.landmark_init' = 'exact': must be one of: unscented, linear"},
+        BadConfig{"grid:\n  release_min_share: -0.1\n",
+                  "c.yaml:2:22: key 'grid.release_min_share' = '-0.1': must be >= 0"}));
 
 }  // namespace
 }  // namespace explora
