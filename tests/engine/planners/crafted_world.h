@@ -127,6 +127,16 @@ struct CraftedTeam {
   int step_number = 0;
 };
 
+/// Steps `team` until its planner says it is finished, at most `limit` steps: the step index at
+/// which it did, or -1 when it did not.
+inline int steps_to_finish(CraftedTeam& team, int limit) {
+  for (int k = 0; k < limit; ++k) {
+    team.step();
+    if (team.planner->finished()) return k;
+  }
+  return -1;
+}
+
 /// Runs `planner` on the bundled `small` scenario and expects it to end by itself (END) inside the
 /// step cap with at least 90 % of the reachable free space known.
 inline void expect_explores_small(const std::string& planner, int robots, const std::string& slam) {

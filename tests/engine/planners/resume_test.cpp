@@ -14,17 +14,9 @@ namespace explora {
 namespace {
 
 using testing::CraftedTeam;
+using testing::steps_to_finish;
 
 const Pose2 kShutIn{11.5, 2.0, 0.0};  // in the closed room (x 10..13 m, y 0.5..3.5 m)
-
-// steps until the planner says it is finished, at most `limit`; -1 when it does not
-int steps_to_finish(CraftedTeam& team, int limit) {
-  for (int k = 0; k < limit; ++k) {
-    team.step();
-    if (team.planner->finished()) return k;
-  }
-  return -1;
-}
 
 class ResumeTest : public ::testing::TestWithParam<std::string> {
  protected:

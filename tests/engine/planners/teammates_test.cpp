@@ -16,20 +16,12 @@ namespace explora {
 namespace {
 
 using testing::CraftedTeam;
+using testing::steps_to_finish;
 
 // robot 0 shut in the closed room (its grid has frontiers, none it can reach from there)
 const Pose2 kShutIn{11.5, 2.0, 0.0};
 const Pose2 kShutInToo{12.5, 3.0, 0.0};
 const Pose2 kInTheCorridor{5.0, 6.0, 0.0};
-
-// steps until the planner says it is finished, at most `limit`; -1 when it does not
-int steps_to_finish(CraftedTeam& team, int limit) {
-  for (int k = 0; k < limit; ++k) {
-    team.step();
-    if (team.planner->finished()) return k;
-  }
-  return -1;
-}
 
 class TeammatesTest : public ::testing::TestWithParam<std::string> {
  protected:
