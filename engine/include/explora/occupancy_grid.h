@@ -195,8 +195,8 @@ class OccupancyGrid {
   /// A bumper touched a wall in this cell: occupied from now on, whatever the laser says later.
   /// Walls thinner than a cell (the 5 cm specks of clutter in real maps) let most beams pass
   /// through their cell and read free to the laser; without this a robot would drive into one for
-  /// ever. The laser's evidence goes on beneath the mark (from the strongest occupied one, so that
-  /// at the default log-odds ten misses more than hits read free), for release_contacts(). A cell
+  /// ever. The laser's evidence goes on beneath the mark (from the strongest occupied one: at the
+  /// default log-odds about ten misses read free, and a hit undoes two), for release_contacts(). A cell
   /// released once and touched again is marked for good. Returns false when the cell was already
   /// marked.
   bool mark_contact(int index);
