@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "explora/frontier.h"
+
 namespace explora {
 
 namespace {
@@ -25,16 +27,13 @@ std::vector<std::uint8_t> reached_by_any(const OccupancyGrid& grid, const std::v
   return reached;
 }
 
-bool is_frontier(const OccupancyGrid& grid, int cell) {
-  const GridGeometry& g = grid.geometry();
-  if (grid.state(cell) != CellState::kFree) return false;
+// calls f(index) for each cell of the grid within `reach` cells (Chebyshev) of `cell`, until f
+// returns true; whether one did
+template <class F> bool any_within(const GridGeometry& g, int cell, int reach, F f) {
   const int x = g.cell_x(cell), y = g.cell_y(cell);
-  const int dx[] = {1, -1, 0, 0}, dy[] = {0, 0, 1, -1};
-  for (int k = 0; k < 4; ++k) {
-    const int nx = x + dx[k], ny = y + dy[k];
-    if (nx >= 0 && ny >= 0 && nx < g.width && ny < g.height && grid.state(g.index(nx, ny)) == CellState::kUnknown)
-      return true;
-  }
+  for (int ny = std::max(0, y - reach); ny <= std::min(g.height - 1, y + reach); ++ny)
+    for (int nx = std::max(0, x - reach); nx <= std::min(g.width - 1, x + reach); ++nx)
+      if (f(g.index(nx, ny))) return true;
   return false;
 }
 
@@ -60,12 +59,14 @@ std::vector<int> contacts_hiding_frontiers(const OccupancyGrid& grid, const std:
   // strip along a wall that its marks kept cramped is no room behind a door)
   const int reach = static_cast<int>(std::ceil(clearance / g.resolution)) + 1;
   std::vector<std::uint8_t> near_mark(static_cast<std::size_t>(g.size()), 0);
-  for (const int d : disputed) {
-    const int x = g.cell_x(d), y = g.cell_y(d);
-    for (int ny = std::max(0, y - reach); ny <= std::min(g.height - 1, y + reach); ++ny)
-      for (int nx = std::max(0, x - reach); nx <= std::min(g.width - 1, x + reach); ++nx)
-        near_mark[static_cast<std::size_t>(g.index(nx, ny))] = 1;
-  }
+  for (const int d : disputed)
+    any_within(g, d, reach, [&](int c) {
+      near_mark[static_cast<std::size_t>(c)] = 1;
+      return false;
+    });
+  // the planners' frontier (explora/frontier.h) of the grid with the marks released
+  std::vector<std::uint8_t> frontier_cell(near_mark.size(), 0);
+  for (const int c : find_frontier_cells(opened)) frontier_cell[static_cast<std::size_t>(c)] = 1;
   // the regions newly reached, each flood-filled once; a region worth it marks the disputed cells
   // within reach of it
   std::vector<std::uint8_t> seen(static_cast<std::size_t>(g.size()), 0), chosen(seen.size(), 0);
@@ -83,7 +84,7 @@ std::vector<int> contacts_hiding_frontiers(const OccupancyGrid& grid, const std:
       region.push_back(c);
       if (!near_mark[static_cast<std::size_t>(c)]) {
         ++beyond;
-        frontier = frontier || is_frontier(opened, c);
+        frontier = frontier || frontier_cell[static_cast<std::size_t>(c)] != 0;
       }
       const int x = g.cell_x(c), y = g.cell_y(c);
       const int dx[] = {1, -1, 0, 0}, dy[] = {0, 0, 1, -1};
@@ -100,14 +101,8 @@ std::vector<int> contacts_hiding_frontiers(const OccupancyGrid& grid, const std:
     if (!frontier || static_cast<double>(beyond) < min_share * static_cast<double>(reached_before)) continue;
     for (const int c : region) chosen[static_cast<std::size_t>(c)] = 1;
   }
-  for (const int d : disputed) {
-    const int x = g.cell_x(d), y = g.cell_y(d);
-    bool near = false;
-    for (int ny = std::max(0, y - reach); ny <= std::min(g.height - 1, y + reach) && !near; ++ny)
-      for (int nx = std::max(0, x - reach); nx <= std::min(g.width - 1, x + reach) && !near; ++nx)
-        near = chosen[static_cast<std::size_t>(g.index(nx, ny))] != 0;
-    if (near) release.push_back(d);
-  }
+  for (const int d : disputed)
+    if (any_within(g, d, reach, [&](int c) { return chosen[static_cast<std::size_t>(c)] != 0; })) release.push_back(d);
   return release;
 }
 

@@ -19,9 +19,10 @@ namespace explora {
 /// Of `disputed` (OccupancyGrid::contacts_read_free()), the cells to release: those within
 /// `clearance` (m) plus one cell of a connected region (4-neighbours) of free cells that some robot
 /// reaches with the disputed marks released and no robot reaches with them, where the region's
-/// cells beyond that distance of every disputed mark hold a frontier cell and number at least
-/// min_share times the free cells the robots reach with the marks. Paths follow the planners'
-/// rules (CostMap with `clearance` as its passage radius, `path_cost`). Increasing order; empty: none.
+/// cells beyond that distance of every disputed mark hold a frontier cell (the planners',
+/// explora/frontier.h) and number at least min_share times the free cells the robots reach with
+/// the marks. Paths follow the planners' rules (CostMap with `clearance` as its passage radius,
+/// `path_cost`). Increasing order; empty: none.
 std::vector<int> contacts_hiding_frontiers(const OccupancyGrid& grid, const std::vector<int>& disputed,
                                            const std::vector<Pose2>& robots, double clearance,
                                            const PathCostConfig& path_cost, double min_share);

@@ -225,9 +225,9 @@ int Trial::steps_done() const { return state_->step; }
 // what hides the frontiers left (a contact drawn at a drifted pose narrows a door the laser sees
 // open, and seals a room). Those that cut the robots off from free space the laser has seen, with
 // a frontier in it and large against what they reach (contact_release.h), go back to the laser
-// and the planner plans again. If it
-// ends at once, nothing lay behind them: they are marked again, so that the final grid is the one
-// the team ended with. The anchored grid (grid.anchoring) keeps no laser evidence beneath a mark.
+// and the planner plans again. If it ends at once, nothing lay behind them: they are marked again,
+// so that the final grid is the one the team ended with. The anchored grid (grid.anchoring) keeps
+// no laser evidence beneath a mark.
 bool Trial::State::plan_again_without_disputed_contacts(std::vector<Event>& events) {
   State& s = *this;
   const GridConfig& g = s.config.grid;

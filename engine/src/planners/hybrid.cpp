@@ -143,7 +143,7 @@ class HybridPlanner final : public Planner {
     const int n = static_cast<int>(robots_.size());
     for (int r = 0; r < n && !finished_; ++r)
       for (const Message& m : comms.inbox(r))
-        if (m.type == "END") finished_ = m.sent_step > resumed_at_step_;
+        if (m.type == "END") finished_ = finished_ || m.sent_step > resumed_at_step_;
     const HybridConfig& hc = config_.planner.settings<HybridConfig>();
     const OccupancyGrid& grid = *view.grid;
     const GridGeometry& g = grid.geometry();

@@ -101,7 +101,7 @@ class ReactivePlanner final : public Planner {
     const int n = static_cast<int>(robots_.size());
     for (int r = 0; r < n && !finished_; ++r)
       for (const Message& m : comms.inbox(r))
-        if (m.type == "END") finished_ = m.sent_step > resumed_at_step_;
+        if (m.type == "END") finished_ = finished_ || m.sent_step > resumed_at_step_;
     if (finished_) {
       for (auto& d : directives) d = RobotDirective{};
       return;
