@@ -74,27 +74,20 @@ TEST(Consistency, BandIsTheChiSquareQuantilesOfTheRunSum) {
 }
 
 // issue 16, item 1: 1 robot on `small` for 300 s, known association, 50 runs. The issue's target
-// is the average inside its band on 90 % of the steps; the defaults reach 88 % (docs/slam.md),
-// every miss below the band: the filter is slightly conservative there, never overconfident.
+// is the average inside its band on 90 % of the steps.
 //
 // The trajectory is a trial's, so the path follower shapes it. Since 2026-12-20 the default
-// follower drives at its carrot out of a local minimum (controller.pursue_carrot_at_minimum), and
-// on the trajectory it drives here the same filter is 82 % in the band, 0 % above it; on this one,
-// driven the reference's way (stop and turn), 96 %. Over the trajectories of seeds 1-5 the figure
-// spreads from 80 to 97 %, and seed 2's is 15 % ABOVE the band (docs/slam.md): "never
-// overconfident" is shown for this trajectory, not for every one, which item 1 still has to fix.
-// (The trajectory this test was written on, before the path follower's changes, gave 88 %.)
-TEST(Consistency, EkfDefaultsAreNeverOverconfidentOneRobotOnSmall) {
-  const Scenario scenario = load_scenario("small");
+// follower drives at its carrot out of a local minimum (controller.pursue_carrot_at_minimum); this
+// one is driven the reference's way (stop and turn). Over the trajectories of seeds 1-5 with the
+// default follower the figure spreads from 45 to 94 % (docs/slam.md), so this checks the
+// trajectory, not every one, which item 1 still has to fix.
+TrialConfig small_reference_config() {
   TrialConfig c = known_ekf(1);
   c.controller.pursue_carrot_at_minimum = false;
-  ConsistencyOptions o;
-  o.runs = 50;
-  o.duration_s = 300.0;
-  const ConsistencyResult r = run_consistency(scenario, c, reference_trajectory(scenario, c, o.duration_s), o);
-  // a consistent filter is above the band on 2.5 % of the steps
-  EXPECT_LE(r.fraction_above_band, 0.025) << "mean NEES " << r.nees_mean;
-  EXPECT_GE(r.fraction_in_band, 0.85);
+  return c;
+}
+
+void expect_mean_nees_in_band(const ConsistencyResult& r) {
   // the mean over every step inside the band of the average: 3 within 20 %
   EXPECT_GT(r.nees_mean, 0.8 * 3.0);
   EXPECT_LT(r.nees_mean, 1.2 * 3.0);
@@ -106,12 +99,44 @@ TEST(Consistency, EkfDefaultsAreNeverOverconfidentOneRobotOnSmall) {
   }
 }
 
+// With the defaults (landmarks start from any depth the camera sees, 5 m, since 2026-12-25) the
+// average is in the band on 94.0 % of the steps and above it on 4.0 %: more than the 2.5 % of a
+// consistent filter. That is what the deeper start costs on `small` (docs/slam.md, "Corridors
+// wider than the camera's start depth"); the 3 m start below does not pay it.
+TEST(Consistency, EkfDefaultsMeetTheBandOneRobotOnSmall) {
+  const Scenario scenario = load_scenario("small");
+  const TrialConfig c = small_reference_config();
+  ConsistencyOptions o;
+  o.runs = 50;
+  o.duration_s = 300.0;
+  const ConsistencyResult r = run_consistency(scenario, c, reference_trajectory(scenario, c, o.duration_s), o);
+  EXPECT_GE(r.fraction_in_band, 0.90) << "above " << r.fraction_above_band << ", mean NEES " << r.nees_mean;
+  expect_mean_nees_in_band(r);
+}
+
+// The 3 m start depth (slam.ekf.new_landmark_max_depth=3, the default until 2026-12-25) on the same
+// trajectory: 96.5 % in the band, every miss below it: slightly conservative, never overconfident.
+TEST(Consistency, ThreeMetreStartIsNeverOverconfidentOneRobotOnSmall) {
+  const Scenario scenario = load_scenario("small");
+  TrialConfig c = small_reference_config();
+  c.slam.settings<EkfConfig>().new_landmark_max_depth = 3.0;
+  ConsistencyOptions o;
+  o.runs = 50;
+  o.duration_s = 300.0;
+  const ConsistencyResult r = run_consistency(scenario, c, reference_trajectory(scenario, c, o.duration_s), o);
+  // a consistent filter is above the band on 2.5 % of the steps
+  EXPECT_LE(r.fraction_above_band, 0.025) << "mean NEES " << r.nees_mean;
+  EXPECT_GE(r.fraction_in_band, 0.85);
+  expect_mean_nees_in_band(r);
+}
+
 // Issue 16 item 1's second case: 3 robots on `blocks` for 600 s, known ids, 50 runs, the
 // exploration of seed 1 and then the drive back over it (about 40 s on 2 cores). With the
-// linearised start of new landmarks (slam.ekf.landmark_init=linear) the same trajectory was in
-// the band on 89.9 % of its robot-steps, 8.1 % above it; the unscented start brings it to 93.7 %
-// (3.8 % above). Seeds 2-5 of `blocks` are still far from the band (docs/slam.md): this checks
-// the trajectory the issue's figure was taken on, not every one.
+// linearised start of new landmarks (slam.ekf.landmark_init=linear) and the 3 m start depth the
+// same trajectory was in the band on 89.9 % of its robot-steps, 8.1 % above it; the unscented start
+// brought it to 93.7 % (3.8 % above), and starting from the camera's whole 5 m to 93.0 % (6.8 %
+// above). Seeds 2-5 of `blocks` are still under the band (62-77 %, docs/slam.md): this checks the
+// trajectory the issue's figure was taken on, not every one.
 TEST(Consistency, EkfDefaultsStayInTheBandThreeRobotsOnBlocks) {
   // the sanitized build runs the small trajectory's tests 45 times slower: this one would take
   // half an hour there, so only the Release suite (make check, the first half of make test) runs it

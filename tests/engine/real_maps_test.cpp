@@ -70,8 +70,9 @@ TEST(RealMaps, WholeWillowFloorStartsWhereTheTeamCanLeave) {
 }
 
 // Issue 18, item 2: bumper contacts are drawn at the estimated pose. On the whole floor with the
-// EKF's linearised landmark start (cost-utility, 3 robots, seed 10) robot 1 bumps four times by the
-// lab's door in its first 60 s with its estimate 0.07-0.13 m off, and the marks, which the laser
+// EKF's linearised landmark start and the 3 m start depth of before 2026-12-25 (cost-utility, 3
+// robots, seed 10) robot 1 bumps four times by the lab's door in its first 60 s with its estimate
+// 0.07-0.13 m off, and the marks, which the laser
 // cannot clear, narrow the door below the footprint's passage: the team ended `done` at 92.5 s with
 // 6.7 % explored. Released before that end (grid.release_contacts), the marks that the laser reads
 // free go back to it and the team leaves the lab. The control run without the release shows the
@@ -85,6 +86,7 @@ TEST(RealMaps, ContactsDrawnAtADriftedPoseDoNotSealTheStartRoom) {
   c.planner.name = "cost-utility";
   c.slam.backend = "ekf";
   c.slam.settings<EkfConfig>().landmark_init = "linear";
+  c.slam.settings<EkfConfig>().new_landmark_max_depth = 3.0;
   c.seed = 10;
   c.simulation.max_steps = 600;  // 300 s
   TrialConfig sealed = c;

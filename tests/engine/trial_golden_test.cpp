@@ -71,7 +71,7 @@ TEST_P(TrialGolden, RecordsTheSameBitsInEveryBuild) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Small, TrialGolden,
-                         ::testing::Values(Golden{"none", "7072ec4826268b7f"}, Golden{"ekf", "ef58725fa8872c78"}),
+                         ::testing::Values(Golden{"none", "1f6284bb6e6be5ae"}, Golden{"ekf", "cabab8a05427dfac"}),
                          [](const auto& info) { return std::string(info.param.slam); });
 
 }  // namespace

@@ -26,7 +26,7 @@ struct EkfConfig {
   int update_iterations = 1;             // count, Gauss-Newton iterations of each update (iterated EKF; 1 = plain); typically 1
   int update_steps = 1;                  // count, recursive update (Zanetti 2012): each update in this many relinearised fractions; typically 1
   double recursive_heading_sd = 0.0;     // rad, the recursive update only above this prior heading deviation (0 = always); typically 0.05
-  double new_landmark_max_depth = 3.0;   // m, observations measured deeper start no landmark (0 = no limit); typically 3
+  double new_landmark_max_depth = 5.0;   // m, observations measured deeper start no landmark (0 = no limit); typically 5, the camera's range
   std::string landmark_init = "unscented";  // unscented (sigma points over the measurement noise) | linear (at the noisy measurement); typically unscented
 
   template <class V> void visit(V& v) {
