@@ -140,15 +140,27 @@ VelocityCommand command_for(const Steering& steering, const Pose2& pose, const E
 }
 
 bool StallWatch::stalled(const Pose2& pose, double t, double window) {
+  constexpr double kPlaceRadius = 0.5;  // m: a loop this wide is no way out of a spot
+  constexpr double kPlaceWindows = 10.0;
+  bool circling = false;
+  if (!place_armed_ || std::hypot(pose.x - place_.x, pose.y - place_.y) > kPlaceRadius) {
+    place_armed_ = true;
+    place_ = pose;
+    place_time_ = t;
+  } else if (window > 0.0 && t - place_time_ >= kPlaceWindows * window) {
+    circling = true;
+    place_time_ = t;
+  }
   if (!armed_ || std::hypot(pose.x - anchor_.x, pose.y - anchor_.y) > 0.1 ||
       std::abs(wrap_angle(pose.theta - anchor_.theta)) > 0.2) {
     armed_ = true;
     anchor_ = pose;
     anchor_time_ = t;
-    return false;
+    return circling;
   }
-  if (window <= 0.0 || t - anchor_time_ < window) return false;
+  if (window <= 0.0 || t - anchor_time_ < window) return circling;
   anchor_time_ = t;
+  place_time_ = t;  // one stall, not two
   return true;
 }
 

@@ -69,18 +69,23 @@ VelocityCommand command_for(const Steering& steering, const Pose2& pose, const E
 
 /// Notices a robot that neither moves nor turns (pushing into a wall it does not see as a
 /// minimum, or blocked by its footprint): stalled when its pose changed less than 0.1 m and
-/// 0.2 rad over `window` seconds. Beyond the reference, which has no such guard.
+/// 0.2 rad over `window` seconds; and one that circles on a spot (a potential field can hold a
+/// robot in loops a few decimetres wide for hours): stalled when it stayed within 0.5 m of one
+/// place for 10 windows, however it turned. Beyond the reference, which has no such guard.
 class StallWatch {
  public:
   /// Feeds the robot's estimated pose at time t (s); true when stalled (then re-armed).
   bool stalled(const Pose2& pose, double t, double window);
-  /// Forgets the anchor: a robot told to stand (waiting) is not stalled when it moves on.
-  void reset() { armed_ = false; }
+  /// Forgets the anchors: a robot told to stand (waiting) is not stalled when it moves on.
+  void reset() { armed_ = place_armed_ = false; }
 
  private:
   bool armed_ = false;
   Pose2 anchor_;
   double anchor_time_ = 0.0;
+  bool place_armed_ = false;
+  Pose2 place_;
+  double place_time_ = 0.0;
 };
 
 }  // namespace explora

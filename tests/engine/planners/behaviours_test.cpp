@@ -107,5 +107,30 @@ TEST(CommandFor, StopsAndTurnsOnALocalMinimum) {
   EXPECT_DOUBLE_EQ(command_for(s, {0, 0, 0}, {0, 1}, cc, 0.35, 0.25).v, 0.35);
 }
 
+// A robot pressed still is stalled after one window; one that turns in place or drives on is not;
+// one that circles on a spot 0.3 m wide (the reactive field's loop of issue 18's `rooms` trial:
+// 10,000 s at one wall) is stalled after ten windows, however it turns.
+TEST(StallWatch, APressedOrCirclingRobotIsStalledADrivingOrTurningOneIsNot) {
+  constexpr double kWindow = 10.0, kDt = 0.5;
+  const auto stalls_within = [&](double seconds, const auto& pose_at) {
+    StallWatch watch;
+    for (double t = 0.0; t <= seconds + 1e-9; t += kDt)
+      if (watch.stalled(pose_at(t), t, kWindow)) return t;
+    return -1.0;
+  };
+  EXPECT_DOUBLE_EQ(stalls_within(60.0, [](double) { return Pose2{1.0, 2.0, 0.3}; }), kWindow);
+  // turning in place at 0.5 rad/s for 60 s is no stall
+  EXPECT_LT(stalls_within(60.0, [](double t) { return Pose2{1.0, 2.0, 0.5 * t}; }), 0.0);
+  EXPECT_LT(stalls_within(60.0, [](double t) { return Pose2{1.0 + 0.2 * t, 2.0, 0.0}; }), 0.0);
+  // a loop of 0.15 m radius at 0.25 rad/s: turning, never 0.1 m and 0.2 rad from one pose for long
+  const auto circling = [](double t) {
+    return Pose2{1.0 + 0.15 * std::cos(0.25 * t), 2.0 + 0.15 * std::sin(0.25 * t), 0.25 * t + 1.5707963};
+  };
+  EXPECT_DOUBLE_EQ(stalls_within(200.0, circling), 10 * kWindow);
+  // a stall window of 0 turns the watch off
+  StallWatch off;
+  for (double t = 0.0; t <= 60.0; t += kDt) EXPECT_FALSE(off.stalled(Pose2{1.0, 2.0, 0.0}, t, 0.0));
+}
+
 }  // namespace
 }  // namespace explora

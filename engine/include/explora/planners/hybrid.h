@@ -86,7 +86,8 @@ struct HybridConfig {
     v.field("excursion_min_gain", excursion_min_gain, "m^2",
             "newly known area below which an excursion made no progress");
     v.field("stall_time", stall_time, "s",
-            "a robot that neither moves 0.1 m nor turns 0.2 rad in this long is stalled (0 = off)");
+            "a robot that neither moves 0.1 m nor turns 0.2 rad in this long, or stays within 0.5 m for ten times "
+            "this long however it turns, is stalled (0 = off)");
     v.field("return_timeout", return_timeout, "s",
             "longest a badly localised robot tries to return to precise poses (0 = no limit)");
     v.field("planned_follows_path", planned_follows_path, "",

@@ -60,7 +60,8 @@ struct ReactiveConfig {
     v.field("precise_clear_cells", precise_clear_cells, "cells",
             "side of the square of precise poses cleared when badly localised");
     v.field("stall_time", stall_time, "s",
-            "a robot that neither moves 0.1 m nor turns 0.2 rad in this long is stalled (0 = off)");
+            "a robot that neither moves 0.1 m nor turns 0.2 rad in this long, or stays within 0.5 m for ten times "
+            "this long however it turns, is stalled (0 = off)");
   }
   void validate(Validator& check) const;
 };
