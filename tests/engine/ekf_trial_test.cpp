@@ -18,8 +18,8 @@ TEST(EkfTrial, ThreeRobotsMapMostLandmarksTheySaw) {
   EXPECT_EQ(r.termination, "done") << r.reason;
   const TrialMetrics& m = r.metrics;
   ASSERT_GT(m.landmarks_seen, 20);
-  // landmarks start only from observations nearer than slam.ekf.new_landmark_max_depth (5 m, the
-  // camera's range), so those seen from farther alone stay out of the map; none is mapped twice
+  // any sighting may start a landmark (slam.ekf.new_landmark_max_depth is 5 m, the camera's range),
+  // and none is mapped twice
   EXPECT_GE(m.landmarks_mapped - m.landmark_duplicates, 0.6 * m.landmarks_seen);
   EXPECT_LE(m.landmarks_mapped, 1.05 * m.landmarks_seen);
   // stereo depth noise is 0.03 m at 1 m and 0.13 m at 2 m (reference 1.4); landmarks are seen from
