@@ -294,7 +294,12 @@ class HybridPlanner final : public Planner {
                            {"precise_leaves", precise}, {"expanded", expanded}, {"root_value", root_value},
                            {"root_robots", nodes_[0].robots_in_zone}, {"badly_localised", badly},
                            {"root_children", std::move(children)}};
-    if ((best == 0 || !(root_value > 0.0)) && hc.planned_follows_path && hc.nearest_frontier_beyond_tree) {
+    // a best child of value 0 is no goal: the root's value then comes from children the robot gave
+    // up on (choose_root_child skips them), and driving to a node of no value only took it away
+    // from them until the next tree chose them again (on the whole Willow floor a quarter of the
+    // last 10,000 s of plans of a trial that reached the step cap)
+    const bool worth_going = best != 0 && nodes_[best].value > 0.0;
+    if (!worth_going && hc.planned_follows_path && hc.nearest_frontier_beyond_tree) {
       if (const int goal = nearest_frontier_goal(view, r, cell); goal >= 0) {
         s.zero_plans = 0;
         s.target = goal;
@@ -308,7 +313,7 @@ class HybridPlanner final : public Planner {
         return true;
       }
     }
-    if (best == 0 || !(root_value > 0.0)) {
+    if (!worth_going) {
       ++s.zero_plans;
       events.push_back(make_event(view.step, r, "PLAN",
                         {{"goal", nullptr}, {"score", 0.0}, {"terms", {{"zero_plans", s.zero_plans}}}, {"tree", std::move(tree)}}));

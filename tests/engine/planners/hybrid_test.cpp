@@ -281,6 +281,36 @@ TEST(Hybrid, AFrontierSeenUpCloseThatStaysOneIsNoTargetAnyMore) {
   EXPECT_TRUE(reference_stalled);
 }
 
+// A corridor known for 25 m, the robot at x = 9 m: its tree's root children are the gateway 8 m
+// east, toward the unknown, and one 8 m west at the corridor's closed end (value 0). The robot is
+// held where it is until the stall watch drops the east gateway.
+TEST(Hybrid, ANodeOfValueZeroIsNoGoalWhenTheValuableOnesWereGivenUp) {
+  const OccupancyGrid grid = walled_grid(30, 4, 25.0);
+  HybridDrive drive({9.0, 2.0, 0.0});
+  auto next_plan = [&](bool held) -> nlohmann::json {
+    for (int i = 0; i < 100; ++i) {
+      const Pose2 before = drive.estimate.poses[0];
+      drive.step(grid);
+      if (held) drive.estimate.poses[0] = before;
+      const Event* plan = drive.find("PLAN");
+      if (plan && (!held || drive.find("STALLED"))) return nlohmann::json::parse(plan->data_json);
+    }
+    return {};
+  };
+  const nlohmann::json first = next_plan(false);
+  ASSERT_FALSE(first.is_null());
+  EXPECT_GT(first["goal"][0].get<double>(), 15.0) << first;
+  const nlohmann::json children = first["tree"]["root_children"];
+  EXPECT_TRUE(std::any_of(children.begin(), children.end(), [](const nlohmann::json& c) {
+    return c["at"][0].get<double>() < 3.0 && c["value"].get<double>() == 0.0;
+  })) << "a west gateway of value 0: " << children;
+  const nlohmann::json after_stall = next_plan(true);
+  ASSERT_FALSE(after_stall.is_null()) << "no stall";
+  // not the west gateway: the nearest frontier along a path, east, beyond the tree's given-up node
+  EXPECT_EQ(after_stall["terms"]["type"], "nearest frontier beyond the tree") << after_stall;
+  EXPECT_GT(after_stall["goal"][0].get<double>(), 20.0) << after_stall;
+}
+
 TEST(Hybrid, FinishesSmall) {
   for (const char* slam : {"none", "ekf"})
     for (int robots : {1, 3}) testing::expect_explores_small("hybrid", robots, slam);
