@@ -1,6 +1,7 @@
 // The hybrid strategy (reference 2.7): the safe zone and its gateways, the gateway chosen at a
 // door, the return to precise poses above the high threshold and back to exploring below the
-// low one, the thresholds raised after an excursion that taught the grid nothing; whole trials.
+// low one, the thresholds raised after an excursion that taught the grid nothing, the frontiers
+// and nodes not worth going to; whole trials.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
