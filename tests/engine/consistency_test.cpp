@@ -87,6 +87,15 @@ TrialConfig small_reference_config() {
   return c;
 }
 
+// 50 runs of 300 s on `small` along the trajectory that `c` drives
+ConsistencyResult small_reference_runs(const TrialConfig& c) {
+  const Scenario scenario = load_scenario("small");
+  ConsistencyOptions o;
+  o.runs = 50;
+  o.duration_s = 300.0;
+  return run_consistency(scenario, c, reference_trajectory(scenario, c, o.duration_s), o);
+}
+
 void expect_mean_nees_in_band(const ConsistencyResult& r) {
   // the mean over every step inside the band of the average: 3 within 20 %
   EXPECT_GT(r.nees_mean, 0.8 * 3.0);
@@ -104,12 +113,7 @@ void expect_mean_nees_in_band(const ConsistencyResult& r) {
 // consistent filter. That is what the deeper start costs on `small` (docs/slam.md, "Corridors
 // wider than the camera's start depth"); the 3 m start below does not pay it.
 TEST(Consistency, EkfDefaultsMeetTheBandOneRobotOnSmall) {
-  const Scenario scenario = load_scenario("small");
-  const TrialConfig c = small_reference_config();
-  ConsistencyOptions o;
-  o.runs = 50;
-  o.duration_s = 300.0;
-  const ConsistencyResult r = run_consistency(scenario, c, reference_trajectory(scenario, c, o.duration_s), o);
+  const ConsistencyResult r = small_reference_runs(small_reference_config());
   EXPECT_GE(r.fraction_in_band, 0.90) << "above " << r.fraction_above_band << ", mean NEES " << r.nees_mean;
   expect_mean_nees_in_band(r);
 }
@@ -117,13 +121,9 @@ TEST(Consistency, EkfDefaultsMeetTheBandOneRobotOnSmall) {
 // The 3 m start depth (slam.ekf.new_landmark_max_depth=3, the default until 2026-12-25) on the same
 // trajectory: 96.5 % in the band, every miss below it: slightly conservative, never overconfident.
 TEST(Consistency, ThreeMetreStartIsNeverOverconfidentOneRobotOnSmall) {
-  const Scenario scenario = load_scenario("small");
   TrialConfig c = small_reference_config();
   c.slam.settings<EkfConfig>().new_landmark_max_depth = 3.0;
-  ConsistencyOptions o;
-  o.runs = 50;
-  o.duration_s = 300.0;
-  const ConsistencyResult r = run_consistency(scenario, c, reference_trajectory(scenario, c, o.duration_s), o);
+  const ConsistencyResult r = small_reference_runs(c);
   // a consistent filter is above the band on 2.5 % of the steps
   EXPECT_LE(r.fraction_above_band, 0.025) << "mean NEES " << r.nees_mean;
   EXPECT_GE(r.fraction_in_band, 0.85);

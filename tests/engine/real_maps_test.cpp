@@ -72,12 +72,12 @@ TEST(RealMaps, WholeWillowFloorStartsWhereTheTeamCanLeave) {
 // Issue 18, item 2: bumper contacts are drawn at the estimated pose. On the whole floor with the
 // EKF's linearised landmark start and the 3 m start depth of before 2026-12-25 (cost-utility, 3
 // robots, seed 10) robot 1 bumps four times by the lab's door in its first 60 s with its estimate
-// 0.07-0.13 m off, and the marks, which the laser
-// cannot clear, narrow the door below the footprint's passage: the team ended `done` at 92.5 s with
-// 6.7 % explored. Released before that end (grid.release_contacts), the marks that the laser reads
-// free go back to it and the team leaves the lab. The control run without the release shows the
-// case still happens; if a change elsewhere moves the trajectory so that it does not, this test
-// has lost its case and needs another, not a looser bound.
+// 0.07-0.13 m off, and the marks, which the laser cannot clear, narrow the door below the
+// footprint's passage: the team ended `done` at 92.5 s with 6.7 % explored. Released before that
+// end (grid.release_contacts), the marks that the laser reads free go back to it and the team
+// leaves the lab. The control run without the release shows the case still happens; if a change
+// elsewhere moves the trajectory so that it does not, this test has lost its case and needs
+// another, not a looser bound.
 TEST(RealMaps, ContactsDrawnAtADriftedPoseDoNotSealTheStartRoom) {
   const fs::path data = explora::testing::shared_data_dir() / "willow_garage";
   EXPLORA_REQUIRE_SHARED_DATA(fs::is_directory(data), "real map folder not found at " << data.string());
