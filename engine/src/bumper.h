@@ -32,6 +32,12 @@ class Bumper {
   Pose2 move(const World& world, const std::vector<Eigen::Vector2d>& footprint, const Pose2& from,
              const VelocityCommand& command, bool& blocked);
   bool pinned() const { return pinned_; }
+  /// Drops a pending back-off: the next command goes out as planned (a retreat along the track,
+  /// track_retreat.h, drives arcs the straight reverse would leave).
+  void cancel_backoff() {
+    steps_left_ = 0;
+    reversing_ = false;
+  }
 
  private:
   int backoff_steps_;

@@ -71,6 +71,13 @@ void ControllerConfig::validate(Validator& check) const {
   check.ge("bump_backoff_time", bump_backoff_time, 0.0);
   check.gt("bump_backoff_speed", bump_backoff_speed, 0.0);
   check.ge("guard_margin", guard_margin, 0.0);
+  check.ge("wedge_window", wedge_window, 0.0);
+  check.gt("wedge_radius", wedge_radius, 0.0);
+  check.gt("wedge_blocked_share", wedge_blocked_share, 0.0);
+  check.le("wedge_blocked_share", wedge_blocked_share, 1.0);
+  check.gt("retreat_distance", retreat_distance, 0.0);
+  check.require(retreat_history >= wedge_window, "retreat_history", Validator::str(retreat_history),
+                "must be at least wedge_window (" + Validator::str(wedge_window) + " s): the track must hold the wedge's window");
 }
 
 Eigen::Vector2d choose_carrot(const OccupancyGrid& grid, const Pose2& pose, const std::vector<int>& path,

@@ -25,6 +25,7 @@
 #include "association_metrics.h"
 #include "async_recorder.h"
 #include "bumper.h"
+#include "track_retreat.h"
 #include "fork_join_pool.h"
 #include "slam/covariance_check.h"
 #include "slam/data_association.h"
@@ -85,6 +86,7 @@ struct Trial::State {
   double carrot_clearance = 0.0;  // m, the path follower's (robot.passage_radius())
   std::vector<std::optional<Eigen::Vector2d>> contact;  // per robot: this step's bumper contact, robot frame
   std::vector<Bumper> bumpers;
+  std::vector<TrackRetreat> retreats;  // per robot: its track, for backing out of a wedge
   // grid.release_contacts: the contacts last handed back to the laser, and the step it was done
   std::vector<int> released_contacts;
   int contacts_released_at = -1;
@@ -175,6 +177,7 @@ Trial::Trial(const Scenario& scenario, const TrialConfig& config, const Resource
   s.carrot_clearance = config.robot.passage_radius();
   s.bumpers.assign(n, Bumper(config.controller.bump_backoff_time, config.controller.bump_backoff_speed,
                               config.robot.w_max, config.simulation.dt));
+  s.retreats.assign(n, TrackRetreat(config.controller, config.simulation.dt, config.robot.v_max, config.robot.w_max));
   s.anchor_pose = s.true_poses;
   s.anchor_time.assign(n, 0.0);
   s.ate_sum_sq.assign(n, 0.0);
@@ -377,6 +380,24 @@ bool Trial::step(TrialRecorder* recorder) {
   for (int r = 0; r < n; ++r) {
     const RobotDirective& d = s.directives[r];
     ControlOutput out;
+    // a wedged robot backs out along its track, arc by arc: the walls allowed each arc, so
+    // neither the guard's look at the grid nor the bumper's straight reverse may change one
+    TrackRetreat& retreat = s.retreats[r];
+    retreat.observe(est.poses[r], s.collided[r]);
+    if (d.mode != RobotDirective::Mode::kIdle && retreat.wedged()) {
+      if (const double distance = retreat.start(control_grid, s.footprint); distance > 0.0) {
+        ++s.result.metrics.retreats;
+        rec.events.push_back(make_event(s.step, r, "RETREAT",
+                                        {{"at", {est.poses[r].x, est.poses[r].y}}, {"distance_m", distance}}));
+      }
+    }
+    if (retreat.active()) {
+      out.carrot = est.poses[r].position();
+      out.command = retreat.command();
+      s.bumpers[r].cancel_backoff();
+      s.control[r] = out;
+      continue;
+    }
     if (d.mode == RobotDirective::Mode::kFollowPath)
       out = follow_path(control_grid, est.poses[r], d.path, c.controller, c.robot.v_max, c.robot.w_max, s.carrot_clearance);
     else if (d.mode == RobotDirective::Mode::kVelocity)

@@ -53,6 +53,7 @@ double smallest_x_after_bump(double backoff_time) {
   c.planner.name = "test-forward";
   c.controller.bump_backoff_time = backoff_time;
   c.controller.footprint_guard = false;  // the guard would stop the robot short of the wall it sees
+  c.controller.wedge_window = 0.0;  // the bumper alone: a robot pressed for 10 s would back out along its track
   c.recording.robot_steps = false;
   Trial trial(scenario, c);
   double smallest = 1e9;

@@ -71,7 +71,7 @@ TEST_P(TrialGolden, RecordsTheSameBitsInEveryBuild) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Small, TrialGolden,
-                         ::testing::Values(Golden{"none", "1f6284bb6e6be5ae"}, Golden{"ekf", "cabab8a05427dfac"}),
+                         ::testing::Values(Golden{"none", "48588d096ce9ac77"}, Golden{"ekf", "ac92e10b9f1b0d59"}),
                          [](const auto& info) { return std::string(info.param.slam); });
 
 }  // namespace

@@ -27,6 +27,11 @@ struct ControllerConfig {
   bool pursue_carrot_at_minimum = true;  // on a local minimum, drive at the carrot (in sight) instead of standing; typically true
   bool footprint_guard = true;  // check each command's footprint against the grid before it goes out (motion_guard.h); false = the reference
   double guard_margin = 0.05;   // m, how near an occupied cell's centre a guarded motion may bring the footprint; typically 0.05
+  double wedge_window = 10;     // s, blocked this long (see below) without leaving wedge_radius: wedged, back out along the track; 0 = off (the reference); typically 10
+  double wedge_radius = 0.1;    // m, how far a wedged robot moved at most in the window; typically 0.1
+  double wedge_blocked_share = 0.25;  // share of the window's steps blocked, at least; typically 0.25
+  double retreat_distance = 3;  // m, farthest a wedged robot backs out along its track; typically 3
+  double retreat_history = 120; // s, how much of its track a robot keeps for backing out; typically 120
 
   template <class V> void visit(V& v) {
     v.field("carrot_distance", carrot_distance, "m", "farthest path point in sight used as carrot");
@@ -46,6 +51,12 @@ struct ControllerConfig {
     v.field("footprint_guard", footprint_guard, "1",
             "refuse a command whose footprint would come within guard_margin of an occupied cell of the grid; drive at the carrot or turn instead (false = the reference)");
     v.field("guard_margin", guard_margin, "m", "footprint guard: nearest approach to an occupied cell's centre");
+    v.field("wedge_window", wedge_window, "s",
+            "a robot blocked on wedge_blocked_share of its steps this long without leaving wedge_radius is wedged and drives its own track backwards to where the grid leaves room to turn (0 = off, the reference)");
+    v.field("wedge_radius", wedge_radius, "m", "wedge: farthest the robot moved in the window");
+    v.field("wedge_blocked_share", wedge_blocked_share, "1", "wedge: share of the window's steps blocked, at least");
+    v.field("retreat_distance", retreat_distance, "m", "wedge: farthest the robot backs out along its track");
+    v.field("retreat_history", retreat_history, "s", "wedge: how much of its track the robot keeps for backing out");
   }
   void validate(Validator& check) const;
 };

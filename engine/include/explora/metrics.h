@@ -25,6 +25,7 @@ struct TrialMetrics {
   double path_length_total_m = 0;
   int collisions = 0;               // steps on which a robot's motion was blocked
   int guarded_commands = 0;         // robot-steps whose command the footprint guard replaced (motion_guard.h)
+  int retreats = 0;                 // wedged robots that backed out along their track (controller.wedge_window)
   // SLAM (NaN when the back end is `none`)
   double map_error_rms_m = kNoValue;
   double map_error_mean_m = kNoValue;
@@ -73,6 +74,7 @@ struct TrialMetrics {
     v.field("path_length_per_robot_m", self.path_length_m);
     v.field("collisions", self.collisions);
     v.field("guarded_commands", self.guarded_commands);
+    v.field("retreats", self.retreats);
     v.field("map_error_rms_m", self.map_error_rms_m);
     v.field("map_error_mean_m", self.map_error_mean_m);
     v.field("map_error_mrxt", self.map_error_mrxt);
