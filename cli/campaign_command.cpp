@@ -87,9 +87,10 @@ class ProgressDisplay {
     std::string eta = "--";
     if (done > 0 && p.elapsed_s > 0) eta = duration(p.elapsed_s / done * std::max(0, to_run - done));
     const std::string counts =
-        fmt::format("{}/{} done, {} failed{}, {} running, {} skipped (already recorded), {} elapsed, ETA {}", done,
+        fmt::format("{}/{} done, {} failed{}, {} running, {} skipped (already recorded){}, {} elapsed, ETA {}", done,
                     to_run, p.failed, p.errors ? fmt::format(", {} errors", p.errors) : "", p.running,
-                    p.already_done, duration(p.elapsed_s), eta);
+                    p.already_done, p.elsewhere ? fmt::format(", {} left to another process", p.elsewhere) : "",
+                    duration(p.elapsed_s), eta);
     if (terminal_) {
       constexpr int kWidth = 30;
       const int filled = to_run > 0 ? kWidth * done / to_run : kWidth;
@@ -149,12 +150,14 @@ int run(const CampaignOptions& o) {
                  count, o.db.c_str(), version.c_str(), explora::code_version().c_str());
 
   const CampaignProgress& p = result.progress;
-  const int not_run = p.total - p.already_done - p.finished - p.failed - p.errors;
+  const int not_run = p.total - p.already_done - p.finished - p.failed - p.errors - p.elsewhere;
   std::cout << fmt::format("campaign {}: {} trials{}, {} already recorded, {} finished, {} failed, {} errors, {} not "
-                           "run -> {}\n",
+                           "run{} -> {}\n",
                            campaign.name, p.total,
                            shard.count > 1 ? fmt::format(" in shard {}/{}", shard.index, shard.count) : "",
-                           p.already_done, p.finished, p.failed, p.errors, not_run, o.db);
+                           p.already_done, p.finished, p.failed, p.errors, not_run,
+                           p.elsewhere ? fmt::format(", {} being recorded by another process (run again once it ends)", p.elsewhere) : "",
+                           o.db);
   if (result.complete()) return 0;
   return g_stop ? 130 : 1;
 }

@@ -146,6 +146,8 @@ CampaignRunResult run_campaign(const std::vector<TrialSpec>& specs, const Campai
           const RunningTrial counted{trials_running};
           status = record_trial_spec(*spec, *store, limits).status;
         }
+      } catch (const TrialBusyError&) {
+        status = "elsewhere";  // another campaign on the same file runs it now
       } catch (const std::exception& e) {
         problem = spec->trial_id + ": " + e.what();
       }
@@ -157,6 +159,8 @@ CampaignRunResult run_campaign(const std::vector<TrialSpec>& specs, const Campai
           out.error_messages.push_back(problem);
         } else if (status == "already") {
           ++p.already_done;
+        } else if (status == "elsewhere") {
+          ++p.elsewhere;
         } else if (status == "finished") {
           ++p.finished;
         } else {

@@ -4,7 +4,9 @@
 #include "explora/campaign.h"
 
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sqlite3.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -473,6 +475,48 @@ TEST_F(CampaignTest, ResumesAfterAStopAndAKilledProcessWithEachTrialOnce) {
   // the resumed store holds what an uninterrupted run records
   run(specs, db("whole.db"), 1);
   EXPECT_EQ(digests(db("r.db")), digests(db("whole.db")));
+}
+
+// two campaigns on one file: a trial the other process is recording is left to it, counted, and
+// its rows stay; the rest run (a second campaign once deleted a live trial under the first)
+TEST_F(CampaignTest, ATrialAnotherLiveCampaignRecordsIsLeftToIt) {
+  const std::vector<TrialSpec> specs = expand_text(kTiny);
+  int ready[2];
+  ASSERT_EQ(pipe(ready), 0);
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    close(ready[0]);
+    auto store = Store::open(db("r.db"), OpenMode::kReadWrite);
+    Trial trial(*specs[1].scenario, specs[1].config);
+    auto recorder = store->make_recorder();
+    recorder->begin(trial.info());
+    for (int i = 0; i < 5; ++i) trial.step(recorder.get());
+    const char byte = 1;
+    if (::write(ready[1], &byte, 1) != 1) _exit(2);
+    for (;;) pause();
+  }
+  close(ready[1]);
+  char byte = 0;
+  ASSERT_EQ(::read(ready[0], &byte, 1), 1) << "the other process did not begin its trial";
+  close(ready[0]);
+  const CampaignRunResult r = run(specs, db("r.db"), 2);
+  kill(child, SIGKILL);
+  waitpid(child, nullptr, 0);
+  EXPECT_FALSE(r.complete());
+  EXPECT_EQ(r.progress.elsewhere, 1);
+  EXPECT_EQ(r.progress.finished, 3);
+  EXPECT_EQ(r.progress.errors, 0) << (r.error_messages.empty() ? "" : r.error_messages[0]);
+  {
+    auto store = Store::open(db("r.db"), OpenMode::kReadOnly);
+    ASSERT_TRUE(store->trial(specs[1].trial_id).has_value());
+    EXPECT_EQ(store->trial(specs[1].trial_id)->status, "running");
+  }
+  // with the other process gone, a rerun replaces its trial and completes the campaign
+  const CampaignRunResult rest = run(specs, db("r.db"), 1);
+  EXPECT_TRUE(rest.complete());
+  EXPECT_EQ(rest.progress.finished, 1);
+  EXPECT_EQ(integrity(db("r.db")), "ok");
 }
 
 // Workers that find nothing to do (a stop already set) leave at once, while the others are still

@@ -3,7 +3,9 @@
 #include "explora/store.h"
 
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sqlite3.h>
+#include <sys/wait.h>
 #include <unistd.h>
 #include <zlib.h>
 
@@ -15,6 +17,7 @@
 #include <string>
 
 #include "explora/error.h"
+#include "explora/trial.h"
 // sqlite.h is private to the engine; the test target does not see engine/src
 #include "../../engine/src/sqlite.h"
 
@@ -347,6 +350,75 @@ TEST_F(StoreTest, UnfinishedRecorderLeavesARunningTrialThatIsReplaced) {
   EXPECT_EQ(store->robot_steps(id).size(), std::size_t(50 * kRobots));
   EXPECT_EQ(store->team_steps(id).size(), 50u);
   EXPECT_EQ(store->start_poses(id).size(), 2u);
+}
+
+// a second campaign on the same file took a live trial for one left by a killed process and
+// deleted it under the first (2026-12-25); now the row names its recorder, and only a gone one's
+// trial is replaced
+TEST_F(StoreTest, ARunningTrialOfAnotherLiveProcessIsLeftToIt) {
+  const std::string id = "00000000000000d4";
+  int ready[2];
+  ASSERT_EQ(pipe(ready), 0);
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    // another process recording the trial, until it is killed
+    close(ready[0]);
+    auto store = Store::open(file("s.db"), OpenMode::kReadWrite);
+    auto recorder = store->make_recorder();
+    recorder->begin(make_info(id));
+    const char byte = 1;
+    if (write(ready[1], &byte, 1) != 1) _exit(2);
+    for (;;) pause();
+  }
+  close(ready[1]);
+  char byte = 0;
+  ASSERT_EQ(read(ready[0], &byte, 1), 1) << "the child did not begin its trial";
+  close(ready[0]);
+
+  auto store = Store::open(file("s.db"), OpenMode::kReadWrite);
+  {
+    auto recorder = store->make_recorder();
+    try {
+      recorder->begin(make_info(id));
+      ADD_FAILURE() << "a trial another live process records was replaced";
+    } catch (const TrialBusyError& e) {
+      EXPECT_NE(std::string(e.what()).find("pid " + std::to_string(child)), std::string::npos) << e.what();
+    }
+  }
+  const auto trial = store->trial(id);
+  ASSERT_TRUE(trial.has_value()) << "the live process's row was removed";
+  EXPECT_EQ(trial->status, "running");
+  EXPECT_EQ(trial->reason.rfind("recording: pid " + std::to_string(child) + " on ", 0), 0u) << trial->reason;
+
+  // once it is gone (killed, as by the OOM killer or a second Ctrl-C) its trial is replaced
+  kill(child, SIGKILL);
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  {
+    auto recorder = store->make_recorder();
+    recorder->begin(make_info(id));
+    for (int step = 1; step <= 10; ++step) recorder->record_step(make_step(step));
+    recorder->finish(make_result());
+  }
+  EXPECT_EQ(store->trial(id)->status, "finished");
+  EXPECT_EQ(store->trial(id)->reason, "no frontier left");
+}
+
+TEST_F(StoreTest, ATrialThisProcessRecordsIsLeftToItsRecorder) {
+  const std::string id = "00000000000000e5";
+  auto first_store = Store::open(file("s.db"), OpenMode::kReadWrite);
+  auto second_store = Store::open(file("s.db"), OpenMode::kReadWrite);
+  auto first = first_store->make_recorder();
+  first->begin(make_info(id));
+  {
+    auto second = second_store->make_recorder();
+    EXPECT_THROW(second->begin(make_info(id)), TrialBusyError);
+  }
+  EXPECT_EQ(second_store->trial(id)->status, "running") << "the second recorder removed the first's row";
+  first.reset();  // destroyed unfinished, as by an exception: the row is left, and now replaced
+  auto third = second_store->make_recorder();
+  EXPECT_NO_THROW(third->begin(make_info(id)));
 }
 
 TEST_F(StoreTest, CompletedTrialIsNeverOverwritten) {

@@ -94,9 +94,10 @@ struct CampaignProgress {
   int finished = 0;      // completed by this run, status finished
   int failed = 0;        // completed by this run, status failed
   int errors = 0;        // could not be recorded (store trouble); left for a rerun
+  int elsewhere = 0;     // being recorded by another live process on the same file (left to it)
   int running = 0;
   double elapsed_s = 0;  // wall clock since the run began
-  int remaining() const { return total - already_done - finished - failed - errors - running; }
+  int remaining() const { return total - already_done - finished - failed - errors - elsewhere - running; }
 };
 
 struct CampaignRunOptions {

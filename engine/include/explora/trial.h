@@ -77,6 +77,13 @@ class RecorderError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The trial is being recorded by another live process on this host (or another recorder of this
+/// one): nothing was written or removed, and the trial is left to that recorder.
+class TrialBusyError : public RecorderError {
+ public:
+  using RecorderError::RecorderError;
+};
+
 /// Receives what a trial produces. The store implements it; a benchmark may pass none. Any
 /// method may throw RecorderError.
 class TrialRecorder {

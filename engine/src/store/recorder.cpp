@@ -3,10 +3,19 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <mutex>
+#include <set>
+
+#include "recording_owner.h"
 #include "store_internal.h"
 
 namespace explora::store_internal {
 namespace {
+
+// the trials this process's recorders have begun and not yet let go: a 'running' row of this
+// process that is not among them was left by a recorder that could not remove it
+std::mutex recording_mutex;
+std::set<std::string> recording_here;
 
 // writes one trial; rows wait in memory and go to the file in short batched transactions
 class StoreRecorder final : public TrialRecorder {
@@ -16,7 +25,13 @@ class StoreRecorder final : public TrialRecorder {
     active_ = true;
     steps_.reserve(kFlushSteps);
   }
-  ~StoreRecorder() override { active_ = false; }  // unfinished: rows stay, status stays 'running'
+  ~StoreRecorder() override {  // unfinished: rows stay, status stays 'running'
+    active_ = false;
+    if (inserted_) {
+      std::lock_guard lock(recording_mutex);
+      recording_here.erase(trial_id_);
+    }
+  }
 
   void begin(const TrialInfo& info) override {
     assert(!begun_);
@@ -81,6 +96,7 @@ class StoreRecorder final : public TrialRecorder {
   }
 
   void discard() {
+    if (!inserted_) return;  // the rows, if any, are another recorder's
     sqlite::Transaction txn(db_);
     for (const char* table : kTrialTables) {
       sqlite::Statement& del = db_.cached(fmt::format("DELETE FROM {} WHERE trial_id = ?1", table));
@@ -93,14 +109,20 @@ class StoreRecorder final : public TrialRecorder {
   void write_begin(const TrialInfo& info) {
     sqlite::Transaction txn(db_);
     {
-      sqlite::Statement& status = db_.cached("SELECT status FROM trials WHERE trial_id = ?1");
+      sqlite::Statement& status = db_.cached("SELECT status, reason, started_at FROM trials WHERE trial_id = ?1");
       status.bind(1, trial_id_);
       if (status.step()) {
         const std::string existing = status.column_text(0);
+        const std::string reason = status.column_text(1);
+        const std::string started = status.column_text(2);
         status.reset();
         if (existing != "running")
           throw RecorderError(fmt::format("store: trial {} is already stored as {}", trial_id_, existing));
-        // left by a killed process: replace it whole
+        if (being_recorded(reason))
+          throw TrialBusyError(fmt::format("store {}: trial {} is being recorded by a live process ({}, since {}); "
+                                           "left to it: wait for it to end, or stop it and run again",
+                                           path_, trial_id_, reason, started));
+        // left by a killed process (or a recorder that could not remove it): replace it whole
         for (const char* table : kTrialTables) {
           sqlite::Statement& del = db_.cached(fmt::format("DELETE FROM {} WHERE trial_id = ?1", table));
           del.bind(1, trial_id_);
@@ -121,6 +143,7 @@ class StoreRecorder final : public TrialRecorder {
     trial.bind(9, info.config_json);
     trial.bind(10, info.code_version);
     trial.bind(11, utc_now());
+    trial.bind(12, owner_text(this_process()));
     trial.run();
     sqlite::Statement& start = db_.cached(kInsertStart);
     for (std::size_t i = 0; i < info.start_poses.size(); ++i) {
@@ -130,6 +153,21 @@ class StoreRecorder final : public TrialRecorder {
       start.run();
     }
     txn.commit();
+    inserted_ = true;
+    std::lock_guard lock(recording_mutex);
+    recording_here.insert(trial_id_);
+  }
+
+  // whether the 'running' row's owner (its reason) is recording it now: another live process on
+  // this host, or a recorder of this process
+  bool being_recorded(const std::string& reason) const {
+    const std::optional<RecordingOwner> owner = parse_owner(reason);
+    if (!owner) return false;
+    if (is_other_live_process(*owner)) return true;
+    const RecordingOwner self = this_process();
+    if (owner->pid != self.pid || owner->start_ticks != self.start_ticks || owner->host != self.host) return false;
+    std::lock_guard lock(recording_mutex);
+    return recording_here.count(trial_id_) > 0;
   }
 
   void write_finish(const TrialResult& result) {
@@ -257,6 +295,7 @@ class StoreRecorder final : public TrialRecorder {
   bool& active_;
   std::string trial_id_;
   bool begun_ = false;
+  bool inserted_ = false;  // this recorder wrote the trial's row (only then may it remove rows)
   bool finished_ = false;
   std::vector<StepRecord> steps_;
   std::vector<GridRow> grids_;

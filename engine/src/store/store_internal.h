@@ -36,7 +36,8 @@ inline constexpr const char* kTrialTables[] = {"trial_starts", "robot_steps", "t
 
 inline constexpr const char* kInsertTrial =
     "INSERT INTO trials (trial_id, scenario_name, scenario_hash, scenario_content, planner, slam, robots, seed, "
-    "config_json, code_version, status, started_at) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, 'running', ?11)";
+    "config_json, code_version, status, started_at, reason) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, 'running', ?11, "
+    "?12)";
 inline constexpr const char* kInsertStart = "INSERT INTO trial_starts (trial_id, robot, x, y, theta) VALUES (?1, ?2, ?3, ?4, ?5)";
 inline constexpr const char* kInsertRobotStep =
     "INSERT INTO robot_steps (trial_id, step, robot, true_x, true_y, true_theta, est_x, est_y, est_theta, "
