@@ -4,9 +4,7 @@
 #include "explora/campaign.h"
 
 #include <gtest/gtest.h>
-#include <signal.h>
 #include <sqlite3.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -22,6 +20,7 @@
 #include "explora/store.h"
 #include "explora/trial.h"
 #include "explora/version.h"
+#include "support/other_process.h"
 #include "support/raw_sql.h"
 
 namespace explora {
@@ -481,28 +480,16 @@ TEST_F(CampaignTest, ResumesAfterAStopAndAKilledProcessWithEachTrialOnce) {
 // its rows stay; the rest run (a second campaign once deleted a live trial under the first)
 TEST_F(CampaignTest, ATrialAnotherLiveCampaignRecordsIsLeftToIt) {
   const std::vector<TrialSpec> specs = expand_text(kTiny);
-  int ready[2];
-  ASSERT_EQ(pipe(ready), 0);
-  const pid_t child = fork();
-  ASSERT_GE(child, 0);
-  if (child == 0) {
-    close(ready[0]);
+  testing::OtherProcess other([&] {
     auto store = Store::open(db("r.db"), OpenMode::kReadWrite);
-    Trial trial(*specs[1].scenario, specs[1].config);
-    auto recorder = store->make_recorder();
-    recorder->begin(trial.info());
-    for (int i = 0; i < 5; ++i) trial.step(recorder.get());
-    const char byte = 1;
-    if (::write(ready[1], &byte, 1) != 1) _exit(2);
-    for (;;) pause();
-  }
-  close(ready[1]);
-  char byte = 0;
-  ASSERT_EQ(::read(ready[0], &byte, 1), 1) << "the other process did not begin its trial";
-  close(ready[0]);
+    auto* trial = new Trial(*specs[1].scenario, specs[1].config);  // held until the process is killed
+    TrialRecorder* recorder = store.release()->make_recorder().release();
+    recorder->begin(trial->info());
+    for (int i = 0; i < 5; ++i) trial->step(recorder);
+  });
+  ASSERT_GT(other.pid(), 0) << "the other process did not begin its trial";
   const CampaignRunResult r = run(specs, db("r.db"), 2);
-  kill(child, SIGKILL);
-  waitpid(child, nullptr, 0);
+  other.kill();
   EXPECT_FALSE(r.complete());
   EXPECT_EQ(r.progress.elsewhere, 1);
   EXPECT_EQ(r.progress.finished, 3);

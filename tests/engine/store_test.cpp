@@ -3,9 +3,7 @@
 #include "explora/store.h"
 
 #include <gtest/gtest.h>
-#include <signal.h>
 #include <sqlite3.h>
-#include <sys/wait.h>
 #include <unistd.h>
 #include <zlib.h>
 
@@ -20,6 +18,7 @@
 #include "explora/trial.h"
 // sqlite.h is private to the engine; the test target does not see engine/src
 #include "../../engine/src/sqlite.h"
+#include "support/other_process.h"
 
 namespace explora {
 namespace {
@@ -357,24 +356,12 @@ TEST_F(StoreTest, UnfinishedRecorderLeavesARunningTrialThatIsReplaced) {
 // trial is replaced
 TEST_F(StoreTest, ARunningTrialOfAnotherLiveProcessIsLeftToIt) {
   const std::string id = "00000000000000d4";
-  int ready[2];
-  ASSERT_EQ(pipe(ready), 0);
-  const pid_t child = fork();
-  ASSERT_GE(child, 0);
-  if (child == 0) {
-    // another process recording the trial, until it is killed
-    close(ready[0]);
-    auto store = Store::open(file("s.db"), OpenMode::kReadWrite);
-    auto recorder = store->make_recorder();
-    recorder->begin(make_info(id));
-    const char byte = 1;
-    if (write(ready[1], &byte, 1) != 1) _exit(2);
-    for (;;) pause();
-  }
-  close(ready[1]);
-  char byte = 0;
-  ASSERT_EQ(read(ready[0], &byte, 1), 1) << "the child did not begin its trial";
-  close(ready[0]);
+  testing::OtherProcess other([&] {
+    // the store and the recorder are held until the process is killed
+    Store::open(file("s.db"), OpenMode::kReadWrite).release()->make_recorder().release()->begin(make_info(id));
+  });
+  ASSERT_GT(other.pid(), 0) << "the other process did not begin its trial";
+  const pid_t child = other.pid();
 
   auto store = Store::open(file("s.db"), OpenMode::kReadWrite);
   {
@@ -392,9 +379,7 @@ TEST_F(StoreTest, ARunningTrialOfAnotherLiveProcessIsLeftToIt) {
   EXPECT_EQ(trial->reason.rfind("recording: pid " + std::to_string(child) + " on ", 0), 0u) << trial->reason;
 
   // once it is gone (killed, as by the OOM killer or a second Ctrl-C) its trial is replaced
-  kill(child, SIGKILL);
-  int status = 0;
-  ASSERT_EQ(waitpid(child, &status, 0), child);
+  other.kill();
   {
     auto recorder = store->make_recorder();
     recorder->begin(make_info(id));
