@@ -25,10 +25,10 @@
 #include "association_metrics.h"
 #include "async_recorder.h"
 #include "bumper.h"
-#include "track_retreat.h"
 #include "fork_join_pool.h"
 #include "slam/covariance_check.h"
 #include "slam/data_association.h"
+#include "track_retreat.h"
 
 namespace explora {
 
