@@ -71,7 +71,7 @@ TEST_P(TrialGolden, RecordsTheSameBitsInEveryBuild) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Small, TrialGolden,
-                         ::testing::Values(Golden{"none", "48588d096ce9ac77"}, Golden{"ekf", "ac92e10b9f1b0d59"}),
+                         ::testing::Values(Golden{"none", "7aa3caf562014e85"}, Golden{"ekf", "f325fe0432702f0c"}),
                          [](const auto& info) { return std::string(info.param.slam); });
 
 }  // namespace

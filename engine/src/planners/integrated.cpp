@@ -34,6 +34,7 @@ void IntegratedConfig::validate(Validator& check) const {
   check.gt("utility_radius", utility_radius, 0.0);
   check.gt("camera_range", camera_range, 0.0);
   check.ge("measurement_sigma", measurement_sigma, 0.0);
+  check.ge("goal_hysteresis", goal_hysteresis, 0.0);
 }
 
 namespace {
@@ -114,13 +115,11 @@ class IntegratedPlanner final : public DeliberativePlanner {
       max_utility = std::max(max_utility, c.utility);
       candidates.push_back(c);
     }
-    std::optional<Choice> best;
-    for (const Candidate& c : candidates) {
+    const auto choice = [&](const Candidate& c) {
       const double u = max_utility > 0.0 ? c.utility / max_utility : 0.0;
       const double l = max_cost > 0.0 ? c.cost / max_cost : 0.0;
       const double score = ic.utility_weight * u - ic.cost_weight * l + ic.localisation_weight * c.loc.value;
-      if (best && score <= best->score) continue;
-      best = Choice{c.cell, score,
+      return Choice{c.cell, score,
                     {{"utility", c.utility},
                      {"utility_norm", u},
                      {"cost", c.cost},
@@ -129,9 +128,28 @@ class IntegratedPlanner final : public DeliberativePlanner {
                      {"loc_log_ratio", std::isfinite(c.loc.log_ratio) ? nlohmann::json(c.loc.log_ratio) : nlohmann::json()},
                      {"landmarks_in_range", c.loc.landmarks},
                      {"candidates", candidates.size()}}};
+    };
+    std::optional<Choice> best, last;
+    if (last_goal_.size() <= static_cast<std::size_t>(ctx.robot)) last_goal_.resize(static_cast<std::size_t>(ctx.robot) + 1, -1);
+    int& last_goal = last_goal_[static_cast<std::size_t>(ctx.robot)];
+    for (const Candidate& c : candidates) {
+      Choice option = choice(c);
+      if (c.cell == last_goal) last = option;
+      if (!best || option.score > best->score) best = std::move(option);
     }
+    // the goal last chosen, while still a target and nearly as good (goal_hysteresis)
+    if (ic.goal_hysteresis > 0.0 && best && last && last->goal_cell != best->goal_cell &&
+        last->score >= best->score - ic.goal_hysteresis) {
+      last->terms["kept_over"] = {{"goal", {g.cell_center(best->goal_cell).x(), g.cell_center(best->goal_cell).y()}},
+                                  {"score", best->score}};
+      best = std::move(last);
+    }
+    if (best) last_goal = best->goal_cell;
     return best;
   }
+
+ private:
+  std::vector<int> last_goal_;  // per robot: the target cell it chose last (-1: none)
 };
 
 }  // namespace

@@ -16,6 +16,9 @@ struct IntegratedConfig {
   // m, isotropic measurement noise added to each landmark's innovation covariance; 0 = the
   // reference, which ignores R (pitfall c); typically 0
   double measurement_sigma = 0.0;
+  // score units, a robot keeps the goal it last chose while that goal's score is within this of
+  // the best; 0 = off (the reference); typically 0.5 where the covariance feedback shows
+  double goal_hysteresis = 0.0;
 
   template <class V> void visit(V& v) {
     v.field("utility_weight", utility_weight, "1", "weight of the normalised visible-unknown utility");
@@ -25,6 +28,8 @@ struct IntegratedConfig {
     v.field("camera_range", camera_range, "m", "landmarks within this 2D distance of a destination count for Loc");
     v.field("measurement_sigma", measurement_sigma, "m",
             "isotropic noise added to each landmark's innovation covariance (0 = reference)");
+    v.field("goal_hysteresis", goal_hysteresis, "1",
+            "keep the goal last chosen while its score is within this of the best: the localisability term reads the robot's own covariance, which changes as it drives, and can make two goals take turns (0 = off, the reference)");
   }
   void validate(Validator& check) const;
 };
