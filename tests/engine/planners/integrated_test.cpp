@@ -28,6 +28,21 @@ OccupancyGrid two_frontier_grid() {
   return grid;
 }
 
+// well-mapped landmarks near the west frontier only (more than 5 m from the east one)
+std::vector<LandmarkEstimate> west_landmarks() {
+  std::vector<LandmarkEstimate> out;
+  int id = 0;
+  for (const Eigen::Vector2d& p : {Eigen::Vector2d(1.5, 0.5), Eigen::Vector2d(1.5, 5.5), Eigen::Vector2d(3.0, 0.5),
+                                  Eigen::Vector2d(3.0, 5.5)}) {
+    LandmarkEstimate l;
+    l.id = id++;
+    l.position = {p.x(), p.y(), 1.0};
+    l.covariance = Eigen::Matrix3d::Identity() * 1e-4;
+    out.push_back(l);
+  }
+  return out;
+}
+
 // the x of the goal the planner chooses for a robot at (6.4, 3) with the given pose covariance
 double chosen_goal_x(const Eigen::Matrix3d& covariance, nlohmann::json* terms = nullptr) {
   const OccupancyGrid grid = two_frontier_grid();
@@ -37,16 +52,7 @@ double chosen_goal_x(const Eigen::Matrix3d& covariance, nlohmann::json* terms = 
   TeamEstimate est;
   est.poses = {{6.4, 3.0, 0.0}};
   est.pose_covariances = {covariance};
-  // well-mapped landmarks near the west frontier only (more than 5 m from the east one)
-  int id = 0;
-  for (const Eigen::Vector2d& p : {Eigen::Vector2d(1.5, 0.5), Eigen::Vector2d(1.5, 5.5), Eigen::Vector2d(3.0, 0.5),
-                                  Eigen::Vector2d(3.0, 5.5)}) {
-    LandmarkEstimate l;
-    l.id = id++;
-    l.position = {p.x(), p.y(), 1.0};
-    l.covariance = Eigen::Matrix3d::Identity() * 1e-4;
-    est.landmarks.push_back(l);
-  }
+  est.landmarks = west_landmarks();
   std::vector<ControlOutput> control(1);
   TeamView view;
   view.step = 1;
@@ -94,15 +100,7 @@ std::pair<double, double> goals_as_the_covariance_changes(const Eigen::Matrix3d&
   auto planner = make_planner(c);
   TeamEstimate est;
   est.poses = {{6.4, 3.0, 0.0}};
-  int id = 0;
-  for (const Eigen::Vector2d& p : {Eigen::Vector2d(1.5, 0.5), Eigen::Vector2d(1.5, 5.5), Eigen::Vector2d(3.0, 0.5),
-                                  Eigen::Vector2d(3.0, 5.5)}) {
-    LandmarkEstimate l;
-    l.id = id++;
-    l.position = {p.x(), p.y(), 1.0};
-    l.covariance = Eigen::Matrix3d::Identity() * 1e-4;
-    est.landmarks.push_back(l);
-  }
+  est.landmarks = west_landmarks();
   std::vector<ControlOutput> control(1);
   Comms comms(CommsConfig{}, 1, Rng(1));
   std::vector<RobotDirective> directives(1);
