@@ -115,37 +115,45 @@ class IntegratedPlanner final : public DeliberativePlanner {
       max_utility = std::max(max_utility, c.utility);
       candidates.push_back(c);
     }
-    const auto choice = [&](const Candidate& c) {
+    const auto score_of = [&](const Candidate& c) {
       const double u = max_utility > 0.0 ? c.utility / max_utility : 0.0;
       const double l = max_cost > 0.0 ? c.cost / max_cost : 0.0;
-      const double score = ic.utility_weight * u - ic.cost_weight * l + ic.localisation_weight * c.loc.value;
+      return ic.utility_weight * u - ic.cost_weight * l + ic.localisation_weight * c.loc.value;
+    };
+    // the terms are written for the chosen candidate only
+    const auto choice = [&](const Candidate& c, double score) {
       return Choice{c.cell, score,
                     {{"utility", c.utility},
-                     {"utility_norm", u},
+                     {"utility_norm", max_utility > 0.0 ? c.utility / max_utility : 0.0},
                      {"cost", c.cost},
-                     {"cost_norm", l},
+                     {"cost_norm", max_cost > 0.0 ? c.cost / max_cost : 0.0},
                      {"loc", c.loc.value},
                      {"loc_log_ratio", std::isfinite(c.loc.log_ratio) ? nlohmann::json(c.loc.log_ratio) : nlohmann::json()},
                      {"landmarks_in_range", c.loc.landmarks},
                      {"candidates", candidates.size()}}};
     };
-    std::optional<Choice> best, last;
     if (last_goal_.size() <= static_cast<std::size_t>(ctx.robot)) last_goal_.resize(static_cast<std::size_t>(ctx.robot) + 1, -1);
     int& last_goal = last_goal_[static_cast<std::size_t>(ctx.robot)];
+    const Candidate* best = nullptr;
+    const Candidate* last = nullptr;
+    double best_score = 0.0, last_score = 0.0;
     for (const Candidate& c : candidates) {
-      Choice option = choice(c);
-      if (c.cell == last_goal) last = option;
-      if (!best || option.score > best->score) best = std::move(option);
+      const double score = score_of(c);
+      if (c.cell == last_goal) last = &c, last_score = score;
+      if (!best || score > best_score) best = &c, best_score = score;
     }
+    if (!best) return std::nullopt;
+    std::optional<Choice> chosen;
     // the goal last chosen, while still a target and nearly as good (goal_hysteresis)
-    if (ic.goal_hysteresis > 0.0 && best && last && last->goal_cell != best->goal_cell &&
-        last->score >= best->score - ic.goal_hysteresis) {
-      last->terms["kept_over"] = {{"goal", {g.cell_center(best->goal_cell).x(), g.cell_center(best->goal_cell).y()}},
-                                  {"score", best->score}};
-      best = std::move(last);
+    if (ic.goal_hysteresis > 0.0 && last && last != best && last_score >= best_score - ic.goal_hysteresis) {
+      chosen = choice(*last, last_score);
+      chosen->terms["kept_over"] = {{"goal", {g.cell_center(best->cell).x(), g.cell_center(best->cell).y()}},
+                                    {"score", best_score}};
+    } else {
+      chosen = choice(*best, best_score);
     }
-    if (best) last_goal = best->goal_cell;
-    return best;
+    last_goal = chosen->goal_cell;
+    return chosen;
   }
 
  private:
